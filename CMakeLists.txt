@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(blockflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Every dependency is a Debian package; nothing is vendored or downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED
+             COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+find_package(yaml-cpp REQUIRED)
+find_package(muparser REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The engine library: engine, solvers and the built-in blocks.
+file(GLOB BLOCKFLOW_ENGINE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/engine/*.cc
+     ${CMAKE_SOURCE_DIR}/solvers/*.cc
+     ${CMAKE_SOURCE_DIR}/blocks/*.cc)
+add_library(blockflow_engine ${BLOCKFLOW_ENGINE_SOURCES})
+target_include_directories(blockflow_engine PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(blockflow_engine
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
+          yaml-cpp muparser::muparser)
+
+# The command-line program: build/bin/blockflow.
+file(GLOB BLOCKFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/cli/*.cc)
+add_executable(blockflow ${BLOCKFLOW_CLI_SOURCES})
+target_link_libraries(blockflow PRIVATE blockflow_engine CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

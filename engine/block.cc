@@ -1,0 +1,121 @@
+#include "engine/block.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace blockflow {
+
+std::string SampleTime::ToString() const {
+  std::ostringstream os;
+  switch (kind) {
+    case Kind::kContinuous: return "continuous";
+    case Kind::kConstant: return "constant";
+    case Kind::kInherited: return "inherited";
+    case Kind::kDiscrete:
+      os.precision(12);
+      os << "discrete " << period;
+      if (offset != 0.0) os << " offset " << offset;
+      return os.str();
+  }
+  return "?";
+}
+
+Block::Block(std::string name, std::string type_name)
+    : name_(std::move(name)), type_name_(std::move(type_name)) {}
+
+int Block::FindInput(const std::string& name) const {
+  for (int i = 0; i < num_inputs(); ++i)
+    if (inputs_[i].name == name) return i;
+  return -1;
+}
+
+int Block::FindOutput(const std::string& name) const {
+  for (int i = 0; i < num_outputs(); ++i)
+    if (outputs_[i].name == name) return i;
+  return -1;
+}
+
+int Block::FindParameter(const std::string& name) const {
+  for (int i = 0; i < num_parameters(); ++i)
+    if (parameters_[i].name == name) return i;
+  return -1;
+}
+
+void Block::CalcDerivatives(const BlockContext&, double* xdot) const {
+  std::fill(xdot, xdot + num_continuous_states_, 0.0);
+}
+
+void Block::CalcDiscreteUpdate(const BlockContext& c, double* xd_next,
+                               AbstractState*) const {
+  std::copy(c.discrete_state(), c.discrete_state() + num_discrete_states_,
+            xd_next);
+}
+
+namespace {
+void FillInitial(const BlockContext& c, int param, int param_size, int n,
+                 double* out) {
+  if (param < 0) {
+    std::fill(out, out + n, 0.0);
+    return;
+  }
+  const double* v = c.parameter(param);
+  for (int i = 0; i < n; ++i) out[i] = param_size == 1 ? v[0] : v[i];
+}
+}  // namespace
+
+void Block::SetInitialState(const BlockContext& c, double* x0, double* xd0,
+                            AbstractState*) const {
+  auto size_of = [&](int p) {
+    return p < 0 ? 0 : static_cast<int>(parameters_[p].value.size());
+  };
+  FillInitial(c, continuous_initial_parameter_,
+              size_of(continuous_initial_parameter_), num_continuous_states_, x0);
+  FillInitial(c, discrete_initial_parameter_,
+              size_of(discrete_initial_parameter_), num_discrete_states_, xd0);
+}
+
+int Block::DeclareInputPort(std::string name, int width, bool optional) {
+  if (width < 1) throw std::logic_error("input width must be >= 1");
+  inputs_.push_back({std::move(name), width, optional});
+  return num_inputs() - 1;
+}
+
+int Block::DeclareOutputPort(std::string name, int width,
+                             std::vector<int> feedthrough) {
+  if (width < 1) throw std::logic_error("output width must be >= 1");
+  for (int i : feedthrough)
+    if (i < 0 || i >= num_inputs())
+      throw std::logic_error("feedthrough names an undeclared input");
+  outputs_.push_back({std::move(name), width, std::move(feedthrough)});
+  return num_outputs() - 1;
+}
+
+namespace {
+void CheckInitialSize(const std::vector<ParameterDecl>& params, int p, int n) {
+  if (p < 0) return;
+  size_t s = params.at(p).value.size();
+  if (s != 1 && s != static_cast<size_t>(n))
+    throw std::logic_error("initial-state parameter '" + params.at(p).name +
+                           "' must have 1 or " + std::to_string(n) + " values");
+}
+}  // namespace
+
+void Block::DeclareContinuousState(int n, int initial_parameter) {
+  CheckInitialSize(parameters_, initial_parameter, n);
+  num_continuous_states_ = n;
+  continuous_initial_parameter_ = initial_parameter;
+}
+
+void Block::DeclareDiscreteState(int n, int initial_parameter) {
+  CheckInitialSize(parameters_, initial_parameter, n);
+  num_discrete_states_ = n;
+  discrete_initial_parameter_ = initial_parameter;
+}
+
+int Block::DeclareParameter(std::string name, std::vector<double> value) {
+  parameters_.push_back({std::move(name), std::move(value)});
+  return num_parameters() - 1;
+}
+
+}  // namespace blockflow

@@ -1,0 +1,158 @@
+// A block: an immutable description of one computation in a diagram.
+//
+// A block declares everything about itself in its constructor: named input
+// and output ports with their widths, which inputs each output reads
+// directly (direct feedthrough), its continuous and discrete states, its
+// numeric parameters and its sample time. Nothing about a block changes
+// during a run. Everything that changes (time, states, held outputs,
+// parameter values) lives in a Context, and blocks read it through the
+// BlockContext view passed to their const Calc methods:
+//
+//   CalcOutput(c, port, y)        y = g(t, x, xd, u, p)      for one port
+//   CalcDerivatives(c, xdot)      xdot = f(t, x, u, p)       continuous
+//   CalcDiscreteUpdate(c, xd+)    xd+ = h(t, xd, u, p)       at a hit
+//
+// Because blocks are immutable, two simulations of one diagram (two threads
+// of a tuner) share the blocks and each owns a Context.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/sample_time.h"
+
+namespace blockflow {
+
+// State that is not a vector of doubles (a random generator's state). A
+// block that needs it allocates one per context.
+class AbstractState {
+ public:
+  virtual ~AbstractState() = default;
+  virtual std::unique_ptr<AbstractState> Clone() const = 0;
+};
+
+struct InputPortDecl {
+  std::string name;
+  int width = 1;
+  bool optional = false;  // unconnected reads zero
+};
+
+struct OutputPortDecl {
+  std::string name;
+  int width = 1;
+  std::vector<int> feedthrough;  // input ports this output reads directly
+};
+
+struct ParameterDecl {
+  std::string name;
+  std::vector<double> value;  // the value the block was built with
+};
+
+// What a block's Calc methods see of the context: a cheap view, made for
+// one call. Pointers stay valid for the duration of the call only.
+class BlockContext {
+ public:
+  BlockContext(double time, const double* const* inputs, const double* x,
+               const double* xd, const double* const* params,
+               const AbstractState* abstract)
+      : time_(time), inputs_(inputs), x_(x), xd_(xd), params_(params),
+        abstract_(abstract) {}
+
+  double time() const { return time_; }
+  // Input port `port`; its width is the port's declared width. An
+  // unconnected optional input reads zeros.
+  const double* input(int port) const { return inputs_[port]; }
+  const double* continuous_state() const { return x_; }
+  const double* discrete_state() const { return xd_; }
+  // Numeric parameter `index` (in declaration order).
+  const double* parameter(int index) const { return params_[index]; }
+  double scalar_parameter(int index) const { return params_[index][0]; }
+  const AbstractState* abstract_state() const { return abstract_; }
+
+ private:
+  double time_;
+  const double* const* inputs_;
+  const double* x_;
+  const double* xd_;
+  const double* const* params_;
+  const AbstractState* abstract_;
+};
+
+class Block {
+ public:
+  virtual ~Block() = default;
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
+
+  const std::string& name() const { return name_; }
+  // The registry type ("gain"), used in messages.
+  const std::string& type_name() const { return type_name_; }
+
+  int num_inputs() const { return static_cast<int>(inputs_.size()); }
+  int num_outputs() const { return static_cast<int>(outputs_.size()); }
+  const InputPortDecl& input(int i) const { return inputs_[i]; }
+  const OutputPortDecl& output(int i) const { return outputs_[i]; }
+  // Port index by name, or -1.
+  int FindInput(const std::string& name) const;
+  int FindOutput(const std::string& name) const;
+
+  int num_continuous_states() const { return num_continuous_states_; }
+  int num_discrete_states() const { return num_discrete_states_; }
+  const SampleTime& sample_time() const { return sample_time_; }
+
+  int num_parameters() const { return static_cast<int>(parameters_.size()); }
+  const ParameterDecl& parameter(int i) const { return parameters_[i]; }
+  int FindParameter(const std::string& name) const;
+
+  // Computes output `port` into y (its declared width).
+  virtual void CalcOutput(const BlockContext& c, int port, double* y) const = 0;
+
+  // Continuous blocks: xdot (num_continuous_states()).
+  virtual void CalcDerivatives(const BlockContext& c, double* xdot) const;
+
+  // Discrete blocks at a hit: the next discrete state into xd_next
+  // (num_discrete_states()); the current one is c.discrete_state(). A block
+  // with abstract state may advance it here.
+  virtual void CalcDiscreteUpdate(const BlockContext& c, double* xd_next,
+                                  AbstractState* abstract) const;
+
+  // Initial states, from the parameters in c. The default sets the states
+  // to the parameters named by DeclareContinuousState/DeclareDiscreteState,
+  // or to zero.
+  virtual void SetInitialState(const BlockContext& c, double* x0, double* xd0,
+                               AbstractState* abstract) const;
+
+  virtual std::unique_ptr<AbstractState> AllocateAbstractState() const {
+    return nullptr;
+  }
+
+ protected:
+  Block(std::string name, std::string type_name);
+
+  int DeclareInputPort(std::string name, int width, bool optional = false);
+  int DeclareOutputPort(std::string name, int width,
+                        std::vector<int> feedthrough);
+  // Declares n continuous states; their initial value is the parameter
+  // `initial_parameter` (broadcast if scalar), or zero when it is -1.
+  void DeclareContinuousState(int n, int initial_parameter = -1);
+  void DeclareDiscreteState(int n, int initial_parameter = -1);
+  void DeclareSampleTime(SampleTime sample_time) { sample_time_ = sample_time; }
+  // A numeric parameter that lives in the context, so that a run may
+  // override it without rebuilding the diagram. Returns its index.
+  int DeclareParameter(std::string name, std::vector<double> value);
+
+ private:
+  std::string name_;
+  std::string type_name_;
+  std::vector<InputPortDecl> inputs_;
+  std::vector<OutputPortDecl> outputs_;
+  std::vector<ParameterDecl> parameters_;
+  int num_continuous_states_ = 0;
+  int num_discrete_states_ = 0;
+  int continuous_initial_parameter_ = -1;
+  int discrete_initial_parameter_ = -1;
+  SampleTime sample_time_ = SampleTime::Inherited();
+};
+
+}  // namespace blockflow

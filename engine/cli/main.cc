@@ -1,0 +1,62 @@
+// blockflow: the command line.
+//
+//   blockflow run DIAGRAM.yaml [--set block.param=value ...] [--params FILE.yaml]
+//                              [--t-end T] [--out FILE.csv]
+//   blockflow check DIAGRAM.yaml
+//   blockflow blocks [TYPE]
+//
+// Exit codes: 0 success, 1 a simulation failure, 2 bad input.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "blocks/register.h"
+#include "engine/cli/commands.h"
+#include "engine/diagnostics.h"
+
+int main(int argc, char** argv) {
+  using namespace blockflow;
+  CLI::App app{"blockflow: block-diagram simulation (Simulink semantics, SUNDIALS CVODE)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "blockflow 0.1.0");
+
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Simulate a diagram and write its log as CSV");
+  run_cmd->add_option("diagram", run.diagram, "the diagram (YAML)")->required();
+  run_cmd->add_option("--set", run.load.sets, "override a parameter: block.param=value (repeatable)");
+  run_cmd->add_option("--params", run.load.overlay_files, "a YAML overlay of parameters and blocks (repeatable)");
+  run_cmd->add_option("--t-end", run.t_end, "final time in s");
+  run_cmd->add_option("--out", run.out, "the CSV to write ('-' for standard output; default out/<diagram>.csv)");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing but errors");
+
+  std::string check_diagram;
+  LoadOptions check_load;
+  CLI::App* check_cmd = app.add_subcommand("check", "Validate a diagram without running it");
+  check_cmd->add_option("diagram", check_diagram, "the diagram (YAML)")->required();
+  check_cmd->add_option("--set", check_load.sets, "override a parameter: block.param=value");
+  check_cmd->add_option("--params", check_load.overlay_files, "a YAML overlay");
+
+  std::string type;
+  CLI::App* blocks_cmd = app.add_subcommand("blocks", "List the block types, or describe one");
+  blocks_cmd->add_option("type", type, "a block type");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  BlockRegistry registry = BuiltinBlockRegistry();
+  try {
+    if (*run_cmd) return RunCommand(run, registry);
+    if (*check_cmd) return CheckCommand(check_diagram, check_load, registry);
+    if (*blocks_cmd) return BlocksCommand(type, registry, std::cout);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,69 @@
+#include "engine/context.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace blockflow {
+
+Context::Context(const Diagram& diagram) : diagram_(&diagram) {
+  const int nb = diagram.num_blocks();
+  x_.assign(diagram.num_continuous_states(), 0.0);
+  xd_.assign(diagram.num_discrete_states(), 0.0);
+  outputs_.assign(diagram.output_buffer_size(), 0.0);
+  params_.assign(diagram.num_parameter_values(), 0.0);
+  abstract_.resize(nb);
+
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = diagram.block(b);
+    for (int i = 0; i < block.num_inputs(); ++i)
+      input_ptrs_.push_back(outputs_.data() + diagram.InputSourceOffset(b, i));
+    for (int p = 0; p < block.num_parameters(); ++p) {
+      const std::vector<double>& v = block.parameter(p).value;
+      double* dst = params_.data() + diagram.ParameterOffset(b, p);
+      std::copy(v.begin(), v.end(), dst);
+      param_ptrs_.push_back(dst);
+    }
+    abstract_[b] = block.AllocateAbstractState();
+  }
+  ResetState();
+}
+
+std::span<const double> Context::parameter(int block, int param) const {
+  const double* p = params_.data() + diagram_->ParameterOffset(block, param);
+  return {p, diagram_->block(block).parameter(param).value.size()};
+}
+
+void Context::SetParameter(int block, int param, std::span<const double> value) {
+  const Block& b = diagram_->block(block);
+  const size_t n = b.parameter(param).value.size();
+  if (value.size() != n && value.size() != 1) {
+    throw std::invalid_argument(
+        "parameter " + b.name() + "." + b.parameter(param).name + " has " +
+        std::to_string(n) + " values, got " + std::to_string(value.size()));
+  }
+  double* dst = params_.data() + diagram_->ParameterOffset(block, param);
+  for (size_t i = 0; i < n; ++i) dst[i] = value.size() == 1 ? value[0] : value[i];
+}
+
+void Context::SetParameterElement(int block, int param, int index, double value) {
+  const Block& b = diagram_->block(block);
+  const int n = static_cast<int>(b.parameter(param).value.size());
+  if (index < 0 || index >= n) {
+    throw std::invalid_argument("parameter " + b.name() + "." +
+                                b.parameter(param).name + " has no element " +
+                                std::to_string(index));
+  }
+  params_[diagram_->ParameterOffset(block, param) + index] = value;
+}
+
+void Context::ResetState() {
+  time_ = 0.0;
+  for (int b = 0; b < diagram_->num_blocks(); ++b) {
+    const BlockLayout& l = diagram_->layout(b);
+    diagram_->block(b).SetInitialState(ViewOf(b), x_.data() + l.x_offset,
+                                       xd_.data() + l.xd_offset,
+                                       abstract_[b].get());
+  }
+}
+
+}  // namespace blockflow

@@ -1,0 +1,81 @@
+// Everything that changes during one run of a diagram: time, continuous and
+// discrete states, every output port's current (or held) value, the numeric
+// parameters and any abstract state. The Simulator owns one; blocks see it
+// through BlockContext views.
+//
+// A Context is move-only: the input tables point into its own buffers.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/block.h"
+#include "engine/diagram.h"
+
+namespace blockflow {
+
+class Context {
+ public:
+  explicit Context(const Diagram& diagram);
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  const Diagram& diagram() const { return *diagram_; }
+
+  double time() const { return time_; }
+  void set_time(double t) { time_ = t; }
+
+  std::vector<double>& continuous_state() { return x_; }
+  const std::vector<double>& continuous_state() const { return x_; }
+  std::vector<double>& discrete_state() { return xd_; }
+  const std::vector<double>& discrete_state() const { return xd_; }
+
+  // The current value of an output port (width of the port).
+  const double* output(PortRef port) const {
+    return outputs_.data() + diagram_->OutputOffset(port);
+  }
+  double* mutable_output(PortRef port) {
+    return outputs_.data() + diagram_->OutputOffset(port);
+  }
+
+  // A parameter's current value.
+  std::span<const double> parameter(int block, int param) const;
+  // Overrides a parameter; `value` has the declared size, or one value that
+  // is used for every entry. Throws std::invalid_argument otherwise. Takes
+  // effect for what is computed next; call ResetState() to apply it to
+  // initial states.
+  void SetParameter(int block, int param, std::span<const double> value);
+  void SetParameterElement(int block, int param, int index, double value);
+
+  // Sets time to 0 and every state to its initial value, from the current
+  // parameters.
+  void ResetState();
+
+  // A view for block `b`'s Calc methods at time t, with continuous states
+  // read from x_base (the solver's vector during an evaluation).
+  BlockContext ViewOf(int b, double t, const double* x_base) const {
+    const BlockLayout& l = diagram_->layout(b);
+    return BlockContext(t, input_ptrs_.data() + l.input_begin,
+                        x_base + l.x_offset, xd_.data() + l.xd_offset,
+                        param_ptrs_.data() + l.param_begin,
+                        abstract_[b].get());
+  }
+  BlockContext ViewOf(int b) const { return ViewOf(b, time_, x_.data()); }
+
+  AbstractState* abstract_state(int b) { return abstract_[b].get(); }
+
+ private:
+  const Diagram* diagram_;
+  double time_ = 0.0;
+  std::vector<double> x_;
+  std::vector<double> xd_;
+  std::vector<double> outputs_;
+  std::vector<double> params_;
+  std::vector<const double*> input_ptrs_;
+  std::vector<const double*> param_ptrs_;
+  std::vector<std::unique_ptr<AbstractState>> abstract_;
+};
+
+}  // namespace blockflow

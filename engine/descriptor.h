@@ -1,0 +1,153 @@
+// Block types are data: a descriptor lists a type's parameters (name, type,
+// unit, default, constraint) and its ports (name, width). The loader
+// validates a diagram against it, `blockflow blocks` prints it, and the
+// block reference is generated from it.
+//
+// A factory receives BlockArgs: the parameters of one block, already
+// validated and converted to SI, and its resolved width.
+#pragma once
+
+#include <Eigen/Dense>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/block.h"
+#include "engine/diagnostics.h"
+#include "engine/sample_time.h"
+
+namespace blockflow {
+
+enum class ParamType {
+  kReal,        // one number
+  kChannels,    // one number per channel, or one for every channel
+  kVector,      // a list of numbers of any length (or one number)
+  kMatrix,      // a list of lists, row-major (a list is one row)
+  kInt,         // an integer
+  kChoice,      // one of `choices`
+  kBool,        // true or false
+  kSampleTime,  // a period > 0, [period, offset], or continuous/inherited/constant
+  kTable,       // a list of rows [t, value...], e.g. [[0, 1], [2, 0.5]]
+  kString,      // any text ("+-" for a sum's signs)
+};
+
+struct Constraint {
+  enum class Kind { kNone, kPositive, kNonNegative, kRange };
+  Kind kind = Kind::kNone;
+  double lo = 0.0, hi = 0.0;
+
+  static Constraint None() { return {}; }
+  static Constraint Positive() { return {Kind::kPositive, 0, 0}; }
+  static Constraint NonNegative() { return {Kind::kNonNegative, 0, 0}; }
+  static Constraint Range(double lo, double hi) { return {Kind::kRange, lo, hi}; }
+
+  bool Admits(double v) const;
+  std::string ToString() const;  // "> 0", ">= 0", "in [0, 1]", ""
+};
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::kReal;
+  // The SI unit the value is in: "" for a plain number (a unit is an
+  // error), "any" for a signal value that may carry any unit, else e.g.
+  // "s", "rad", "rad/s", "kg*m^2", "N*m".
+  std::string unit;
+  // The default as YAML text ("0", "[1, 0]", "sign"); empty for none.
+  std::string default_value;
+  bool required = false;
+  Constraint constraint;
+  std::vector<std::string> choices;  // kChoice
+  std::string doc;
+};
+
+struct PortSpec {
+  std::string name;
+  std::string width;  // as documented: "width", "3*width", "4", "sum(widths)"
+  bool optional = false;
+  std::string doc;
+};
+
+// How a block's `width` is found.
+enum class WidthRule {
+  kNone,       // no `width` parameter: the other parameters fix every width
+  kChannels,   // `width`, else the longest per-channel parameter, else 1
+  kFromInput,  // `width`, else the longest per-channel parameter, else the
+               // width of the signal that drives it, else 1
+};
+
+struct BlockDescriptor {
+  std::string type;
+  std::string summary;   // one line
+  std::string equations; // the maths, for `blockflow blocks TYPE`
+  WidthRule width_rule = WidthRule::kNone;
+  std::vector<ParamSpec> params;
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+
+  const ParamSpec* FindParam(const std::string& name) const;
+  std::vector<std::string> ParamNames() const;
+};
+
+// A parameter value after parsing, expression evaluation and unit
+// conversion; numbers are SI.
+struct ParamValue {
+  enum class Shape { kScalar, kVector, kMatrix, kString };
+  Shape shape = Shape::kScalar;
+  std::vector<double> data;  // row-major
+  int rows = 1, cols = 1;
+  std::string text;  // kString
+  SourceLoc loc;
+
+  static ParamValue Scalar(double v, SourceLoc loc = {});
+  static ParamValue Vector(std::vector<double> v, SourceLoc loc = {});
+  static ParamValue String(std::string s, SourceLoc loc = {});
+  size_t size() const { return data.size(); }
+};
+
+// The validated parameters of one block, as a factory sees them.
+class BlockArgs {
+ public:
+  BlockArgs(std::string id, const BlockDescriptor* descriptor, int width,
+            std::map<std::string, ParamValue> values, SourceLoc loc);
+
+  const std::string& id() const { return id_; }
+  int width() const { return width_; }
+  const SourceLoc& loc() const { return loc_; }
+  // True when the diagram (or the default) gives this parameter.
+  bool Has(const std::string& name) const { return values_.count(name) > 0; }
+  const ParamValue& Get(const std::string& name) const;
+
+  double Real(const std::string& name) const;
+  // Expanded to width() values; throws an InputError citing the value when
+  // it has neither 1 nor width() entries.
+  std::vector<double> Channels(const std::string& name) const;
+  std::vector<double> Vector(const std::string& name) const;
+  Eigen::MatrixXd Matrix(const std::string& name) const;
+  int Int(const std::string& name) const;
+  std::string Choice(const std::string& name) const;
+  std::string String(const std::string& name) const { return Choice(name); }
+  bool Bool(const std::string& name) const;
+  SampleTime sample_time(const std::string& name = "sample_time") const;
+  // Rows of a kTable parameter.
+  std::vector<std::vector<double>> Table(const std::string& name) const;
+
+  // Throws an InputError at the parameter's place (or the block's).
+  [[noreturn]] void Fail(const std::string& name, ErrorKind kind,
+                         const std::string& message) const;
+
+ private:
+  std::string id_;
+  const BlockDescriptor* descriptor_;
+  int width_;
+  std::map<std::string, ParamValue> values_;
+  SourceLoc loc_;
+};
+
+using BlockFactory = std::function<std::unique_ptr<Block>(const BlockArgs&)>;
+
+// Common parameter specs, so that every block spells them alike.
+ParamSpec SampleTimeParam(std::string default_value, std::string doc = "");
+
+}  // namespace blockflow

@@ -1,0 +1,140 @@
+#include "engine/diagnostics.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace blockflow {
+
+std::string SourceLoc::ToString() const {
+  if (!known()) return file;
+  std::ostringstream os;
+  os << (file.empty() ? "<input>" : file) << ':' << line << ':' << column;
+  return os.str();
+}
+
+std::string_view ErrorKindName(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kYamlSyntax: return "yaml-syntax";
+    case ErrorKind::kEmptyFile: return "empty-file";
+    case ErrorKind::kFileFormat: return "file-format";
+    case ErrorKind::kUnknownKey: return "unknown-key";
+    case ErrorKind::kMissingKey: return "missing-key";
+    case ErrorKind::kBadValue: return "bad-value";
+    case ErrorKind::kRaggedMatrix: return "ragged-matrix";
+    case ErrorKind::kBadUnit: return "bad-unit";
+    case ErrorKind::kBadExpression: return "bad-expression";
+    case ErrorKind::kUnknownBlockType: return "unknown-block-type";
+    case ErrorKind::kUnknownParameter: return "unknown-parameter";
+    case ErrorKind::kMissingParameter: return "missing-parameter";
+    case ErrorKind::kOutOfRange: return "out-of-range";
+    case ErrorKind::kDuplicateId: return "duplicate-id";
+    case ErrorKind::kBadConnection: return "bad-connection";
+    case ErrorKind::kUnknownBlock: return "unknown-block";
+    case ErrorKind::kUnknownPort: return "unknown-port";
+    case ErrorKind::kWidthMismatch: return "width-mismatch";
+    case ErrorKind::kDrivenTwice: return "driven-twice";
+    case ErrorKind::kNotDriven: return "not-driven";
+    case ErrorKind::kAlgebraicLoop: return "algebraic-loop";
+    case ErrorKind::kSampleTime: return "sample-time";
+    case ErrorKind::kIncludeMissing: return "include-missing";
+    case ErrorKind::kIncludeCycle: return "include-cycle";
+    case ErrorKind::kFileTooLarge: return "file-too-large";
+    case ErrorKind::kBadOverride: return "bad-override";
+  }
+  return "unknown";
+}
+
+namespace {
+
+std::string JoinReport(const std::vector<Diagnostic>& ds) {
+  std::string out;
+  for (const Diagnostic& d : ds) {
+    if (!out.empty()) out += '\n';
+    out += FormatDiagnostic(d);
+  }
+  if (ds.size() > 1) {
+    out += "\n" + std::to_string(ds.size()) + " errors";
+  }
+  return out;
+}
+
+// The given 1-based line of a file, or "" if it cannot be read. Files are
+// small (the loader refuses large ones), so reading from the start is fine.
+std::string SourceLine(const std::string& file, int line) {
+  std::ifstream in(file);
+  if (!in) return "";
+  std::string text;
+  for (int i = 1; i <= line && std::getline(in, text); ++i) {
+    if (i == line) return text.size() > 200 ? text.substr(0, 200) : text;
+  }
+  return "";
+}
+
+}  // namespace
+
+InputError::InputError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(JoinReport(diagnostics)),
+      diagnostics_(std::move(diagnostics)) {}
+
+InputError::InputError(ErrorKind kind, SourceLoc loc, std::string message)
+    : InputError(std::vector<Diagnostic>{{kind, std::move(loc), std::move(message)}}) {}
+
+bool InputError::Has(ErrorKind kind) const {
+  return std::any_of(diagnostics_.begin(), diagnostics_.end(),
+                     [kind](const Diagnostic& d) { return d.kind == kind; });
+}
+
+std::string FormatDiagnostic(const Diagnostic& d) {
+  std::string out;
+  std::string where = d.loc.ToString();
+  if (!where.empty()) out += where + ": ";
+  out += "error[";
+  out += ErrorKindName(d.kind);
+  out += "]: " + d.message;
+  if (d.loc.known() && !d.loc.file.empty()) {
+    std::string text = SourceLine(d.loc.file, d.loc.line);
+    if (!text.empty()) {
+      out += "\n  " + text + "\n  ";
+      int col = std::min<int>(d.loc.column, static_cast<int>(text.size()) + 1);
+      for (int i = 1; i < col; ++i) out += (text[i - 1] == '\t') ? '\t' : ' ';
+      out += '^';
+    }
+  }
+  return out;
+}
+
+void DiagnosticList::ThrowIfAny() {
+  if (!items_.empty()) throw InputError(std::move(items_));
+}
+
+std::string ClosestName(std::string_view name,
+                        const std::vector<std::string>& known) {
+  auto distance = [](std::string_view a, std::string_view b) {
+    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) != std::tolower(b[j - 1]));
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+      }
+      std::swap(prev, cur);
+    }
+    return prev[b.size()];
+  };
+  std::string best;
+  size_t best_d = std::string::npos;
+  for (const std::string& k : known) {
+    size_t dist = distance(name, k);
+    if (dist < best_d) {
+      best_d = dist;
+      best = k;
+    }
+  }
+  // A plausible typo changes at most about a third of the name.
+  size_t limit = std::max<size_t>(2, name.size() / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+}  // namespace blockflow

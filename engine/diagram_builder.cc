@@ -1,0 +1,494 @@
+#include "engine/diagram_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+
+#include "engine/context.h"
+
+namespace blockflow {
+
+namespace {
+
+// Splits "block.port" at its last dot (block ids may contain '/').
+bool SplitPortPath(const std::string& path, std::string* block,
+                   std::string* port) {
+  size_t dot = path.rfind('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == path.size())
+    return false;
+  *block = path.substr(0, dot);
+  *port = path.substr(dot + 1);
+  return true;
+}
+
+std::string PortList(const Block& b, bool inputs) {
+  std::string out;
+  int n = inputs ? b.num_inputs() : b.num_outputs();
+  for (int i = 0; i < n; ++i) {
+    if (!out.empty()) out += ", ";
+    out += inputs ? b.input(i).name : b.output(i).name;
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::vector<std::string> PortNames(const Block& b, bool inputs) {
+  std::vector<std::string> names;
+  int n = inputs ? b.num_inputs() : b.num_outputs();
+  for (int i = 0; i < n; ++i)
+    names.push_back(inputs ? b.input(i).name : b.output(i).name);
+  return names;
+}
+
+std::string Suggest(const std::string& name, const std::vector<std::string>& known) {
+  std::string close = ClosestName(name, known);
+  return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
+}
+
+// The resolved timing of a block while sample times propagate: a lattice
+// kUnknown < kConstant < kDiscrete(rate) < kHeld < kContinuous.
+struct Timing {
+  enum Level { kUnknown, kConstant, kDiscrete, kHeld, kContinuous } level = kUnknown;
+  int rate = -1;
+  friend bool operator==(const Timing& a, const Timing& b) {
+    return a.level == b.level && a.rate == b.rate;
+  }
+};
+
+Timing Join(Timing a, Timing b) {
+  if (a.level == Timing::kUnknown) return b;
+  if (b.level == Timing::kUnknown) return a;
+  if (a.level == Timing::kDiscrete && b.level == Timing::kDiscrete)
+    return a.rate == b.rate ? a : Timing{Timing::kHeld, -1};
+  return a.level >= b.level ? a : b;
+}
+
+bool SameRate(const SampleTime& a, const SampleTime& b) {
+  return SameHit(a.period, b.period) && SameHit(a.offset, b.offset);
+}
+
+}  // namespace
+
+void DiagramBuilder::Connect(std::string from_block, std::string from_port,
+                             std::string to_block, std::string to_port,
+                             SourceLoc loc) {
+  wires_.push_back({std::move(from_block), std::move(from_port),
+                    std::move(to_block), std::move(to_port), std::move(loc)});
+}
+
+void DiagramBuilder::Connect(const std::string& from, const std::string& to,
+                             SourceLoc loc) {
+  std::string fb, fp, tb, tp;
+  if (!SplitPortPath(from, &fb, &fp) || !SplitPortPath(to, &tb, &tp)) {
+    throw InputError(ErrorKind::kBadConnection, loc,
+                     "a connection is 'block.port -> block.port', got '" +
+                         from + " -> " + to + "'");
+  }
+  Connect(fb, fp, tb, tp, std::move(loc));
+}
+
+const Block* DiagramBuilder::FindBlock(const std::string& name) const {
+  for (const Entry& e : blocks_)
+    if (e.block->name() == name) return e.block.get();
+  return nullptr;
+}
+
+std::unique_ptr<Diagram> DiagramBuilder::Build() {
+  DiagnosticList errors;
+  std::unique_ptr<Diagram> d(new Diagram());
+  const int nb = num_blocks();
+
+  // Names.
+  std::unordered_map<std::string, int> index;
+  std::vector<std::string> names;
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    auto [it, fresh] = index.emplace(block.name(), b);
+    if (!fresh) {
+      std::string first = blocks_[it->second].loc.ToString();
+      errors.Add(ErrorKind::kDuplicateId, blocks_[b].loc,
+                 "block id '" + block.name() + "' is used twice" +
+                     (first.empty() ? "" : " (first at " + first + ")"));
+    } else {
+      names.push_back(block.name());
+    }
+  }
+
+  // Port tables.
+  std::vector<int> input_begin(nb), output_begin(nb);
+  int num_inputs = 0, num_outputs = 0, max_input_width = 1;
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    input_begin[b] = num_inputs;
+    output_begin[b] = num_outputs;
+    num_inputs += block.num_inputs();
+    num_outputs += block.num_outputs();
+    for (int i = 0; i < block.num_inputs(); ++i)
+      max_input_width = std::max(max_input_width, block.input(i).width);
+  }
+  std::vector<PortRef> drivers(num_inputs);
+  std::vector<const SourceLoc*> driver_loc(num_inputs, nullptr);
+
+  // Wires.
+  auto find_block = [&](const std::string& name, const SourceLoc& loc) -> int {
+    auto it = index.find(name);
+    if (it != index.end()) return it->second;
+    errors.Add(ErrorKind::kUnknownBlock, loc,
+               "no block named '" + name + "'" + Suggest(name, names));
+    return -1;
+  };
+  for (const Wire& w : wires_) {
+    int fb = find_block(w.from_block, w.loc);
+    int tb = find_block(w.to_block, w.loc);
+    int fp = -1, tp = -1;
+    if (fb >= 0) {
+      const Block& b = *blocks_[fb].block;
+      fp = b.FindOutput(w.from_port);
+      if (fp < 0)
+        errors.Add(ErrorKind::kUnknownPort, w.loc,
+                   "block '" + b.name() + "' (" + b.type_name() +
+                       ") has no output '" + w.from_port + "'" +
+                       Suggest(w.from_port, PortNames(b, false)) +
+                       "; its outputs are: " + PortList(b, false));
+    }
+    if (tb >= 0) {
+      const Block& b = *blocks_[tb].block;
+      tp = b.FindInput(w.to_port);
+      if (tp < 0)
+        errors.Add(ErrorKind::kUnknownPort, w.loc,
+                   "block '" + b.name() + "' (" + b.type_name() +
+                       ") has no input '" + w.to_port + "'" +
+                       Suggest(w.to_port, PortNames(b, true)) +
+                       "; its inputs are: " + PortList(b, true));
+    }
+    if (fp < 0 || tp < 0) continue;
+    const int out_w = blocks_[fb].block->output(fp).width;
+    const int in_w = blocks_[tb].block->input(tp).width;
+    if (out_w != in_w) {
+      errors.Add(ErrorKind::kWidthMismatch, w.loc,
+                 w.from_block + "." + w.from_port + " has width " +
+                     std::to_string(out_w) + " but " + w.to_block + "." +
+                     w.to_port + " expects width " + std::to_string(in_w));
+      continue;
+    }
+    const int slot = input_begin[tb] + tp;
+    if (drivers[slot].block >= 0) {
+      const Block& prev = *blocks_[drivers[slot].block].block;
+      std::string where = driver_loc[slot] ? driver_loc[slot]->ToString() : "";
+      errors.Add(ErrorKind::kDrivenTwice, w.loc,
+                 "input " + w.to_block + "." + w.to_port +
+                     " is already driven by " + prev.name() + "." +
+                     prev.output(drivers[slot].port).name +
+                     (where.empty() ? "" : " (at " + where + ")"));
+      continue;
+    }
+    drivers[slot] = {fb, fp};
+    driver_loc[slot] = &w.loc;
+  }
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    for (int i = 0; i < block.num_inputs(); ++i) {
+      if (drivers[input_begin[b] + i].block < 0 && !block.input(i).optional)
+        errors.Add(ErrorKind::kNotDriven, blocks_[b].loc,
+                   "input " + block.name() + "." + block.input(i).name +
+                       " (width " + std::to_string(block.input(i).width) +
+                       ") is not connected");
+    }
+  }
+
+  // Sample times: explicit ones first, then inherited ones propagate from
+  // the blocks that drive them until nothing changes.
+  std::vector<SampleTime> rates;
+  auto rate_of = [&](const SampleTime& st) {
+    for (size_t r = 0; r < rates.size(); ++r)
+      if (SameRate(rates[r], st)) return static_cast<int>(r);
+    rates.push_back(st);
+    return static_cast<int>(rates.size()) - 1;
+  };
+  std::vector<Timing> timing(nb);
+  std::vector<std::vector<int>> downstream(nb);
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    for (int i = 0; i < block.num_inputs(); ++i) {
+      int src = drivers[input_begin[b] + i].block;
+      if (src >= 0) downstream[src].push_back(b);
+    }
+    const SampleTime& st = block.sample_time();
+    if (st.is_discrete()) {
+      if (!(st.period > 0.0) || !std::isfinite(st.period)) {
+        errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
+                   "block '" + block.name() + "': a sample period must be > 0");
+        continue;
+      }
+      if (!(st.offset >= 0.0 && st.offset < st.period)) {
+        errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
+                   "block '" + block.name() +
+                       "': a sample offset must be in [0, period)");
+        continue;
+      }
+      if (block.num_continuous_states() > 0) {
+        errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
+                   "block '" + block.name() +
+                       "' has continuous states, so it cannot be discrete");
+        continue;
+      }
+      timing[b] = {Timing::kDiscrete, rate_of(st)};
+    } else if (st.is_continuous() || block.num_continuous_states() > 0) {
+      if (st.is_constant())
+        errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
+                   "block '" + block.name() +
+                       "' has continuous states, so it cannot be constant");
+      timing[b] = {Timing::kContinuous, -1};
+    } else if (st.is_constant()) {
+      timing[b] = {Timing::kConstant, -1};
+    }
+  }
+  {
+    std::vector<int> work;
+    for (int b = 0; b < nb; ++b)
+      if (timing[b].level != Timing::kUnknown) work.push_back(b);
+    while (!work.empty()) {
+      int src = work.back();
+      work.pop_back();
+      for (int b : downstream[src]) {
+        if (!blocks_[b].block->sample_time().is_inherited() ||
+            blocks_[b].block->num_continuous_states() > 0)
+          continue;
+        Timing joined = Join(timing[b], timing[src]);
+        if (!(joined == timing[b])) {
+          timing[b] = joined;
+          work.push_back(b);
+        }
+      }
+    }
+  }
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    if (timing[b].level == Timing::kUnknown) timing[b] = {Timing::kConstant, -1};
+    if (block.num_discrete_states() > 0 && timing[b].level != Timing::kDiscrete) {
+      errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
+                 "block '" + block.name() + "' (" + block.type_name() +
+                     ") has discrete states and needs one discrete rate, but "
+                     "its inputs give it none; give it a sample_time");
+    }
+  }
+
+  // Evaluation order of output ports: Kahn's algorithm, ties broken by
+  // declaration order so that the order is deterministic.
+  std::vector<PortRef> nodes(num_outputs);
+  for (int b = 0; b < nb; ++b)
+    for (int p = 0; p < blocks_[b].block->num_outputs(); ++p)
+      nodes[output_begin[b] + p] = {b, p};
+  std::vector<std::vector<int>> succ(num_outputs);
+  std::vector<int> indegree(num_outputs, 0);
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    for (int p = 0; p < block.num_outputs(); ++p) {
+      for (int in : block.output(p).feedthrough) {
+        PortRef src = drivers[input_begin[b] + in];
+        if (src.block < 0) continue;
+        succ[output_begin[src.block] + src.port].push_back(output_begin[b] + p);
+        ++indegree[output_begin[b] + p];
+      }
+    }
+  }
+  std::vector<PortRef> sorted;
+  sorted.reserve(num_outputs);
+  {
+    std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+    std::vector<int> deg = indegree;
+    for (int n = 0; n < num_outputs; ++n)
+      if (deg[n] == 0) ready.push(n);
+    while (!ready.empty()) {
+      int n = ready.top();
+      ready.pop();
+      sorted.push_back(nodes[n]);
+      for (int m : succ[n])
+        if (--deg[m] == 0) ready.push(m);
+    }
+  }
+  if (static_cast<int>(sorted.size()) < num_outputs) {
+    // Some ports lie on or behind a cycle. Tarjan's algorithm (iterative)
+    // finds the strongly connected components; each one with more than one
+    // port, or with a port that reads itself, is an algebraic loop.
+    std::vector<int> idx(num_outputs, -1), low(num_outputs, 0), comp(num_outputs, -1);
+    std::vector<bool> on_stack(num_outputs, false);
+    std::vector<int> stack;
+    std::vector<std::vector<int>> components;
+    int counter = 0;
+    for (int root = 0; root < num_outputs; ++root) {
+      if (idx[root] >= 0) continue;
+      std::vector<std::pair<int, size_t>> call{{root, 0}};
+      idx[root] = low[root] = counter++;
+      stack.push_back(root);
+      on_stack[root] = true;
+      while (!call.empty()) {
+        auto& [v, next] = call.back();
+        if (next < succ[v].size()) {
+          int w = succ[v][next++];
+          if (idx[w] < 0) {
+            idx[w] = low[w] = counter++;
+            stack.push_back(w);
+            on_stack[w] = true;
+            call.push_back({w, 0});
+          } else if (on_stack[w]) {
+            low[v] = std::min(low[v], idx[w]);
+          }
+          continue;
+        }
+        if (low[v] == idx[v]) {
+          std::vector<int> c;
+          int w;
+          do {
+            w = stack.back();
+            stack.pop_back();
+            on_stack[w] = false;
+            comp[w] = static_cast<int>(components.size());
+            c.push_back(w);
+          } while (w != v);
+          components.push_back(std::move(c));
+        }
+        int finished = v;
+        call.pop_back();
+        if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[finished]);
+      }
+    }
+    for (size_t ci = 0; ci < components.size(); ++ci) {
+      const std::vector<int>& c = components[ci];
+      bool self = c.size() == 1 &&
+                  std::find(succ[c[0]].begin(), succ[c[0]].end(), c[0]) != succ[c[0]].end();
+      if (c.size() < 2 && !self) continue;
+      // Walk one cycle through the component, starting at its first port in
+      // declaration order, to name its blocks in the order signals flow.
+      int start = *std::min_element(c.begin(), c.end());
+      std::vector<int> parent(num_outputs, -1);
+      std::queue<int> q;
+      q.push(start);
+      int last = -1;
+      while (!q.empty() && last < 0) {
+        int v = q.front();
+        q.pop();
+        for (int w : succ[v]) {
+          if (comp[w] != static_cast<int>(ci)) continue;
+          if (w == start) { last = v; break; }
+          if (parent[w] < 0) { parent[w] = v; q.push(w); }
+        }
+      }
+      std::vector<int> path;
+      for (int v = last; v != start && v >= 0; v = parent[v]) path.push_back(v);
+      path.push_back(start);
+      std::reverse(path.begin(), path.end());
+      std::string chain;
+      std::vector<int> cycle_blocks;
+      for (int v : path) {
+        const Block& b = *blocks_[nodes[v].block].block;
+        chain += b.name() + "." + b.output(nodes[v].port).name + " -> ";
+        if (std::find(cycle_blocks.begin(), cycle_blocks.end(), nodes[v].block) == cycle_blocks.end())
+          cycle_blocks.push_back(nodes[v].block);
+      }
+      {
+        const Block& b = *blocks_[nodes[start].block].block;
+        chain += b.name() + "." + b.output(nodes[start].port).name;
+      }
+      std::string list;
+      for (int b : cycle_blocks) list += (list.empty() ? "" : ", ") + blocks_[b].block->name();
+      errors.Add(ErrorKind::kAlgebraicLoop, blocks_[nodes[start].block].loc,
+                 "algebraic loop through blocks " + list + ": " + chain +
+                     " (every block in it has direct feedthrough; break it "
+                     "with a unit_delay, an integrator or a discrete block)");
+    }
+  }
+
+  errors.ThrowIfAny();
+
+  // Layout.
+  d->rates_ = rates;
+  d->layouts_.resize(nb);
+  int x_off = 0, xd_off = 0, out_off = 0, param_off = 0, param_count = 0;
+  for (int b = 0; b < nb; ++b) {
+    const Block& block = *blocks_[b].block;
+    BlockLayout& l = d->layouts_[b];
+    l.loc = blocks_[b].loc;
+    switch (timing[b].level) {
+      case Timing::kConstant:
+        l.eval_class = EvalClass::kConstant;
+        l.resolved_sample_time = SampleTime::Constant();
+        break;
+      case Timing::kDiscrete:
+        l.eval_class = EvalClass::kDiscrete;
+        l.rate = timing[b].rate;
+        l.resolved_sample_time = rates[l.rate];
+        break;
+      case Timing::kHeld:
+        l.eval_class = EvalClass::kHeld;
+        l.resolved_sample_time = SampleTime::Inherited();
+        break;
+      default:
+        l.eval_class = EvalClass::kContinuous;
+        l.resolved_sample_time = SampleTime::Continuous();
+        break;
+    }
+    l.x_offset = x_off;
+    l.x_size = block.num_continuous_states();
+    x_off += l.x_size;
+    l.xd_offset = xd_off;
+    l.xd_size = block.num_discrete_states();
+    xd_off += l.xd_size;
+    l.input_begin = input_begin[b];
+    l.param_begin = param_count;
+    for (int p = 0; p < block.num_outputs(); ++p) {
+      l.output_offsets.push_back(out_off);
+      out_off += block.output(p).width;
+    }
+    for (int p = 0; p < block.num_parameters(); ++p) {
+      d->param_offsets_.push_back(param_off);
+      param_off += static_cast<int>(block.parameter(p).value.size());
+      ++param_count;
+    }
+    if (l.x_size > 0) d->continuous_state_blocks_.push_back(b);
+    if (l.xd_size > 0) d->discrete_blocks_.push_back(b);
+  }
+  d->zero_region_offset_ = out_off;
+  d->output_buffer_size_ = out_off + max_input_width;
+  d->num_continuous_states_ = x_off;
+  d->num_discrete_states_ = xd_off;
+  d->num_parameter_values_ = param_off;
+  d->drivers_ = drivers;
+  d->input_sources_.resize(num_inputs);
+  for (int b = 0; b < nb; ++b) {
+    for (int i = 0; i < blocks_[b].block->num_inputs(); ++i) {
+      PortRef src = drivers[input_begin[b] + i];
+      d->input_sources_[input_begin[b] + i] =
+          src.block < 0 ? d->zero_region_offset_
+                        : d->layouts_[src.block].output_offsets[src.port];
+    }
+  }
+  d->sorted_outputs_ = std::move(sorted);
+  for (const PortRef& p : d->sorted_outputs_)
+    if (d->layouts_[p.block].eval_class == EvalClass::kContinuous)
+      d->continuous_outputs_.push_back(p);
+  for (Entry& e : blocks_) d->blocks_.push_back(std::move(e.block));
+  d->index_ = std::move(index);
+  blocks_.clear();
+  wires_.clear();
+  return d;
+}
+
+int Diagram::FindBlock(const std::string& name) const {
+  auto it = index_.find(name);
+  return it == index_.end() ? -1 : it->second;
+}
+
+int Diagram::BlockOfContinuousState(int i) const {
+  for (int b : continuous_state_blocks_) {
+    const BlockLayout& l = layouts_[b];
+    if (i >= l.x_offset && i < l.x_offset + l.x_size) return b;
+  }
+  return -1;
+}
+
+std::unique_ptr<Context> Diagram::CreateContext() const {
+  return std::make_unique<Context>(*this);
+}
+
+}  // namespace blockflow

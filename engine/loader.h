@@ -1,0 +1,60 @@
+// Loads a YAML diagram (../shared/FORMAT.md) into a checked Diagram.
+//
+// The loader is strict and reports every problem at once, each citing
+// file:line:column: YAML syntax, the file_format, unknown keys, block
+// types and parameters (with the closest known name), missing or
+// out-of-range values, units, expressions, subsystem includes, and then
+// everything DiagramBuilder::Build() checks.
+//
+// Stages: parse each file into a raw tree that keeps the position of every
+// item; apply overlays (--params files, --set values); elaborate
+// (evaluate parameters, convert values, inline subsystems with ids
+// "instance/block"); infer widths; construct the blocks through the
+// registry; build.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/diagram.h"
+#include "engine/registry.h"
+#include "engine/simulator.h"
+
+namespace blockflow {
+
+struct LoadOptions {
+  // YAML overlays applied in order (`--params FILE`): `parameters:` entries
+  // replace diagram parameters; a block given with a `type` replaces the
+  // block of that id, a block without one merges its parameters into it;
+  // `t_end`, `solver`, `log` and `log_dt` replace the diagram's.
+  std::vector<std::string> overlay_files;
+  // "block.param=value", "subsystem.param=value" or "param=value" (a diagram
+  // parameter); the value is YAML ("3", "[1, 2]", "57 deg").
+  std::vector<std::string> sets;
+  std::optional<double> t_end;
+  // Files larger than this are refused (kFileTooLarge).
+  size_t max_file_bytes = 8u << 20;
+};
+
+struct LoadedDiagram {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::unique_ptr<Diagram> diagram;
+  SimulationOptions options;
+  std::vector<PortRef> log_signals;
+};
+
+// Throws InputError with every problem found.
+LoadedDiagram LoadDiagram(const std::string& path, const BlockRegistry& registry,
+                          const LoadOptions& options = {});
+
+// The same from text; `file` names it in messages and is where subsystem
+// files are looked up from (its directory).
+LoadedDiagram LoadDiagramFromString(const std::string& yaml, const std::string& file,
+                                    const BlockRegistry& registry,
+                                    const LoadOptions& options = {});
+
+}  // namespace blockflow

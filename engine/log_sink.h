@@ -1,0 +1,77 @@
+// Where logged signals go: a sink receives one row per logged major step.
+//
+// Sinks must not allocate in Record() in steady state: the CSV sink formats
+// into a buffer it owns, the memory sink writes into reserved storage.
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace blockflow {
+
+class LogSink {
+ public:
+  virtual ~LogSink() = default;
+  // Called once before the first row, with the column names after "t".
+  virtual void Begin(const std::vector<std::string>& columns) = 0;
+  virtual void Record(double t, const double* values, int n) = 0;
+  // Called once at the end. `failure` is empty on success, else why the
+  // run stopped. Everything recorded must be durable after Finish.
+  virtual void Finish(std::string_view failure) = 0;
+};
+
+// Streams CSV: header "t,<columns>", one line per row, numbers with 17
+// significant digits; a failure adds a final "# stopped: ..." line.
+class CsvSink final : public LogSink {
+ public:
+  // Writes to `path` ("-" is standard output). Throws std::runtime_error if
+  // the file cannot be opened.
+  explicit CsvSink(const std::string& path);
+  ~CsvSink() override;
+  CsvSink(const CsvSink&) = delete;
+  CsvSink& operator=(const CsvSink&) = delete;
+
+  void Begin(const std::vector<std::string>& columns) override;
+  void Record(double t, const double* values, int n) override;
+  void Finish(std::string_view failure) override;
+
+ private:
+  std::FILE* file_ = nullptr;
+  bool owns_ = false;
+  std::vector<char> line_;
+};
+
+// Keeps rows in memory, for tests, the tuner and `blockflow test`.
+class MemorySink final : public LogSink {
+ public:
+  // Reserves room for this many rows, so that recording does not allocate.
+  explicit MemorySink(size_t expected_rows = 0) : expected_rows_(expected_rows) {}
+
+  void Begin(const std::vector<std::string>& columns) override;
+  void Record(double t, const double* values, int n) override;
+  void Finish(std::string_view failure) override { failure_ = failure; }
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  size_t num_rows() const { return times_.size(); }
+  const std::vector<double>& times() const { return times_; }
+  double value(size_t row, size_t column) const {
+    return values_[row * columns_.size() + column];
+  }
+  // Column index by name ("plant.angles[0]"), or -1.
+  int FindColumn(std::string_view name) const;
+  // One column over all rows.
+  std::vector<double> Column(size_t column) const;
+  const std::string& failure() const { return failure_; }
+
+ private:
+  size_t expected_rows_;
+  std::vector<std::string> columns_;
+  std::vector<double> times_;
+  std::vector<double> values_;
+  std::string failure_;
+};
+
+}  // namespace blockflow

@@ -1,0 +1,39 @@
+#include "engine/registry.h"
+
+#include <stdexcept>
+
+
+namespace blockflow {
+
+void BlockRegistry::Register(BlockDescriptor descriptor, BlockFactory factory) {
+  const std::string name = descriptor.type;
+  if (name.empty()) throw std::invalid_argument("a block type needs a name");
+  if (types_.count(name)) throw std::invalid_argument("block type '" + name + "' is already registered");
+  if (!factory) throw std::invalid_argument("block type '" + name + "' has no factory");
+  if (descriptor.width_rule != WidthRule::kNone && !descriptor.FindParam("width")) {
+    ParamSpec width;
+    width.name = "width";
+    width.type = ParamType::kInt;
+    width.constraint = Constraint::Positive();
+    width.doc = "number of channels";
+    descriptor.params.insert(descriptor.params.begin(), width);
+  }
+  for (const ParamSpec& p : descriptor.params) {
+    if (p.required && !p.default_value.empty())
+      throw std::invalid_argument(name + "." + p.name + ": a required parameter has no default");
+  }
+  types_.emplace(name, BlockType{std::move(descriptor), std::move(factory)});
+}
+
+const BlockType* BlockRegistry::Find(const std::string& type) const {
+  auto it = types_.find(type);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> BlockRegistry::TypeNames() const {
+  std::vector<std::string> names;
+  for (const auto& [name, type] : types_) names.push_back(name);
+  return names;
+}
+
+}  // namespace blockflow

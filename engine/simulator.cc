@@ -1,0 +1,250 @@
+#include "engine/simulator.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace blockflow {
+
+namespace {
+std::string FormatTime(double t) {
+  std::ostringstream os;
+  os.precision(10);
+  os << t;
+  return os.str();
+}
+}  // namespace
+
+void SimulationOptions::Validate() const {
+  if (!(std::isfinite(t_end) && t_end > 0.0))
+    throw std::invalid_argument("t_end must be a finite time > 0");
+  if (!(std::isfinite(log_dt) && log_dt >= 0.0))
+    throw std::invalid_argument("log_dt must be >= 0 (0: every major step)");
+  solver.Validate();
+}
+
+SimulationError::SimulationError(double time, std::string block, std::string message)
+    : std::runtime_error("simulation failed at t = " + FormatTime(time) + " s" +
+                         (block.empty() ? "" : " in block '" + block + "'") + ": " +
+                         message),
+      time_(time), block_(std::move(block)), reason_(std::move(message)) {}
+
+Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
+                     std::unique_ptr<Context> context)
+    : diagram_(diagram), options_(options), context_(std::move(context)) {
+  options_.Validate();
+  if (!context_) context_ = diagram.CreateContext();
+  if (&context_->diagram() != &diagram)
+    throw std::invalid_argument("Simulator: the context belongs to another diagram");
+  if (diagram.rates().empty() && options_.log_dt == 0.0) {
+    // A purely continuous diagram has no sample hits to log at; log at a
+    // round step that gives between 500 and 5000 rows.
+    options_.log_dt = std::pow(10.0, std::floor(std::log10(options_.t_end / 500.0)));
+  }
+  if (diagram.num_continuous_states() > 0) solver_ = MakeSolver(options_.solver, *this);
+  xd_scratch_.assign(diagram.num_discrete_states(), 0.0);
+  rate_hit_.assign(diagram.rates().size(), 0);
+  next_hit_.assign(diagram.rates().size(), 0);
+}
+
+Simulator::~Simulator() = default;
+
+int Simulator::size() const { return diagram_.num_continuous_states(); }
+
+void Simulator::SetLog(std::vector<PortRef> signals, LogSink* sink) {
+  log_signals_ = std::move(signals);
+  sink_ = sink;
+  int n = 0;
+  for (const PortRef& p : log_signals_) n += diagram_.block(p.block).output(p.port).width;
+  log_row_.assign(n, 0.0);
+}
+
+std::vector<std::string> Simulator::LogColumns() const {
+  std::vector<std::string> columns;
+  for (const PortRef& p : log_signals_) {
+    const Block& b = diagram_.block(p.block);
+    const OutputPortDecl& out = b.output(p.port);
+    for (int i = 0; i < out.width; ++i)
+      columns.push_back(b.name() + "." + out.name + "[" + std::to_string(i) + "]");
+  }
+  return columns;
+}
+
+void Simulator::Fail(double t, int block, const std::string& message) {
+  std::string name = block >= 0 ? diagram_.block(block).name() : std::string();
+  SimulationError error(t, name, message);
+  finished_ = true;
+  if (sink_) sink_->Finish(error.what());
+  throw error;
+}
+
+void Simulator::Initialize() {
+  Context& c = *context_;
+  c.ResetState();
+  t_major_ = 0.0;
+  major_steps_ = 0;
+  next_log_ = 0;
+  std::fill(next_hit_.begin(), next_hit_.end(), 0);
+  finished_ = false;
+  if (sink_) sink_->Begin(LogColumns());
+  initialized_ = true;
+  try {
+    ComputeOutputs(0.0, /* initial = */ true);
+  } catch (const std::exception& e) {
+    Fail(0.0, current_block_, e.what());
+  }
+}
+
+void Simulator::ComputeOutputs(double t, bool initial) {
+  Context& c = *context_;
+  const double* x = c.continuous_state().data();
+  eval_time_ = t;
+  for (const PortRef& p : diagram_.sorted_outputs()) {
+    const BlockLayout& l = diagram_.layout(p.block);
+    if (!initial) {
+      if (l.eval_class == EvalClass::kConstant) continue;
+      if (l.eval_class == EvalClass::kDiscrete && !rate_hit_[l.rate]) continue;
+    }
+    current_block_ = p.block;
+    diagram_.block(p.block).CalcOutput(c.ViewOf(p.block, t, x), p.port,
+                                       c.mutable_output(p));
+  }
+  current_block_ = -1;
+}
+
+void Simulator::CheckFinite(double t) {
+  const Context& c = *context_;
+  for (const PortRef& p : diagram_.sorted_outputs()) {
+    const double* y = c.output(p);
+    const OutputPortDecl& out = diagram_.block(p.block).output(p.port);
+    for (int i = 0; i < out.width; ++i) {
+      if (!std::isfinite(y[i])) {
+        Fail(t, p.block, "output '" + out.name + "[" + std::to_string(i) + "]' is " +
+                             (std::isnan(y[i]) ? "NaN" : "infinite"));
+      }
+    }
+  }
+  const std::vector<double>& x = c.continuous_state();
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      int b = diagram_.BlockOfContinuousState(static_cast<int>(i));
+      Fail(t, b, "continuous state " +
+                     std::to_string(i - diagram_.layout(b).x_offset) + " is not finite");
+    }
+  }
+}
+
+void Simulator::CalcRhs(double t, const double* x, double* xdot) {
+  Context& c = *context_;
+  eval_time_ = t;
+  for (const PortRef& p : diagram_.continuous_outputs()) {
+    current_block_ = p.block;
+    diagram_.block(p.block).CalcOutput(c.ViewOf(p.block, t, x), p.port,
+                                       c.mutable_output(p));
+  }
+  for (int b : diagram_.continuous_state_blocks()) {
+    current_block_ = b;
+    const BlockLayout& l = diagram_.layout(b);
+    double* d = xdot + l.x_offset;
+    diagram_.block(b).CalcDerivatives(c.ViewOf(b, t, x), d);
+    for (int i = 0; i < l.x_size; ++i) {
+      if (!std::isfinite(d[i]))
+        throw RecoverableRhsError("the derivative of state " + std::to_string(i) +
+                                  " is not finite");
+    }
+  }
+  current_block_ = -1;
+}
+
+double Simulator::NextMajorTime() const {
+  double next = options_.t_end;
+  const std::vector<SampleTime>& rates = diagram_.rates();
+  for (size_t r = 0; r < rates.size(); ++r) next = std::min(next, rates[r].HitTime(next_hit_[r]));
+  if (options_.log_dt > 0.0)
+    next = std::min(next, static_cast<double>(next_log_) * options_.log_dt);
+  return next;
+}
+
+bool Simulator::StepOnce() {
+  if (!initialized_) Initialize();
+  if (finished_) return false;
+  Context& c = *context_;
+  const double t = t_major_;
+  c.set_time(t);
+  const std::vector<SampleTime>& rates = diagram_.rates();
+  for (size_t r = 0; r < rates.size(); ++r)
+    rate_hit_[r] = SameHit(rates[r].HitTime(next_hit_[r]), t);
+  const bool log_now =
+      options_.log_dt == 0.0 ||
+      SameHit(static_cast<double>(next_log_) * options_.log_dt, t);
+  eval_time_ = t;
+  try {
+    // 1. Outputs in sorted order.
+    ComputeOutputs(t, /* initial = */ false);
+    CheckFinite(t);
+
+    // 2. Log.
+    if (log_now && sink_) {
+      double* row = log_row_.data();
+      for (const PortRef& p : log_signals_) {
+        const int w = diagram_.block(p.block).output(p.port).width;
+        const double* y = c.output(p);
+        for (int i = 0; i < w; ++i) *row++ = y[i];
+      }
+      sink_->Record(t, log_row_.data(), static_cast<int>(log_row_.size()));
+    }
+
+    // 3. Discrete updates of the blocks with a hit.
+    for (int b : diagram_.discrete_blocks()) {
+      const BlockLayout& l = diagram_.layout(b);
+      if (!rate_hit_[l.rate]) continue;
+      current_block_ = b;
+      double* next = xd_scratch_.data();
+      diagram_.block(b).CalcDiscreteUpdate(c.ViewOf(b), next, c.abstract_state(b));
+      std::copy(next, next + l.xd_size, c.discrete_state().data() + l.xd_offset);
+    }
+    current_block_ = -1;
+    for (size_t r = 0; r < rates.size(); ++r)
+      if (rate_hit_[r]) ++next_hit_[r];
+    if (log_now) ++next_log_;
+    ++major_steps_;
+
+    if (t >= options_.t_end || SameHit(t, options_.t_end)) {
+      finished_ = true;
+      if (sink_) sink_->Finish("");
+      return false;
+    }
+
+    // 4. Integrate the continuous states to the next major step.
+    const double t_next = NextMajorTime();
+    if (solver_) {
+      double* x = c.continuous_state().data();
+      solver_->Reset(t, x);
+      solver_->AdvanceTo(t_next, x);
+      CheckFinite(t_next);
+    }
+    t_major_ = t_next;
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const SolverError& e) {
+    int block = current_block_;
+    if (block < 0 && e.state_index() >= 0)
+      block = diagram_.BlockOfContinuousState(e.state_index());
+    Fail(e.time(), block, e.what());
+  } catch (const std::exception& e) {
+    Fail(eval_time_, current_block_, e.what());
+  }
+  return true;
+}
+
+void Simulator::Run() {
+  if (!initialized_) Initialize();
+  while (StepOnce()) {
+  }
+}
+
+SolverStats Simulator::solver_stats() const {
+  return solver_ ? solver_->stats() : SolverStats{};
+}
+
+}  // namespace blockflow

@@ -1,0 +1,127 @@
+// Runs a Diagram: the scheduler of MODEL.md section 1.
+//
+// Major steps are the hits t_k = offset + k * Ts of every discrete rate,
+// computed from the integer k (never accumulated), merged when they
+// coincide (|t_a - t_b| <= 1e-12 max(1, |t|)), plus t = 0, the logging
+// times k * log_dt when a log_dt is set, and t_end. At a major step t_k, in
+// this order:
+//   1. outputs of every block are computed in sorted (topological) order of
+//      direct feedthrough: continuous blocks from their state at t_k,
+//      discrete blocks with a hit at t_k from their inputs and discrete
+//      state, blocks inheriting several rates at every major step; discrete
+//      blocks without a hit hold their last output, constants never change;
+//   2. the logger records its signals at t_k;
+//   3. discrete blocks with a hit update their discrete state;
+//   4. the continuous solver restarts at t_k and integrates to the next
+//      major step with every non-continuous output held (zero-order hold);
+//      each right-hand-side evaluation recomputes the outputs of the
+//      continuous blocks in sorted order, then their derivatives.
+// Before the first major step every output is computed once at t = 0, so
+// that a discrete block whose first hit comes later holds a defined value.
+//
+// Failures: an exception from a block, a solver failure, or an output or
+// state that is not finite stops the run with a SimulationError that names
+// the simulated time and the block (for a solver failure, the block whose
+// state had the largest weighted local error). The log sink is finished
+// with the reason, so every row recorded up to the failure is kept.
+//
+// One major step allocates no memory in steady state.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/context.h"
+#include "engine/diagram.h"
+#include "engine/log_sink.h"
+#include "solvers/ode_system.h"
+#include "solvers/solver_config.h"
+
+namespace blockflow {
+
+struct SimulationOptions {
+  double t_end = 10.0;
+  double log_dt = 0.0;  // 0: log at every major step
+  SolverConfig solver;
+
+  void Validate() const;  // throws std::invalid_argument
+};
+
+// A run that failed: at simulated time `time()`, in block `block()` ("" when
+// no block can be blamed).
+class SimulationError : public std::runtime_error {
+ public:
+  SimulationError(double time, std::string block, std::string message);
+  double time() const { return time_; }
+  const std::string& block() const { return block_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  double time_;
+  std::string block_;
+  std::string reason_;
+};
+
+class Simulator final : private OdeSystem {
+ public:
+  // The simulator keeps a reference to `diagram`, which must outlive it.
+  // With no context given it creates one.
+  Simulator(const Diagram& diagram, SimulationOptions options,
+            std::unique_ptr<Context> context = nullptr);
+  ~Simulator() override;
+
+  Context& context() { return *context_; }
+  const Context& context() const { return *context_; }
+  const SimulationOptions& options() const { return options_; }
+
+  // Signals to log, and where; set before Initialize(). The sink must
+  // outlive the run.
+  void SetLog(std::vector<PortRef> signals, LogSink* sink);
+  // "block.port[i]" names of the logged columns.
+  std::vector<std::string> LogColumns() const;
+
+  // Resets states from the context's parameters, computes every output at
+  // t = 0 and prepares the first major step.
+  void Initialize();
+  // Performs the next major step and integrates to the one after. Returns
+  // false once the step at t_end has been done.
+  bool StepOnce();
+  // Initialize() if needed, then steps until t_end; finishes the log.
+  void Run();
+
+  double time() const { return t_major_; }
+  long num_major_steps() const { return major_steps_; }
+  SolverStats solver_stats() const;
+
+ private:
+  int size() const override;
+  void CalcRhs(double t, const double* x, double* xdot) override;
+
+  void ComputeOutputs(double t, bool initial);
+  void CheckFinite(double t);
+  double NextMajorTime() const;
+  [[noreturn]] void Fail(double t, int block, const std::string& message);
+
+  const Diagram& diagram_;
+  SimulationOptions options_;
+  std::unique_ptr<Context> context_;
+  std::unique_ptr<ContinuousSolver> solver_;
+
+  std::vector<PortRef> log_signals_;
+  LogSink* sink_ = nullptr;
+  std::vector<double> log_row_;
+  std::vector<double> xd_scratch_;
+  std::vector<char> rate_hit_;
+  std::vector<long long> next_hit_;  // per rate: index k of the next hit
+  long long next_log_ = 0;
+  double t_major_ = 0.0;
+  long major_steps_ = 0;
+  bool initialized_ = false;
+  bool finished_ = false;
+  int current_block_ = -1;  // for blaming a block when something throws
+  double eval_time_ = 0.0;  // the time of the evaluation in progress
+};
+
+}  // namespace blockflow

@@ -1,0 +1,185 @@
+#include "solvers/cvode_integrator.h"
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace blockflow {
+
+void CvodeIntegrator::ContextDeleter::operator()(_SUNContext* p) const {
+  SUNContext c = p;
+  SUNContext_Free(&c);
+}
+void CvodeIntegrator::VectorDeleter::operator()(_generic_N_Vector* p) const { N_VDestroy(p); }
+void CvodeIntegrator::MatrixDeleter::operator()(_generic_SUNMatrix* p) const { SUNMatDestroy(p); }
+void CvodeIntegrator::LinearSolverDeleter::operator()(_generic_SUNLinearSolver* p) const {
+  SUNLinSolFree(p);
+}
+void CvodeIntegrator::NonlinearSolverDeleter::operator()(_generic_SUNNonlinearSolver* p) const {
+  SUNNonlinSolFree(p);
+}
+void CvodeIntegrator::MemoryDeleter::operator()(void* p) const {
+  void* m = p;
+  CVodeFree(&m);
+}
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const SolverConfig& config)
+    : callback_(std::make_unique<Callback>()), config_(config), n_(system.size()) {
+  callback_->system = &system;
+  SUNContext ctx = nullptr;
+  Check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+  sunctx_.reset(ctx);
+  y_.reset(N_VNew_Serial(n_, ctx));
+  if (!y_) throw SolverError(0.0, "N_VNew_Serial failed");
+  N_VConst(0.0, y_.get());
+  const bool adams = config.method == SolverConfig::Method::kAdams;
+  cvode_.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
+  if (!cvode_) throw SolverError(0.0, "CVodeCreate failed");
+  void* mem = cvode_.get();
+  Check(CVodeSetErrHandlerFn(mem, &CvodeIntegrator::ErrorHandler, callback_.get()),
+        "CVodeSetErrHandlerFn");
+  Check(CVodeInit(mem, reinterpret_cast<CVRhsFn>(&CvodeIntegrator::Rhs), 0.0, y_.get()),
+        "CVodeInit");
+  Check(CVodeSetUserData(mem, callback_.get()), "CVodeSetUserData");
+  Check(CVodeSStolerances(mem, config.rtol, config.atol), "CVodeSStolerances");
+  Check(CVodeSetMaxNumSteps(mem, config.max_num_steps), "CVodeSetMaxNumSteps");
+  if (config.max_step > 0.0) Check(CVodeSetMaxStep(mem, config.max_step), "CVodeSetMaxStep");
+  if (config.iteration == SolverConfig::Iteration::kNewton) {
+    matrix_.reset(SUNDenseMatrix(n_, n_, ctx));
+    if (!matrix_) throw SolverError(0.0, "SUNDenseMatrix failed");
+    linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx));
+    if (!linear_solver_) throw SolverError(0.0, "SUNLinSol_Dense failed");
+    Check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()),
+          "CVodeSetLinearSolver");
+  } else {
+    nonlinear_solver_.reset(SUNNonlinSol_FixedPoint(y_.get(), 0, ctx));
+    if (!nonlinear_solver_) throw SolverError(0.0, "SUNNonlinSol_FixedPoint failed");
+    Check(CVodeSetNonlinearSolver(mem, nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
+  }
+}
+
+// Members are destroyed in reverse order of declaration: CVODE memory first,
+// then the solvers, the matrix, the vector and the SUNDIALS context last.
+CvodeIntegrator::~CvodeIntegrator() = default;
+CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
+CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
+
+void CvodeIntegrator::Check(int flag, const char* call) const {
+  if (flag >= 0) return;
+  std::ostringstream os;
+  os << call << " failed (" << CVodeGetReturnFlagName(flag) << ")";
+  if (callback_ && !callback_->last_message.empty()) os << ": " << callback_->last_message;
+  throw SolverError(t_, os.str());
+}
+
+int CvodeIntegrator::Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot,
+                         void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  try {
+    cb->system->CalcRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  } catch (const RecoverableRhsError&) {
+    cb->error = std::current_exception();
+    return 1;
+  } catch (...) {
+    cb->error = std::current_exception();
+    return -1;
+  }
+}
+
+void CvodeIntegrator::ErrorHandler(int code, const char*, const char* function,
+                                   char* msg, void* data) {
+  if (code >= 0) return;  // warnings are not failures
+  auto* cb = static_cast<Callback*>(data);
+  cb->last_message = std::string(function) + ": " + msg;
+}
+
+void CvodeIntegrator::Reset(double t0, const double* x0) {
+  t_ = t0;
+  double* y = N_VGetArrayPointer(y_.get());
+  for (int i = 0; i < n_; ++i) y[i] = x0[i];
+  Check(CVodeReInit(cvode_.get(), t0, y_.get()), "CVodeReInit");
+  callback_->error = nullptr;
+  initialized_ = true;
+  ++restarts_;
+}
+
+int CvodeIntegrator::WorstComponent() const {
+  N_Vector ele = N_VClone(y_.get());
+  N_Vector ewt = N_VClone(y_.get());
+  int worst = -1;
+  if (ele && ewt && CVodeGetEstLocalErrors(cvode_.get(), ele) >= 0 &&
+      CVodeGetErrWeights(cvode_.get(), ewt) >= 0) {
+    const double* e = N_VGetArrayPointer(ele);
+    const double* w = N_VGetArrayPointer(ewt);
+    double largest = -1.0;
+    for (int i = 0; i < n_; ++i) {
+      double v = std::fabs(e[i] * w[i]);
+      if (std::isnan(v)) v = INFINITY;
+      if (v > largest) {
+        largest = v;
+        worst = i;
+      }
+    }
+  }
+  if (ele) N_VDestroy(ele);
+  if (ewt) N_VDestroy(ewt);
+  return worst;
+}
+
+void CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
+  if (!initialized_) throw SolverError(t_, "CvodeIntegrator::AdvanceTo before Reset");
+  void* mem = cvode_.get();
+  Check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
+  double t_reached = t_;
+  callback_->error = nullptr;
+  callback_->last_message.clear();
+  int flag = CVode(mem, t_stop, y_.get(), &t_reached, CV_NORMAL);
+  if (flag < 0) {
+    CVodeGetCurrentTime(mem, &t_reached);
+    t_ = t_reached;
+    if (callback_->error && flag == CV_RHSFUNC_FAIL) {
+      std::exception_ptr e = callback_->error;
+      callback_->error = nullptr;
+      std::rethrow_exception(e);
+    }
+    std::ostringstream os;
+    os << "CVode failed (" << CVodeGetReturnFlagName(flag) << ")";
+    if (!callback_->last_message.empty()) os << ": " << callback_->last_message;
+    if (callback_->error) {
+      try {
+        std::rethrow_exception(callback_->error);
+      } catch (const std::exception& e) {
+        os << "; last right-hand-side error: " << e.what();
+      }
+    }
+    throw SolverError(t_reached, os.str(), WorstComponent());
+  }
+  t_ = t_stop;
+  const double* y = N_VGetArrayPointer(y_.get());
+  for (int i = 0; i < n_; ++i) x[i] = y[i];
+}
+
+SolverStats CvodeIntegrator::stats() const {
+  SolverStats s;
+  void* mem = cvode_.get();
+  long v = 0;
+  if (CVodeGetNumSteps(mem, &v) >= 0) s.steps = v;
+  if (CVodeGetNumRhsEvals(mem, &v) >= 0) s.rhs_evaluations = v;
+  if (linear_solver_) {
+    long fe = 0;
+    if (CVodeGetNumLinRhsEvals(mem, &fe) >= 0) s.rhs_evaluations += fe;
+    if (CVodeGetNumJacEvals(mem, &v) >= 0) s.jacobian_evaluations = v;
+  }
+  s.restarts = restarts_;
+  return s;
+}
+
+}  // namespace blockflow

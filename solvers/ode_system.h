@@ -1,0 +1,42 @@
+// The interface between a continuous solver and what it integrates.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace blockflow {
+
+// x' = f(t, x), of fixed size.
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  // Computes xdot = f(t, x). May throw RecoverableRhsError to ask the solver
+  // for a smaller step, or any other exception to stop the run.
+  virtual void CalcRhs(double t, const double* x, double* xdot) = 0;
+};
+
+// Thrown by CalcRhs when the step may succeed if retried smaller (a value
+// that is not finite, say). Solvers that cannot retry treat it as fatal.
+class RecoverableRhsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A failure of the continuous solver, at simulated time `time`.
+// `state_index` is the component with the largest weighted local error
+// when the solver can tell, or -1.
+class SolverError : public std::runtime_error {
+ public:
+  SolverError(double time, std::string message, int state_index = -1)
+      : std::runtime_error(std::move(message)), time_(time),
+        state_index_(state_index) {}
+  double time() const { return time_; }
+  int state_index() const { return state_index_; }
+
+ private:
+  double time_;
+  int state_index_;
+};
+
+}  // namespace blockflow

@@ -1,0 +1,51 @@
+#include "solvers/rk4_integrator.h"
+
+#include <cmath>
+
+namespace blockflow {
+
+Rk4Integrator::Rk4Integrator(OdeSystem& system, double h)
+    : system_(&system), h_(h) {
+  const size_t n = system.size();
+  x_.assign(n, 0.0);
+  k1_.assign(n, 0.0);
+  k2_.assign(n, 0.0);
+  k3_.assign(n, 0.0);
+  k4_.assign(n, 0.0);
+  tmp_.assign(n, 0.0);
+}
+
+void Rk4Integrator::Reset(double t0, const double* x0) {
+  t_ = t0;
+  for (size_t i = 0; i < x_.size(); ++i) x_[i] = x0[i];
+  ++stats_.restarts;
+}
+
+void Rk4Integrator::AdvanceTo(double t_stop, double* x) {
+  const double span = t_stop - t_;
+  const size_t n = x_.size();
+  if (span > 0.0) {
+    // The small margin keeps an interval that h divides up to rounding
+    // from getting one extra, tiny step.
+    long steps = std::max(1L, static_cast<long>(std::ceil(span / h_ - 1e-9)));
+    const double h = span / static_cast<double>(steps);
+    for (long s = 0; s < steps; ++s) {
+      const double t = t_ + static_cast<double>(s) * h;
+      system_->CalcRhs(t, x_.data(), k1_.data());
+      for (size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + 0.5 * h * k1_[i];
+      system_->CalcRhs(t + 0.5 * h, tmp_.data(), k2_.data());
+      for (size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + 0.5 * h * k2_[i];
+      system_->CalcRhs(t + 0.5 * h, tmp_.data(), k3_.data());
+      for (size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + h * k3_[i];
+      system_->CalcRhs(t + h, tmp_.data(), k4_.data());
+      for (size_t i = 0; i < n; ++i)
+        x_[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+      stats_.rhs_evaluations += 4;
+      ++stats_.steps;
+    }
+  }
+  t_ = t_stop;
+  for (size_t i = 0; i < n; ++i) x[i] = x_[i];
+}
+
+}  // namespace blockflow

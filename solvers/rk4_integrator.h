@@ -1,0 +1,30 @@
+// The classical fixed-step Runge-Kutta method (`ode4`, step h).
+//
+// Each interval [t, t_stop] between major steps is split into
+// n = ceil((t_stop - t) / h) equal steps, so that a step never crosses a
+// sample hit and equals h exactly when h divides the interval.
+#pragma once
+
+#include <vector>
+
+#include "solvers/solver_config.h"
+
+namespace blockflow {
+
+class Rk4Integrator final : public ContinuousSolver {
+ public:
+  Rk4Integrator(OdeSystem& system, double h);
+
+  void Reset(double t0, const double* x0) override;
+  void AdvanceTo(double t_stop, double* x) override;
+  SolverStats stats() const override { return stats_; }
+
+ private:
+  OdeSystem* system_;
+  double h_;
+  double t_ = 0.0;
+  std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
+  SolverStats stats_;
+};
+
+}  // namespace blockflow

@@ -1,0 +1,30 @@
+#include "solvers/solver_config.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "solvers/cvode_integrator.h"
+#include "solvers/rk4_integrator.h"
+
+namespace blockflow {
+
+void SolverConfig::Validate() const {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(rtol)) throw std::invalid_argument("solver rtol must be > 0");
+  if (!positive(atol)) throw std::invalid_argument("solver atol must be > 0");
+  if (!(std::isfinite(max_step) && max_step >= 0.0))
+    throw std::invalid_argument("solver max_step must be >= 0 (0: no limit)");
+  if (max_num_steps < 1)
+    throw std::invalid_argument("solver max_num_steps must be >= 1");
+  if (!positive(h)) throw std::invalid_argument("solver h must be > 0");
+}
+
+std::unique_ptr<ContinuousSolver> MakeSolver(const SolverConfig& config,
+                                             OdeSystem& system) {
+  config.Validate();
+  if (config.type == SolverConfig::Type::kOde4)
+    return std::make_unique<Rk4Integrator>(system, config.h);
+  return std::make_unique<CvodeIntegrator>(system, config);
+}
+
+}  // namespace blockflow

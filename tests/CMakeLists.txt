@@ -1,0 +1,27 @@
+include(GoogleTest)
+
+# One test program per folder; each TEST is its own ctest entry.
+function(blockflow_test_program name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE blockflow_engine GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    BLOCKFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endfunction()
+
+blockflow_test_program(engine_tests engine)
+blockflow_test_program(blocks_tests blocks)
+blockflow_test_program(solver_tests solvers)
+
+# Counting allocations replaces the global operator new, so this test has a
+# program of its own.
+add_executable(allocation_test allocation/allocation_test.cc)
+target_link_libraries(allocation_test PRIVATE blockflow_engine GTest::gtest)
+target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME allocation_test COMMAND allocation_test)

@@ -1,0 +1,90 @@
+// One major step allocates no memory in steady state: the global operator
+// new is replaced here by one that counts calls.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "blocks/register.h"
+#include "engine/loader.h"
+#include "engine/simulator.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace blockflow {
+namespace {
+
+// Counts allocations over `steps` major steps after a warm-up.
+long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int steps) {
+  BlockRegistry registry = BuiltinBlockRegistry();
+  LoadedDiagram d = LoadDiagramFromString(yaml, "alloc.yaml", registry);
+  d.options.solver.type = type;
+  d.options.t_end = 1000.0;
+  MemorySink sink(200000);
+  Simulator sim(*d.diagram, d.options);
+  sim.SetLog(d.log_signals, &sink);
+  sim.Initialize();
+  for (int i = 0; i < 20; ++i) sim.StepOnce();  // warm-up
+  const long before = g_allocations.load();
+  for (int i = 0; i < steps; ++i) sim.StepOnce();
+  return g_allocations.load() - before;
+}
+
+// A mixed continuous/discrete loop: a 50 Hz discrete gain controls a
+// double integrator through a sum.
+const char* kLoop = R"(
+file_format: 1
+blocks:
+  ref:  {type: step, time: 0.1, final: 1}
+  err:  {type: sum, signs: "+-"}
+  law:  {type: gain, k: 2}
+  hold: {type: zoh, sample_time: 0.02}
+  int1: {type: integrator}
+  int2: {type: integrator}
+connections:
+  - ref.y -> err.u0
+  - int2.y -> err.u1
+  - err.y -> hold.u
+  - hold.y -> law.u
+  - law.y -> int1.u
+  - int1.y -> int2.u
+log: [int2.y, law.y]
+)";
+
+TEST(AllocationTest, MajorStepWithCvodeAllocatesNothing) {
+  EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kCvode, 500), 0);
+}
+
+TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
+  EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
+}
+
+TEST(AllocationTest, CounterSeesAllocations) {
+  // The counter works: a vector of doubles allocates.
+  const long before = g_allocations.load();
+  std::vector<double>* v = new std::vector<double>(100);
+  delete v;
+  EXPECT_GE(g_allocations.load() - before, 2);
+}
+
+}  // namespace
+}  // namespace blockflow
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
