@@ -105,6 +105,12 @@ void CvodeIntegrator::Reset(double t0, const double* x0) {
   t_ = t0;
   double* y = N_VGetArrayPointer(y_.get());
   for (int i = 0; i < n_; ++i) y[i] = x0[i];
+  if (initialized_) {
+    SolverStats since = Counters();
+    before_restart_.steps += since.steps;
+    before_restart_.rhs_evaluations += since.rhs_evaluations;
+    before_restart_.jacobian_evaluations += since.jacobian_evaluations;
+  }
   Check(CVodeReInit(cvode_.get(), t0, y_.get()), "CVodeReInit");
   callback_->error = nullptr;
   initialized_ = true;
@@ -168,6 +174,15 @@ void CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
 }
 
 SolverStats CvodeIntegrator::stats() const {
+  SolverStats s = Counters();
+  s.steps += before_restart_.steps;
+  s.rhs_evaluations += before_restart_.rhs_evaluations;
+  s.jacobian_evaluations += before_restart_.jacobian_evaluations;
+  s.restarts = restarts_;
+  return s;
+}
+
+SolverStats CvodeIntegrator::Counters() const {
   SolverStats s;
   void* mem = cvode_.get();
   long v = 0;
@@ -178,7 +193,6 @@ SolverStats CvodeIntegrator::stats() const {
     if (CVodeGetNumLinRhsEvals(mem, &fe) >= 0) s.rhs_evaluations += fe;
     if (CVodeGetNumJacEvals(mem, &v) >= 0) s.jacobian_evaluations = v;
   }
-  s.restarts = restarts_;
   return s;
 }
 

@@ -67,6 +67,8 @@ class CvodeIntegrator final : public ContinuousSolver {
   double t_ = 0.0;
   bool initialized_ = false;
   long restarts_ = 0;
+  SolverStats before_restart_;  // CVODE's counters restart at CVodeReInit
+  SolverStats Counters() const;  // CVODE's counters since the last restart
   std::unique_ptr<_SUNContext, ContextDeleter> sunctx_;
   std::unique_ptr<_generic_N_Vector, VectorDeleter> y_;
   std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix_;
