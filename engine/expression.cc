@@ -90,7 +90,13 @@ ParamValue EvaluateExpression(std::string_view expression, const Scope& scope) {
     std::vector<std::string> vectors;
     for (const auto& [name, ptr] : parser.GetUsedVar()) {
       const ParamValue* v = scope.Find(name);
-      if (v && v->size() > 1) {
+      if (!v || v->shape == ParamValue::Shape::kString) {
+        std::string close = ClosestName(name, names);
+        throw ExpressionError("unknown name '" + name + "' (not a diagram parameter" +
+                                  (close.empty() ? "" : "; did you mean '" + close + "'?") + ")",
+                              -1);
+      }
+      if (v->size() > 1) {
         if (v->shape == ParamValue::Shape::kMatrix)
           throw ExpressionError("matrix '" + name + "' can only be used alone ('= " + name + "')", -1);
         if (vectors.empty()) n = v->size();

@@ -1247,6 +1247,8 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
       failed.insert(fb.id);
     }
   };
+  std::set<std::string> pending_ids;
+  for (const FlatBlock* fb : pending) pending_ids.insert(fb->id);
   bool progress = true;
   while (!pending.empty() && progress) {
     progress = false;
@@ -1258,7 +1260,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         for (const FlatWire* wire : wires_into[fb->id]) {
           auto src = built.find(wire->from.block);
           if (src == built.end()) {
-            if (!failed.count(wire->from.block) && flat.declared.count(wire->from.block)) waiting = true;
+            if (pending_ids.count(wire->from.block)) waiting = true;
             continue;
           }
           int port = src->second->FindOutput(wire->from.port);
@@ -1275,6 +1277,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         fb->infer = false;
       }
       construct(*fb);
+      pending_ids.erase(fb->id);
       progress = true;
     }
     pending.swap(still);
@@ -1300,8 +1303,27 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     // A wire to a block that was declared but could not be made has
     // already been reported through that block.
     if ((from_missing && flat.declared.count(w.from.block)) ||
-        (to_missing && flat.declared.count(w.to.block)))
+        (to_missing && flat.declared.count(w.to.block))) {
+      // Still check the port names on the end that exists.
+      auto check = [&](const Endpoint& e, bool input) {
+        const blockflow::Block* b = builder.FindBlock(e.block);
+        if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
+        std::vector<std::string> ports;
+        int n = input ? b->num_inputs() : b->num_outputs();
+        for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
+        std::string close = ClosestName(e.port, ports);
+        std::string list;
+        for (const std::string& p : ports) list += (list.empty() ? "" : ", ") + p;
+        errors.Add(ErrorKind::kUnknownPort, w.loc,
+                   "block '" + e.block + "' (" + b->type_name() + ") has no " +
+                       (input ? "input '" : "output '") + e.port + "'" +
+                       (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; its " +
+                       (input ? "inputs" : "outputs") + " are: " + (list.empty() ? "none" : list));
+      };
+      check(w.from, false);
+      check(w.to, true);
       continue;
+    }
     builder.Connect(w.from.block, w.from.port, w.to.block, w.to.port, w.loc);
   }
   const bool complete = failed.empty() && errors.empty();
