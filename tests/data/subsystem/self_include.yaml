@@ -1,0 +1,3 @@
+file_format: 1
+blocks:
+  inner: {type: subsystem, file: self_include.yaml}
