@@ -43,3 +43,7 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# Example programs.
+add_executable(example_build_in_cpp examples/build_in_cpp.cc)
+target_link_libraries(example_build_in_cpp PRIVATE blockflow_engine)

@@ -1249,8 +1249,12 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   };
   std::set<std::string> pending_ids;
   for (const FlatBlock* fb : pending) pending_ids.insert(fb->id);
-  bool progress = true;
-  while (!pending.empty() && progress) {
+  // When every remaining block waits on another (a loop of blocks that all
+  // take their width from their input), the first one is scalar, as in
+  // Simulink, and the rest follow from it.
+  bool progress = true, stuck = false;
+  while (!pending.empty()) {
+    if (!progress) stuck = true;
     progress = false;
     std::vector<FlatBlock*> still;
     for (FlatBlock* fb : pending) {
@@ -1269,10 +1273,11 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
             break;
           }
         }
-        if (w == 0 && waiting) {
+        if (w == 0 && waiting && !stuck) {
           still.push_back(fb);
           continue;
         }
+        stuck = false;
         fb->width = w > 0 ? w : 1;
         fb->infer = false;
       }
@@ -1281,13 +1286,6 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
       progress = true;
     }
     pending.swap(still);
-  }
-  for (FlatBlock* fb : pending) {
-    errors.Add(ErrorKind::kWidthMismatch, fb->loc,
-               "cannot infer the width of block '" + fb->id +
-                   "': it is in a loop of blocks that all take their width from their input; "
-                   "give one of them 'width:'");
-    failed.insert(fb->id);
   }
 
   // Build.
@@ -1355,6 +1353,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         e = it->second;
       }
       int b = out.diagram->FindBlock(e.block);
+      if (b < 0 && flat.declared.count(e.block)) continue;  // reported with the block
       if (b < 0) {
         std::vector<std::string> ids;
         for (int i = 0; i < out.diagram->num_blocks(); ++i) ids.push_back(out.diagram->block(i).name());

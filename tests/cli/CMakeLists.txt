@@ -1,0 +1,33 @@
+# Command-line tests: exit codes and messages of build/bin/blockflow.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(CLI $<TARGET_FILE:blockflow>)
+set(DIAGRAMS ${CMAKE_SOURCE_DIR}/diagrams)
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+set(OUT ${CMAKE_CURRENT_BINARY_DIR})
+
+function(cli_test name)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${ARGN})
+endfunction()
+
+cli_test(run_writes_csv 0 "-> ${OUT}/servo.csv"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out ${OUT}/servo.csv)
+cli_test(run_to_stdout_prints_header 0 "^t,ref_hold\\.y\\[0\\],angle\\.y\\[0\\],law\\.y\\[0\\]$"
+         "^3,0\\.5235987755982988[0-9]*,"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet)
+cli_test(run_t_end_overrides 0 "^1,0\\.52359877559829882"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet --t-end 1)
+cli_test(run_set_and_params 0 "^t,"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet --set kp=1 --set angle.initial=0.1
+            --params ${HERE}/swap_gain.params.yaml)
+cli_test(check_reports_three_mistakes 2 "three_mistakes.yaml:3:16: error\\[unknown-block-type\\]"
+         "three_mistakes.yaml:4:22: error\\[unknown-parameter\\]" "three_mistakes.yaml:8:5: error\\[unknown-port\\]"
+         "3 errors" -- ${CLI} check ${HERE}/three_mistakes.yaml)
+cli_test(check_ok 0 "ok, 13 blocks, 2 continuous states" -- ${CLI} check ${DIAGRAMS}/mixed_rate_servo.yaml)
+cli_test(bad_set_is_bad_input 2 "no block 'nope'" -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --set nope.k=1)
+cli_test(missing_file_is_bad_input 2 "no such file" -- ${CLI} run ${HERE}/absent.yaml)
+cli_test(diverging_run_fails_with_time_and_block 1 "simulation failed at t = [0-9.e+-]+ s in block '(x|grow)'"
+         -- ${CLI} run ${HERE}/diverges.yaml --out ${OUT}/diverges.csv)
+cli_test(blocks_lists_types 0 "^gain +Multiply" "^integrator " -- ${CLI} blocks)
+cli_test(blocks_describes_a_type 0 "^gain: " "sample_time|k +matrix" -- ${CLI} blocks gain)
+cli_test(blocks_unknown_type 2 "did you mean 'gain'" -- ${CLI} blocks gian)
+cli_test(no_subcommand_is_bad_input 2 "" -- ${CLI})

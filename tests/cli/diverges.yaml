@@ -1,0 +1,13 @@
+# x' = 1000 x from x(0) = 1 overflows long before t_end: a simulation
+# failure (exit code 1), not bad input.
+file_format: 1
+t_end: 10
+blocks:
+  x:    {type: integrator, initial: 1}
+  grow: {type: gain, k: 1000}
+  hold: {type: zoh, sample_time: 0.1}
+connections:
+  - x.y -> grow.u
+  - grow.y -> x.u
+  - x.y -> hold.u
+log: [x.y]
