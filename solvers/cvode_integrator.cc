@@ -82,6 +82,7 @@ void CvodeIntegrator::Check(int flag, const char* call) const {
 int CvodeIntegrator::Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot,
                          void* data) {
   auto* cb = static_cast<Callback*>(data);
+  if (cb->fatal) return -1;
   try {
     cb->system->CalcRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     return 0;
@@ -90,6 +91,7 @@ int CvodeIntegrator::Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot
     return 1;
   } catch (...) {
     cb->error = std::current_exception();
+    cb->fatal = true;
     return -1;
   }
 }
@@ -113,6 +115,7 @@ void CvodeIntegrator::Reset(double t0, const double* x0) {
   }
   Check(CVodeReInit(cvode_.get(), t0, y_.get()), "CVodeReInit");
   callback_->error = nullptr;
+  callback_->fatal = false;
   initialized_ = true;
   ++restarts_;
 }
@@ -146,12 +149,15 @@ void CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
   Check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
   double t_reached = t_;
   callback_->error = nullptr;
+  callback_->fatal = false;
   callback_->last_message.clear();
   int flag = CVode(mem, t_stop, y_.get(), &t_reached, CV_NORMAL);
   if (flag < 0) {
     CVodeGetCurrentTime(mem, &t_reached);
     t_ = t_reached;
-    if (callback_->error && flag == CV_RHSFUNC_FAIL) {
+    // What the system threw comes out unchanged, whatever flag CVODE made
+    // of it (CV_RHSFUNC_FAIL with Newton, CV_CONV_FAILURE with fixed point).
+    if (callback_->error && (callback_->fatal || flag == CV_RHSFUNC_FAIL)) {
       std::exception_ptr e = callback_->error;
       callback_->error = nullptr;
       std::rethrow_exception(e);

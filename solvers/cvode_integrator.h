@@ -9,7 +9,10 @@
 // No exception crosses into C: the right-hand-side trampoline catches what
 // the system throws, keeps it, and returns -1 (or 1 for a
 // RecoverableRhsError, so that CVODE retries with a smaller step); the
-// integrator rethrows it after CVode() returns.
+// integrator rethrows it after CVode() returns. After an error that is not
+// recoverable the trampoline keeps returning -1 without calling the system
+// again: SUNDIALS 6.4's fixed-point solver reports a failed right-hand side
+// as a convergence failure, and CVODE would otherwise retry smaller steps.
 //
 // AdvanceTo(t) sets the stop time to t, so CVODE never steps past a sample
 // hit. Reset() re-initialises with CVodeReInit; memory is allocated once.
@@ -53,6 +56,7 @@ class CvodeIntegrator final : public ContinuousSolver {
   struct Callback {
     OdeSystem* system = nullptr;
     std::exception_ptr error;
+    bool fatal = false;  // `error` is not recoverable: stop evaluating
     std::string last_message;
   };
   static int Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* data);
