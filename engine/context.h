@@ -39,6 +39,8 @@ class Context {
   double* mutable_output(PortRef port) {
     return outputs_.data() + diagram_->OutputOffset(port);
   }
+  // Every output port's value, at Diagram::OutputOffset().
+  const double* output_buffer() const { return outputs_.data(); }
 
   // A parameter's current value.
   std::span<const double> parameter(int block, int param) const;

@@ -1046,7 +1046,7 @@ void ParseSolver(const RawEntry& e, SimulationOptions& options, const Scope& sco
   }
   SolverConfig& s = options.solver;
   const std::vector<std::string> keys = {"type", "method", "iteration", "rtol", "atol",
-                                         "max_step", "max_num_steps", "h"};
+                                         "max_step", "max_num_steps", "h", "restart"};
   auto number = [&](const RawEntry& p, double* out, bool positive, const std::string& unit) {
     ParamValue v;
     if (!NodeToValue(p.value, p.origin, unit, scope, "solver " + p.key, &v, errors)) return;
@@ -1084,6 +1084,10 @@ void ParseSolver(const RawEntry& e, SimulationOptions& options, const Scope& sco
       std::string m = choice(p, {"newton", "fixed_point"});
       if (m == "fixed_point") s.iteration = SolverConfig::Iteration::kFixedPoint;
       else if (m == "newton") s.iteration = SolverConfig::Iteration::kNewton;
+    } else if (p.key == "restart") {
+      std::string m = choice(p, {"on_change", "always"});
+      if (m == "always") s.restart = SolverConfig::Restart::kAlways;
+      else if (m == "on_change") s.restart = SolverConfig::Restart::kOnChange;
     } else if (p.key == "rtol") number(p, &s.rtol, true, "");
     else if (p.key == "atol") number(p, &s.atol, true, "any");
     else if (p.key == "max_step") number(p, &s.max_step, false, "s");
@@ -1097,7 +1101,8 @@ void ParseSolver(const RawEntry& e, SimulationOptions& options, const Scope& sco
       errors.Add(ErrorKind::kUnknownKey, p.loc(),
                  "unknown solver option '" + p.key + "'" +
                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                     "; options: type, method, iteration, rtol, atol, max_step, max_num_steps, h");
+                     "; options: type, method, iteration, rtol, atol, max_step, max_num_steps, h, "
+                     "restart");
     }
   }
 }

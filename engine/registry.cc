@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
+
 
 namespace blockflow {
 
@@ -19,6 +21,14 @@ void BlockRegistry::Register(BlockDescriptor descriptor, BlockFactory factory) {
     descriptor.params.insert(descriptor.params.begin(), width);
   }
   for (const ParamSpec& p : descriptor.params) {
+    if (!p.default_value.empty()) {
+      try {
+        YAML::Load(p.default_value);
+      } catch (const YAML::Exception& e) {
+        throw std::invalid_argument(name + "." + p.name + ": the default '" + p.default_value +
+                                    "' is not YAML (" + e.msg + ")");
+      }
+    }
     if (p.required && !p.default_value.empty())
       throw std::invalid_argument(name + "." + p.name + ": a required parameter has no default");
   }

@@ -1,6 +1,7 @@
 #include "engine/simulator.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -43,6 +44,15 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
   }
   if (diagram.num_continuous_states() > 0) solver_ = MakeSolver(options_.solver, *this);
   xd_scratch_.assign(diagram.num_discrete_states(), 0.0);
+  int held_size = 0;
+  for (const PortRef& p : diagram.sorted_outputs()) {
+    EvalClass e = diagram.layout(p.block).eval_class;
+    if (e != EvalClass::kDiscrete && e != EvalClass::kHeld) continue;
+    const int w = diagram.block(p.block).output(p.port).width;
+    held_ranges_.push_back({diagram.OutputOffset(p), w});
+    held_size += w;
+  }
+  held_snapshot_.assign(held_size, 0.0);
   rate_hit_.assign(diagram.rates().size(), 0);
   next_hit_.assign(diagram.rates().size(), 0);
 }
@@ -86,6 +96,7 @@ void Simulator::Initialize() {
   next_log_ = 0;
   std::fill(next_hit_.begin(), next_hit_.end(), 0);
   finished_ = false;
+  solver_started_ = false;
   if (sink_) sink_->Begin(LogColumns());
   initialized_ = true;
   try {
@@ -156,6 +167,23 @@ void Simulator::CalcRhs(double t, const double* x, double* xdot) {
   current_block_ = -1;
 }
 
+bool Simulator::HeldOutputsChanged() {
+  const double* out = context_->output_buffer();
+  bool changed = false;
+  double* snap = held_snapshot_.data();
+  for (const auto& [offset, width] : held_ranges_) {
+    for (int i = 0; i < width; ++i, ++snap) {
+      const double v = out[offset + i];
+      // Bitwise comparison: any change, however small, restarts.
+      if (std::memcmp(&v, snap, sizeof v) != 0) {
+        changed = true;
+        *snap = v;
+      }
+    }
+  }
+  return changed;
+}
+
 double Simulator::NextMajorTime() const {
   double next = options_.t_end;
   const std::vector<SampleTime>& rates = diagram_.rates();
@@ -219,7 +247,12 @@ bool Simulator::StepOnce() {
     const double t_next = NextMajorTime();
     if (solver_) {
       double* x = c.continuous_state().data();
-      solver_->Reset(t, x);
+      const bool changed = HeldOutputsChanged();
+      if (!solver_started_ || changed ||
+          options_.solver.restart == SolverConfig::Restart::kAlways) {
+        solver_->Reset(t, x);
+        solver_started_ = true;
+      }
       solver_->AdvanceTo(t_next, x);
       CheckFinite(t_next);
     }

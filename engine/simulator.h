@@ -12,8 +12,11 @@
 //      blocks without a hit hold their last output, constants never change;
 //   2. the logger records its signals at t_k;
 //   3. discrete blocks with a hit update their discrete state;
-//   4. the continuous solver restarts at t_k and integrates to the next
-//      major step with every non-continuous output held (zero-order hold);
+//   4. the continuous solver restarts at t_k (CVodeReInit) and integrates to
+//      the next major step with every non-continuous output held (zero-order
+//      hold). By default the restart is skipped when no held output changed
+//      at t_k, so that a step that only logs costs the solver nothing
+//      (solver option `restart: always` restarts at every major step);
 //      each right-hand-side evaluation recomputes the outputs of the
 //      continuous blocks in sorted order, then their derivatives.
 // Before the first major step every output is computed once at t = 0, so
@@ -102,6 +105,9 @@ class Simulator final : private OdeSystem {
   void ComputeOutputs(double t, bool initial);
   void CheckFinite(double t);
   double NextMajorTime() const;
+  // Compares the held (discrete, inherited) outputs with their values at the
+  // last restart; true when one changed.
+  bool HeldOutputsChanged();
   [[noreturn]] void Fail(double t, int block, const std::string& message);
 
   const Diagram& diagram_;
@@ -113,6 +119,9 @@ class Simulator final : private OdeSystem {
   LogSink* sink_ = nullptr;
   std::vector<double> log_row_;
   std::vector<double> xd_scratch_;
+  std::vector<std::pair<int, int>> held_ranges_;  // (offset, width) in the output buffer
+  std::vector<double> held_snapshot_;
+  bool solver_started_ = false;
   std::vector<char> rate_hit_;
   std::vector<long long> next_hit_;  // per rate: index k of the next hit
   long long next_log_ = 0;

@@ -28,6 +28,11 @@ struct SolverConfig {
   double atol = 1e-8;
   double max_step = 0.0;       // 0: no limit
   long max_num_steps = 100000; // per interval between major steps
+  // kOnChange restarts the solver at a major step only when an output that
+  // is held between major steps changed there (MODEL.md 1 allows it);
+  // kAlways restarts at every major step.
+  enum class Restart { kOnChange, kAlways };
+  Restart restart = Restart::kOnChange;
   double h = 1e-3;             // ode4 step
 
   // Throws std::invalid_argument saying what is wrong.
