@@ -1,15 +1,19 @@
 #include "blocks/register.h"
 
+#include "blocks/band_limited_noise.h"
 #include "blocks/constant.h"
 #include "blocks/demux.h"
 #include "blocks/discrete_state_space.h"
 #include "blocks/gain.h"
 #include "blocks/integrator.h"
+#include "blocks/itae.h"
 #include "blocks/mux.h"
+#include "blocks/piecewise.h"
 #include "blocks/product.h"
 #include "blocks/ramp.h"
 #include "blocks/saturation.h"
 #include "blocks/selector.h"
+#include "blocks/shaping_filter.h"
 #include "blocks/sine.h"
 #include "blocks/state_space.h"
 #include "blocks/step.h"
@@ -21,16 +25,20 @@
 namespace blockflow {
 
 void RegisterBuiltinBlocks(BlockRegistry& registry) {
+  registry.Register(BandLimitedNoise::Describe(), &BandLimitedNoise::Make);
   registry.Register(Constant::Describe(), &Constant::Make);
   registry.Register(Demux::Describe(), &Demux::Make);
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
+  registry.Register(Itae::Describe(), &Itae::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
+  registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
   registry.Register(Selector::Describe(), &Selector::Make);
+  registry.Register(ShapingFilter::Describe(), &ShapingFilter::Make);
   registry.Register(Sine::Describe(), &Sine::Make);
   registry.Register(StateSpace::Describe(), &StateSpace::Make);
   registry.Register(Step::Describe(), &Step::Make);

@@ -25,16 +25,20 @@ struct Case {
 // Minimal parameters per type. A new block type needs an entry here.
 const std::map<std::string, Case>& Cases() {
   static const std::map<std::string, Case> cases = {
+      {"band_limited_noise", {"width: 2, seed: 3", 2, {}}},
       {"constant", {"value: [1, 2]", 0, {}}},
       {"demux", {"widths: [1, 2]", 0, {{"u", 3}}}},
       {"discrete_state_space", {"A: 0.5, B: 1, C: 1, sample_time: 0.1", 0, {{"u", 1}}}},
       {"gain", {"width: 2, k: 3", 2, {{"u", 2}}}},
       {"integrator", {"width: 2", 2, {{"u", 2}}}},
+      {"itae", {"width: 2", 2, {{"e", 2}, {"u", 2}}}},
       {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
+      {"piecewise", {"width: 2, points: [[0, 1], [1, 2]]", 2, {}}},
       {"product", {"width: 2", 2, {{"u0", 2}, {"u1", 2}}}},
       {"ramp", {"width: 2", 2, {}}},
       {"saturation", {"width: 2", 2, {{"u", 2}}}},
       {"selector", {"width: 3, indices: [2]", 3, {{"u", 3}}}},
+      {"shaping_filter", {"width: 2", 2, {{"q", 2}}}},
       {"sine", {"width: 2", 2, {}}},
       {"state_space", {"A: -1, B: [[1, 2]], C: [[1], [3]]", 0, {{"u", 2}}}},
       {"step", {"width: 2", 2, {}}},
