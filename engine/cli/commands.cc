@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "engine/log_sink.h"
+#include "engine/metrics.h"
+#include "engine/units.h"
 #include "engine/simulator.h"
 
 namespace blockflow {
@@ -56,6 +58,91 @@ int CheckCommand(const std::string& diagram, const LoadOptions& load, const Bloc
   if (d.rates().empty()) std::cout << " none";
   for (const SampleTime& r : d.rates()) std::cout << " " << r.ToString();
   std::cout << "\n";
+  return 0;
+}
+
+namespace {
+
+// A number, a quantity ("57 deg") or nothing.
+bool ParseQuantity(const std::string& text, double* value) {
+  std::string unit;
+  if (!SplitQuantity(text, value, &unit)) return false;
+  if (unit.empty()) return true;
+  auto u = ParseUnit(unit, nullptr);
+  if (!u) return false;
+  *value *= u->factor;
+  return true;
+}
+
+}  // namespace
+
+int StatsCommand(const StatsArgs& args, std::ostream& os) {
+  const SourceLoc where{args.csv};
+  CsvTable table;
+  try {
+    table = ReadCsv(args.csv);
+  } catch (const std::runtime_error& e) {
+    throw InputError(ErrorKind::kBadValue, where, e.what());
+  }
+  if (table.columns.empty() || table.columns[0] != "t")
+    throw InputError(ErrorKind::kBadValue, where, "the first column must be t");
+  // Expand each signal to its columns.
+  std::vector<int> columns;
+  for (const std::string& s : args.signals) {
+    int c = table.Find(s);
+    if (c > 0) {
+      columns.push_back(c);
+      continue;
+    }
+    size_t before = columns.size();
+    for (size_t i = 1; i < table.columns.size(); ++i)
+      if (table.columns[i].rfind(s + "[", 0) == 0) columns.push_back(static_cast<int>(i));
+    if (columns.size() == before) {
+      std::vector<std::string> names(table.columns.begin() + 1, table.columns.end());
+      std::string close = ClosestName(s, names);
+      throw InputError(ErrorKind::kUnknownPort, where,
+                       "no column '" + s + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+    }
+  }
+  if (!args.minus.empty() && args.minus.size() != 1 && args.minus.size() != columns.size())
+    throw InputError(ErrorKind::kBadValue, SourceLoc{"--minus"},
+                     "give one --minus, or one per column (" + std::to_string(columns.size()) + ")");
+  double scale = 1.0;
+  if (!args.unit.empty()) {
+    std::string err;
+    auto u = ParseUnit(args.unit, &err);
+    if (!u) throw InputError(ErrorKind::kBadUnit, SourceLoc{"--unit"}, err);
+    scale = 1.0 / u->factor;
+  }
+  const std::vector<double>& t = table.data[0];
+  const double t0 = args.from.value_or(t.empty() ? 0.0 : t.front());
+  const double t1 = args.to.value_or(t.empty() ? 0.0 : t.back());
+  os << std::left << std::setw(24) << "signal" << std::right << std::setw(9) << "samples"
+     << std::setw(15) << "AME" << std::setw(15) << "STD" << std::setw(15) << "RMS" << "\n";
+  for (size_t k = 0; k < columns.size(); ++k) {
+    std::vector<double> e = table.data[columns[k]];
+    if (!args.minus.empty()) {
+      const std::string& m = args.minus[args.minus.size() == 1 ? 0 : k];
+      double offset = 0.0;
+      if (int c = table.Find(m); c >= 0) {
+        for (size_t i = 0; i < e.size(); ++i) e[i] -= table.data[c][i];
+      } else if (ParseQuantity(m, &offset)) {
+        for (double& v : e) v -= offset;
+      } else {
+        throw InputError(ErrorKind::kBadValue, SourceLoc{"--minus"},
+                         "'" + m + "' is neither a number nor a column");
+      }
+    }
+    ErrorStats st;
+    try {
+      st = WindowStats(t, e, t0, t1);
+    } catch (const std::invalid_argument& ex) {
+      throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--from/--to"}, ex.what());
+    }
+    os << std::left << std::setw(24) << table.columns[columns[k]] << std::right << std::setw(9)
+       << st.samples << std::setprecision(6) << std::setw(15) << st.ame * scale << std::setw(15)
+       << st.std * scale << std::setw(15) << st.rms * scale << "\n";
+  }
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/loader.h"
 #include "engine/registry.h"
@@ -21,6 +22,16 @@ struct RunArgs {
 
 int RunCommand(RunArgs args, const BlockRegistry& registry);
 int CheckCommand(const std::string& diagram, const LoadOptions& load, const BlockRegistry& registry);
+struct StatsArgs {
+  std::string csv;
+  std::vector<std::string> signals;  // columns, or a port name for all its columns
+  std::vector<std::string> minus;    // a number, a quantity or a column; one, or one per column
+  std::optional<double> from, to;
+  std::string unit;                  // print in this unit (e.g. deg)
+};
+
+int StatsCommand(const StatsArgs& args, std::ostream& os);
+
 int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os);
 
 }  // namespace blockflow

@@ -4,6 +4,7 @@
 //                              [--t-end T] [--out FILE.csv]
 //   blockflow check DIAGRAM.yaml
 //   blockflow blocks [TYPE]
+//   blockflow stats FILE.csv --signal NAME [--from T0] [--to T1] [--minus X] [--unit U]
 //
 // Exit codes: 0 success, 1 a simulation failure, 2 bad input.
 #include <CLI/CLI.hpp>
@@ -38,6 +39,17 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check_load.sets, "override a parameter: block.param=value");
   check_cmd->add_option("--params", check_load.overlay_files, "a YAML overlay");
 
+  StatsArgs stats;
+  CLI::App* stats_cmd = app.add_subcommand("stats", "AME, STD and RMS of logged signals over a window");
+  stats_cmd->add_option("csv", stats.csv, "a CSV written by blockflow run")->required();
+  stats_cmd->add_option("--signal", stats.signals, "a column (plant.angles[0]) or a port for all its columns")
+      ->required();
+  stats_cmd->add_option("--from", stats.from, "window start in s (default: the first row)");
+  stats_cmd->add_option("--to", stats.to, "window end in s (default: the last row)");
+  stats_cmd->add_option("--minus", stats.minus,
+                        "subtract a value (\"57 deg\") or a column; one, or one per column");
+  stats_cmd->add_option("--unit", stats.unit, "print in this unit, e.g. deg");
+
   std::string type;
   CLI::App* blocks_cmd = app.add_subcommand("blocks", "List the block types, or describe one");
   blocks_cmd->add_option("type", type, "a block type");
@@ -54,6 +66,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return RunCommand(run, registry);
     if (*check_cmd) return CheckCommand(check_diagram, check_load, registry);
     if (*blocks_cmd) return BlocksCommand(type, registry, std::cout);
+    if (*stats_cmd) return StatsCommand(stats, std::cout);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -31,3 +31,9 @@ cli_test(blocks_lists_types 0 "^gain +Multiply" "^integrator " -- ${CLI} blocks)
 cli_test(blocks_describes_a_type 0 "^gain: " "sample_time|k +matrix" -- ${CLI} blocks gain)
 cli_test(blocks_unknown_type 2 "did you mean 'gain'" -- ${CLI} blocks gian)
 cli_test(no_subcommand_is_bad_input 2 "" -- ${CLI})
+# Window [1, 3] of a.y[0] holds 2, 4, -1: AME 5/3, STD sqrt(38/9), RMS sqrt(7).
+cli_test(stats_over_a_window 0 "a\\.y\\[0\\] +3 +1\\.66667 +2\\.0548 +2\\.64575"
+         -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0] --from 1 --to 3)
+cli_test(stats_minus_a_column 0 "a\\.y\\[0\\] +3 +0\\.666667"
+         -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0] --from 1 --to 3 --minus a.y[1])
+cli_test(stats_unknown_signal 2 "did you mean 'a\\.y\\[0\\]'" -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[9])

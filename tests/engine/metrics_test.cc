@@ -1,0 +1,53 @@
+#include "engine/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace blockflow {
+namespace {
+
+TEST(MetricsTest, StatsOfAHandComputedSignal) {
+  // Window [1, 3] holds 2, 4, -1: mean 5/3, RMS sqrt(21/3).
+  std::vector<double> t = {0, 1, 2, 3, 4}, e = {100, 2, 4, -1, 100};
+  ErrorStats s = WindowStats(t, e, 1, 3);
+  EXPECT_EQ(s.samples, 3u);
+  EXPECT_DOUBLE_EQ(s.ame, 5.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.rms, std::sqrt(7.0));
+  const double var = ((2 - 5. / 3) * (2 - 5. / 3) + (4 - 5. / 3) * (4 - 5. / 3) +
+                      (-1 - 5. / 3) * (-1 - 5. / 3)) / 3;
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(var));
+}
+
+TEST(MetricsTest, RmsSquaredIsAmeSquaredPlusStdSquared) {
+  std::vector<double> t, e;
+  for (int i = 0; i < 1000; ++i) {
+    t.push_back(i * 0.01);
+    e.push_back(0.3 + std::sin(i * 0.37) * 0.1 - 0.02 * std::cos(i * 1.3));
+  }
+  ErrorStats s = WindowStats(t, e, 2.0, 8.0);
+  EXPECT_NEAR(s.rms * s.rms, s.ame * s.ame + s.std * s.std, 1e-14);
+  EXPECT_THROW(WindowStats(t, e, 20, 30), std::invalid_argument);
+}
+
+TEST(MetricsTest, ReadsTheCsvThatRunWrites) {
+  const std::string path = ::testing::TempDir() + "/m.csv";
+  {
+    std::ofstream out(path);
+    out << "t,a.y[0],a.y[1]\n0,1,2\n0.5,3,4.25\n# stopped: because\n";
+  }
+  CsvTable t = ReadCsv(path);
+  ASSERT_EQ(t.columns.size(), 3u);
+  EXPECT_EQ(t.Find("a.y[1]"), 2);
+  EXPECT_EQ(t.data[2][1], 4.25);
+  EXPECT_EQ(t.comment, " stopped: because");
+  {
+    std::ofstream out(path);
+    out << "t,a\n0,x\n";
+  }
+  EXPECT_THROW(ReadCsv(path), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace blockflow
