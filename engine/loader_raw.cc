@@ -1,0 +1,329 @@
+#include "engine/loader_raw.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace blockflow::loader_internal {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {
+    "file_format", "name", "description", "t_end", "solver", "parameters", "blocks",
+    "connections", "log", "log_dt", "inputs", "outputs"};
+
+}  // namespace
+
+SourceLoc LocOf(const YAML::Node& node, const Origin& origin) {
+  SourceLoc loc;
+  loc.file = origin.file;
+  if (!origin.pseudo && node.IsDefined()) {
+    YAML::Mark m = node.Mark();
+    if (m.line >= 0) {
+      loc.line = m.line + 1;
+      loc.column = m.column + 1;
+    }
+  }
+  return loc;
+}
+
+// Reads and parses one file; returns false (with diagnostics) if it cannot.
+bool ReadYaml(const std::string& path, size_t max_bytes, const SourceLoc& cited_from,
+              ErrorKind missing_kind, YAML::Node* root, DiagnosticList& errors) {
+  std::error_code ec;
+  if (!fs::exists(path, ec) || fs::is_directory(path, ec)) {
+    errors.Add(missing_kind, cited_from.known() ? cited_from : SourceLoc{path},
+               "cannot read '" + path + "': no such file");
+    return false;
+  }
+  auto size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    errors.Add(ErrorKind::kFileTooLarge, SourceLoc{path},
+               "the file is " + std::to_string(size) + " bytes; diagrams are limited to " +
+                   std::to_string(max_bytes) + " bytes");
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    errors.Add(missing_kind, cited_from.known() ? cited_from : SourceLoc{path},
+               "cannot open '" + path + "'");
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  try {
+    *root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    SourceLoc loc{path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                  e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    errors.Add(ErrorKind::kYamlSyntax, loc, "YAML syntax: " + e.msg);
+    return false;
+  }
+  if (!root->IsDefined() || root->IsNull()) {
+    errors.Add(ErrorKind::kEmptyFile, SourceLoc{path, 1, 1},
+               "the file is empty; a diagram starts with 'file_format: 1'");
+    return false;
+  }
+  return true;
+}
+
+bool ParseYamlText(const std::string& text, const std::string& label, YAML::Node* root,
+                   DiagnosticList& errors) {
+  try {
+    *root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    SourceLoc loc{label, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                  e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    errors.Add(ErrorKind::kYamlSyntax, loc, "YAML syntax: " + e.msg);
+    return false;
+  }
+  if (!root->IsDefined() || root->IsNull()) {
+    errors.Add(ErrorKind::kEmptyFile, SourceLoc{label, 1, 1},
+               "the text is empty; a diagram starts with 'file_format: 1'");
+    return false;
+  }
+  return true;
+}
+
+// Iterates a map node into entries, reporting duplicate keys.
+std::vector<RawEntry> MapEntries(const YAML::Node& map, const Origin& origin,
+                                 const std::string& what, DiagnosticList& errors) {
+  std::vector<RawEntry> out;
+  std::map<std::string, SourceLoc> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    RawEntry e;
+    e.key_node = it->first;
+    e.value = it->second;
+    e.origin = origin;
+    if (!it->first.IsScalar()) {
+      errors.Add(ErrorKind::kBadValue, LocOf(it->first, origin), "a key of " + what + " must be a name");
+      continue;
+    }
+    e.key = it->first.Scalar();
+    auto [pos, fresh] = seen.emplace(e.key, e.loc());
+    if (!fresh) {
+      errors.Add(what == "blocks" ? ErrorKind::kDuplicateId : ErrorKind::kUnknownKey, e.loc(),
+                 (what == "blocks" ? "block id '" : "key '") + e.key + "' appears twice in " +
+                     what + " (first at " + pos->second.ToString() + ")");
+      continue;
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+static void ParseRawBlock(const RawEntry& entry, RawBlock* block, DiagnosticList& errors) {
+  block->id = entry.key;
+  block->loc = entry.loc();
+  if (!entry.value.IsMap()) {
+    errors.Add(ErrorKind::kBadValue, entry.value_loc(),
+               "block '" + entry.key + "' must be a map such as {type: gain, k: 2}");
+    return;
+  }
+  for (RawEntry& p : MapEntries(entry.value, entry.origin, "block '" + entry.key + "'", errors)) {
+    if (p.key == "type") block->type = p;
+    else block->params.push_back(std::move(p));
+  }
+}
+
+// Parses a diagram file (or text) into its raw tree.
+bool ParseRaw(const YAML::Node& root, const Origin& origin, const std::string& dir,
+              RawDiagram* raw, DiagnosticList& errors, bool is_overlay) {
+  raw->origin = origin;
+  raw->dir = dir;
+  raw->root_loc = LocOf(root, origin);
+  if (!root.IsMap()) {
+    errors.Add(ErrorKind::kBadValue, raw->root_loc,
+               is_overlay ? "an overlay must be a map with parameters: and/or blocks:"
+                          : "a diagram must be a map that starts with 'file_format: 1'");
+    return false;
+  }
+  for (RawEntry& e : MapEntries(root, origin, "the diagram", errors)) {
+    const std::string& k = e.key;
+    if (k == "file_format") raw->file_format = e;
+    else if (k == "name") raw->name = e;
+    else if (k == "description") raw->description = e;
+    else if (k == "t_end") raw->t_end = e;
+    else if (k == "solver") raw->solver = e;
+    else if (k == "log") raw->log = e;
+    else if (k == "log_dt") raw->log_dt = e;
+    else if (k == "parameters") {
+      if (e.value.IsNull()) continue;
+      if (!e.value.IsMap()) {
+        errors.Add(ErrorKind::kBadValue, e.value_loc(), "parameters: must be a map of name: value");
+        continue;
+      }
+      raw->parameters = MapEntries(e.value, origin, "parameters", errors);
+    } else if (k == "blocks") {
+      if (e.value.IsNull()) continue;
+      if (!e.value.IsMap()) {
+        errors.Add(ErrorKind::kBadValue, e.value_loc(), "blocks: must be a map of id: {type: ..., ...}");
+        continue;
+      }
+      for (RawEntry& b : MapEntries(e.value, origin, "blocks", errors)) {
+        RawBlock rb;
+        ParseRawBlock(b, &rb, errors);
+        raw->blocks.push_back(std::move(rb));
+      }
+    } else if (k == "connections") {
+      if (e.value.IsNull()) continue;
+      if (!e.value.IsSequence()) {
+        errors.Add(ErrorKind::kBadValue, e.value_loc(),
+                   "connections: must be a list such as '- plant.angles -> observer.y'");
+        continue;
+      }
+      for (const YAML::Node& c : e.value) raw->connections.push_back({"", YAML::Node(), c, origin});
+    } else if (k == "inputs" || k == "outputs") {
+      if (e.value.IsNull()) continue;
+      if (!e.value.IsMap()) {
+        errors.Add(ErrorKind::kBadValue, e.value_loc(), k + ": must be a map of name: block.port");
+        continue;
+      }
+      (k == "inputs" ? raw->inputs : raw->outputs) = MapEntries(e.value, origin, k, errors);
+    } else {
+      std::string close = ClosestName(k, kTopKeys);
+      errors.Add(ErrorKind::kUnknownKey, e.loc(),
+                 "unknown key '" + k + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; a diagram has: file_format, name, description, t_end, solver, "
+                     "parameters, blocks, connections, log, log_dt, inputs, outputs");
+    }
+  }
+  if (!is_overlay) {
+    if (!raw->file_format) {
+      errors.Add(ErrorKind::kFileFormat, raw->root_loc, "missing 'file_format: 1' (the first line of a diagram)");
+    } else {
+      const YAML::Node& v = raw->file_format->value;
+      if (!v.IsScalar() || v.Scalar() != "1")
+        errors.Add(ErrorKind::kFileFormat, raw->file_format->value_loc(),
+                   "file_format must be 1 (this blockflow reads format 1), got '" +
+                       (v.IsScalar() ? v.Scalar() : std::string("a non-scalar")) + "'");
+    }
+  }
+  return true;
+}
+
+std::string Describe(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+// ---------------------------------------------------------------------------
+// Overlays and --set.
+
+void ApplyOverlay(const RawDiagram& overlay, RawDiagram& base, DiagnosticList& errors) {
+  for (const RawEntry& p : overlay.parameters) {
+    auto it = std::find_if(base.parameters.begin(), base.parameters.end(),
+                           [&](const RawEntry& e) { return e.key == p.key; });
+    if (it != base.parameters.end()) *it = p;
+    else base.parameters.push_back(p);
+  }
+  for (const RawBlock& ob : overlay.blocks) {
+    auto it = std::find_if(base.blocks.begin(), base.blocks.end(),
+                           [&](const RawBlock& b) { return b.id == ob.id; });
+    if (ob.type) {
+      if (it != base.blocks.end()) *it = ob;
+      else base.blocks.push_back(ob);
+      continue;
+    }
+    if (it == base.blocks.end()) {
+      std::vector<std::string> ids;
+      for (const RawBlock& b : base.blocks) ids.push_back(b.id);
+      std::string close = ClosestName(ob.id, ids);
+      errors.Add(ErrorKind::kBadOverride, ob.loc,
+                 "the diagram has no block '" + ob.id + "' to override" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; give a 'type:' to add a new block");
+      continue;
+    }
+    for (const RawEntry& p : ob.params) {
+      auto pit = std::find_if(it->params.begin(), it->params.end(),
+                              [&](const RawEntry& e) { return e.key == p.key; });
+      if (pit != it->params.end()) *pit = p;
+      else it->params.push_back(p);
+    }
+  }
+  if (overlay.t_end) base.t_end = overlay.t_end;
+  if (overlay.solver) base.solver = overlay.solver;
+  if (overlay.log) base.log = overlay.log;
+  if (overlay.log_dt) base.log_dt = overlay.log_dt;
+  for (const RawEntry& c : overlay.connections) base.connections.push_back(c);
+}
+
+void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors) {
+  const Origin origin{"--set " + text, true};
+  const SourceLoc loc{origin.file};
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    errors.Add(ErrorKind::kBadOverride, loc, "expected block.param=value or param=value");
+    return;
+  }
+  std::string path = text.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    errors.Add(ErrorKind::kBadOverride, loc, "the value is not YAML: " + e.msg);
+    return;
+  }
+  YAML::Node key_node;  // undefined: positions come from the pseudo origin
+  size_t dot = path.find('.');
+  if (dot == std::string::npos) {
+    auto it = std::find_if(base.parameters.begin(), base.parameters.end(),
+                           [&](const RawEntry& e) { return e.key == path; });
+    if (it == base.parameters.end()) {
+      std::vector<std::string> names;
+      for (const RawEntry& e : base.parameters) names.push_back(e.key);
+      std::string close = ClosestName(path, names);
+      errors.Add(ErrorKind::kBadOverride, loc,
+                 "the diagram has no parameter '" + path + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+      return;
+    }
+    *it = RawEntry{path, key_node, value, origin};
+    return;
+  }
+  std::string block = path.substr(0, dot), param = path.substr(dot + 1);
+  auto it = std::find_if(base.blocks.begin(), base.blocks.end(),
+                         [&](const RawBlock& b) { return b.id == block; });
+  if (it == base.blocks.end()) {
+    std::vector<std::string> ids;
+    for (const RawBlock& b : base.blocks) ids.push_back(b.id);
+    std::string close = ClosestName(block, ids);
+    errors.Add(ErrorKind::kBadOverride, loc,
+               "the diagram has no block '" + block + "'" +
+                   (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+    return;
+  }
+  RawEntry entry{param, key_node, value, origin};
+  if (param == "type") {
+    it->type = entry;
+    return;
+  }
+  const bool subsystem = it->type && it->type->value.IsScalar() &&
+                         it->type->value.Scalar() == "subsystem";
+  if (subsystem && param != "file" && param != "parameters") {
+    // "roll.k=3" sets the subsystem's parameter k.
+    auto pit = std::find_if(it->params.begin(), it->params.end(),
+                            [](const RawEntry& e) { return e.key == "parameters"; });
+    YAML::Node params = YAML::Node(YAML::NodeType::Map);
+    if (pit != it->params.end() && pit->value.IsMap()) params = YAML::Clone(pit->value);
+    params[param] = value;
+    RawEntry p{"parameters", key_node, params, origin};
+    if (pit != it->params.end()) *pit = p;
+    else it->params.push_back(p);
+    return;
+  }
+  auto pit = std::find_if(it->params.begin(), it->params.end(),
+                          [&](const RawEntry& e) { return e.key == param; });
+  if (pit != it->params.end()) *pit = entry;
+  else it->params.push_back(entry);
+}
+
+}  // namespace blockflow::loader_internal
