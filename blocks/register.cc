@@ -5,9 +5,12 @@
 #include "blocks/discrete_state_space.h"
 #include "blocks/gain.h"
 #include "blocks/integrator.h"
+#include "blocks/mixer.h"
 #include "blocks/mux.h"
 #include "blocks/product.h"
+#include "blocks/quadrotor_attitude.h"
 #include "blocks/ramp.h"
+#include "blocks/rotors.h"
 #include "blocks/saturation.h"
 #include "blocks/selector.h"
 #include "blocks/sine.h"
@@ -26,9 +29,12 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
+  registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Product::Describe(), &Product::Make);
+  registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
+  registry.Register(Rotors::Describe(), &Rotors::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
   registry.Register(Selector::Describe(), &Selector::Make);
   registry.Register(Sine::Describe(), &Sine::Make);

@@ -73,6 +73,31 @@ TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
 }
 
+// The plant chain of Figure 3, open loop: thrust and a 50 Hz torque command
+// through the mixer, lagging rotors and the attitude plant.
+const char* kPlantChain = R"(
+file_format: 1
+blocks:
+  thrust: {type: constant, value: 18.8454}
+  torque: {type: sine, width: 3, amplitude: [0.02, 0.01, 0.005], frequency: 0.5,
+           sample_time: 0.02}
+  mux:    {type: mux, widths: [1, 3]}
+  mixer:  {type: mixer, omega_max: "1000 rad/s"}
+  rotors: {type: rotors, tau_motor: 0.02, initial_omega: 434}
+  plant:  {type: quadrotor_attitude, inertia_scale: [1.1, 0.9, 1.0]}
+connections:
+  - thrust.y -> mux.u0
+  - torque.y -> mux.u1
+  - mux.y -> mixer.U
+  - mixer.omega -> rotors.omega
+  - rotors.tau -> plant.tau
+log: [plant.angles, plant.accel, rotors.U]
+)";
+
+TEST(AllocationTest, PlantChainMajorStepWithCvodeAllocatesNothing) {
+  EXPECT_EQ(AllocationsPerSteps(kPlantChain, SolverConfig::Type::kCvode, 500), 0);
+}
+
 TEST(AllocationTest, CounterSeesAllocations) {
   // The counter works: a vector of doubles allocates.
   const long before = g_allocations.load();
