@@ -7,10 +7,13 @@
 #include "blocks/gain.h"
 #include "blocks/integrator.h"
 #include "blocks/itae.h"
+#include "blocks/mixer.h"
 #include "blocks/mux.h"
 #include "blocks/piecewise.h"
 #include "blocks/product.h"
+#include "blocks/quadrotor_attitude.h"
 #include "blocks/ramp.h"
+#include "blocks/rotors.h"
 #include "blocks/saturation.h"
 #include "blocks/selector.h"
 #include "blocks/shaping_filter.h"
@@ -32,10 +35,13 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
   registry.Register(Itae::Describe(), &Itae::Make);
+  registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Product::Describe(), &Product::Make);
+  registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
+  registry.Register(Rotors::Describe(), &Rotors::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
   registry.Register(Selector::Describe(), &Selector::Make);
   registry.Register(ShapingFilter::Describe(), &ShapingFilter::Make);
