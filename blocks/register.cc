@@ -5,7 +5,9 @@
 #include "blocks/discrete_state_space.h"
 #include "blocks/gain.h"
 #include "blocks/integrator.h"
+#include "blocks/leso.h"
 #include "blocks/mux.h"
+#include "blocks/neso.h"
 #include "blocks/product.h"
 #include "blocks/ramp.h"
 #include "blocks/saturation.h"
@@ -26,7 +28,9 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
+  registry.Register(Leso::Describe(), &Leso::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
+  registry.Register(Neso::Describe(), &Neso::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);

@@ -73,6 +73,44 @@ TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
 }
 
+// The observers in the canonical loop: each estimate drives a 50 Hz law
+// whose output is the observers' u (the discrete LESO reads its gains and
+// computes exp(-omega_o Ts) at every hit).
+const char* kObservers = R"(
+file_format: 1
+blocks:
+  leso:  {type: leso, omega_o: 40, b: 10}
+  dleso: {type: leso, mode: discrete, sample_time: 0.02, omega_o: 40, b: 10}
+  neso:  {type: neso, beta1: 120, beta2: 480, beta3: 2025, b0: 10}
+  pick:  {type: selector, indices: [0, 3, 6]}
+  law:   {type: gain, k: [[-1, -1, -1]]}
+  hold:  {type: zoh, sample_time: 0.02}
+  mux:   {type: mux, widths: [3, 3, 3]}
+  int1:  {type: integrator}
+  int2:  {type: integrator, initial: 1}
+connections:
+  - int2.y -> leso.y
+  - int2.y -> dleso.y
+  - int2.y -> neso.y
+  - leso.z -> mux.u0
+  - dleso.z -> mux.u1
+  - neso.z -> mux.u2
+  - mux.y -> pick.u
+  - pick.y -> law.u
+  - law.y -> hold.u
+  - hold.y -> leso.u
+  - hold.y -> dleso.u
+  - hold.y -> neso.u
+  - hold.y -> int1.u
+  - int1.y -> int2.u
+log: [leso.z, dleso.z, neso.z]
+)";
+
+TEST(AllocationTest, MajorStepWithObserversAllocatesNothing) {
+  EXPECT_EQ(AllocationsPerSteps(kObservers, SolverConfig::Type::kCvode, 500), 0);
+  EXPECT_EQ(AllocationsPerSteps(kObservers, SolverConfig::Type::kOde4, 500), 0);
+}
+
 TEST(AllocationTest, CounterSeesAllocations) {
   // The counter works: a vector of doubles allocates.
   const long before = g_allocations.load();
