@@ -10,6 +10,9 @@
 #include "blocks/mixer.h"
 #include "blocks/mux.h"
 #include "blocks/piecewise.h"
+#include "blocks/leso.h"
+#include "blocks/mux.h"
+#include "blocks/neso.h"
 #include "blocks/product.h"
 #include "blocks/quadrotor_attitude.h"
 #include "blocks/ramp.h"
@@ -38,6 +41,9 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Piecewise::Describe(), &Piecewise::Make);
+  registry.Register(Leso::Describe(), &Leso::Make);
+  registry.Register(Mux::Describe(), &Mux::Make);
+  registry.Register(Neso::Describe(), &Neso::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
