@@ -73,6 +73,45 @@ TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
 }
 
+// The three control laws at 50 Hz on a double integrator x'' = b u with a
+// perfect observer z = [x, x', 0]; smc drives the plant, smc_neso and
+// ladrc see the same signals.
+const char* kLaws = R"(
+file_format: 1
+blocks:
+  ref:  {type: sine, amplitude: 0.5, frequency: 0.2}
+  zero: {type: constant, value: 0}
+  smc:  {type: smc, sample_time: 0.02, k: 3, eta: 0.5, b: 10, switching: sat}
+  neso: {type: smc_neso, sample_time: 0.02, c: 3, kk: 3, b: 10}
+  adrc: {type: ladrc, sample_time: 0.02, omega_c: 6, b: 10}
+  bu:   {type: gain, k: 10}
+  v:    {type: integrator, initial: 1}
+  x:    {type: integrator}
+  z:    {type: mux, widths: [1, 1, 1]}
+connections:
+  - ref.y -> smc.r
+  - ref.ydot -> smc.rdot
+  - ref.yddot -> smc.rddot
+  - ref.y -> neso.r
+  - ref.ydot -> neso.rdot
+  - ref.yddot -> neso.rddot
+  - ref.y -> adrc.r
+  - z.y -> smc.z
+  - z.y -> neso.z
+  - z.y -> adrc.z
+  - smc.u -> bu.u
+  - bu.y -> v.u
+  - v.y -> x.u
+  - x.y -> z.u0
+  - v.y -> z.u1
+  - zero.y -> z.u2
+log: [x.y, smc.u, smc.s, neso.u, neso.s, adrc.u]
+)";
+
+TEST(AllocationTest, MajorStepWithTheControlLawsAllocatesNothing) {
+  EXPECT_EQ(AllocationsPerSteps(kLaws, SolverConfig::Type::kCvode, 500), 0);
+}
+
 TEST(AllocationTest, CounterSeesAllocations) {
   // The counter works: a vector of doubles allocates.
   const long before = g_allocations.load();
