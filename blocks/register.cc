@@ -8,6 +8,7 @@
 #include "blocks/integrator.h"
 #include "blocks/itae.h"
 #include "blocks/mixer.h"
+#include "blocks/ladrc.h"
 #include "blocks/mux.h"
 #include "blocks/piecewise.h"
 #include "blocks/leso.h"
@@ -21,6 +22,8 @@
 #include "blocks/selector.h"
 #include "blocks/shaping_filter.h"
 #include "blocks/sine.h"
+#include "blocks/smc.h"
+#include "blocks/smc_neso.h"
 #include "blocks/state_space.h"
 #include "blocks/step.h"
 #include "blocks/sum.h"
@@ -39,6 +42,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Integrator::Describe(), &Integrator::Make);
   registry.Register(Itae::Describe(), &Itae::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);
+  registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
@@ -52,6 +56,8 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Selector::Describe(), &Selector::Make);
   registry.Register(ShapingFilter::Describe(), &ShapingFilter::Make);
   registry.Register(Sine::Describe(), &Sine::Make);
+  registry.Register(Smc::Describe(), &Smc::Make);
+  registry.Register(SmcNeso::Describe(), &SmcNeso::Make);
   registry.Register(StateSpace::Describe(), &StateSpace::Make);
   registry.Register(Step::Describe(), &Step::Make);
   registry.Register(Sum::Describe(), &Sum::Make);
