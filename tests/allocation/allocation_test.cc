@@ -96,6 +96,8 @@ log: [plant.angles, plant.accel, rotors.U]
 
 TEST(AllocationTest, PlantChainMajorStepWithCvodeAllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kPlantChain, SolverConfig::Type::kCvode, 500), 0);
+}
+
 // The observers in the canonical loop: each estimate drives a 50 Hz law
 // whose output is the observers' u (the discrete LESO reads its gains and
 // computes exp(-omega_o Ts) at every hit).
@@ -132,6 +134,8 @@ log: [leso.z, dleso.z, neso.z]
 TEST(AllocationTest, MajorStepWithObserversAllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kObservers, SolverConfig::Type::kCvode, 500), 0);
   EXPECT_EQ(AllocationsPerSteps(kObservers, SolverConfig::Type::kOde4, 500), 0);
+}
+
 // The three control laws at 50 Hz on a double integrator x'' = b u with a
 // perfect observer z = [x, x', 0]; smc drives the plant, smc_neso and
 // ladrc see the same signals.
