@@ -7,13 +7,12 @@
 #include "blocks/gain.h"
 #include "blocks/integrator.h"
 #include "blocks/itae.h"
-#include "blocks/mixer.h"
 #include "blocks/ladrc.h"
-#include "blocks/mux.h"
-#include "blocks/piecewise.h"
 #include "blocks/leso.h"
+#include "blocks/mixer.h"
 #include "blocks/mux.h"
 #include "blocks/neso.h"
+#include "blocks/piecewise.h"
 #include "blocks/product.h"
 #include "blocks/quadrotor_attitude.h"
 #include "blocks/ramp.h"
@@ -41,13 +40,12 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
   registry.Register(Itae::Describe(), &Itae::Make);
-  registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
-  registry.Register(Mux::Describe(), &Mux::Make);
-  registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
+  registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Neso::Describe(), &Neso::Make);
+  registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);

@@ -37,7 +37,6 @@ const std::map<std::string, Case>& Cases() {
       {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
       {"piecewise", {"width: 2, points: [[0, 1], [1, 2]]", 2, {}}},
       {"leso", {"width: 2, omega_o: 40, b: 10.6", 2, {{"y", 2}, {"u", 2}}}},
-      {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
       {"neso",
        {"width: 2, beta1: 120, beta2: 480, beta3: 2025, b0: 10.6", 2, {{"y", 2}, {"u", 2}}}},
       {"product", {"width: 2", 2, {{"u0", 2}, {"u1", 2}}}},
