@@ -3,7 +3,7 @@
 #   make test   installs what is missing, builds, runs the whole suite
 BUILD ?= build
 JOBS ?= $(shell nproc)
-DEMO ?= diagrams/mixed_rate_servo.yaml
+DEMO ?= diagrams/fig3_smc_leso.yaml
 
 # Debian packages the build needs (found by CMake's find_package).
 PACKAGES = cmake ninja-build g++ make libeigen3-dev libsundials-dev libyaml-cpp-dev \

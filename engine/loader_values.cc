@@ -38,7 +38,7 @@ bool ScalarToNumber(const std::string& text, const std::string& unit, const Sour
   }
   if (unit != "any") {
     Dimension want;  // dimensionless unless a unit is given
-    if (!unit.empty()) want = ParseUnit(unit, nullptr)->dimension;
+    if (!unit.empty()) want = ParseUnit(unit, nullptr).value().dimension;  // checked at registration
     if (!(parsed->dimension == want)) {
       errors.Add(ErrorKind::kBadUnit, loc,
                  what + ": '" + text + "' is in " + parsed->dimension.ToString() + ", expected " +

@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "engine/units.h"
+
 
 namespace blockflow {
 
@@ -28,6 +30,11 @@ void BlockRegistry::Register(BlockDescriptor descriptor, BlockFactory factory) {
         throw std::invalid_argument(name + "." + p.name + ": the default '" + p.default_value +
                                     "' is not YAML (" + e.msg + ")");
       }
+    }
+    if (!p.unit.empty() && p.unit != "any") {
+      std::string error;
+      if (!ParseUnit(p.unit, &error))
+        throw std::invalid_argument(name + "." + p.name + ": unit '" + p.unit + "': " + error);
     }
     if (p.required && !p.default_value.empty())
       throw std::invalid_argument(name + "." + p.name + ": a required parameter has no default");

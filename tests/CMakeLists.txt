@@ -18,6 +18,7 @@ endfunction()
 blockflow_test_program(engine_tests engine)
 blockflow_test_program(blocks_tests blocks)
 blockflow_test_program(solver_tests solvers)
+blockflow_test_program(diagram_tests diagrams)
 
 # Counting allocations replaces the global operator new, so this test has a
 # program of its own.

@@ -183,28 +183,53 @@ int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::o
   }
   const BlockDescriptor& d = t->descriptor;
   os << d.type << ": " << d.summary << "\n";
-  if (!d.equations.empty()) os << "\n  " << d.equations << "\n";
-  auto ports = [&](const char* title, const std::vector<PortSpec>& list) {
-    if (list.empty()) return;
-    os << "\n" << title << ":\n";
-    for (const PortSpec& p : list)
-      os << "  " << std::left << std::setw(14) << p.name << std::setw(18) << ("width " + p.width)
-         << (p.optional ? "optional, reads 0 when unconnected. " : "") << p.doc << "\n";
-  };
-  ports("inputs", d.inputs);
-  ports("outputs", d.outputs);
-  os << "\nparameters:\n";
-  for (const ParamSpec& p : d.params) {
-    std::string unit = p.unit.empty() ? "-" : p.unit;
-    std::string def = p.required ? "required" : (p.default_value.empty() ? "none" : "default " + p.default_value);
-    std::string extra = p.constraint.ToString();
-    if (!p.choices.empty()) {
-      extra = "one of";
-      for (const std::string& c : p.choices) extra += " " + c;
-    }
-    os << "  " << std::left << std::setw(14) << p.name << std::setw(13) << TypeName(p.type)
-       << std::setw(9) << unit << std::setw(20) << def << std::setw(10) << extra << p.doc << "\n";
+  if (!d.equations.empty()) {
+    os << "\n";
+    std::istringstream lines(d.equations);
+    for (std::string line; std::getline(lines, line);) os << "  " << line << "\n";
   }
+  // Prints rows as columns as wide as their widest cell, two spaces apart.
+  auto table = [&](const char* title, const std::vector<std::vector<std::string>>& rows) {
+    if (rows.empty()) return;
+    os << "\n" << title << ":\n";
+    std::vector<size_t> widths;
+    for (const auto& row : rows)
+      for (size_t c = 0; c < row.size(); ++c) {
+        if (widths.size() <= c) widths.push_back(0);
+        widths[c] = std::max(widths[c], row[c].size());
+      }
+    for (const auto& row : rows) {
+      std::string line = " ";
+      for (size_t c = 0; c < row.size(); ++c) {
+        line += " " + row[c];
+        if (c + 1 < row.size()) line += std::string(widths[c] - row[c].size() + 1, ' ');
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      os << line << "\n";
+    }
+  };
+  auto ports = [&](const std::vector<PortSpec>& list) {
+    std::vector<std::vector<std::string>> rows;
+    for (const PortSpec& p : list)
+      rows.push_back({p.name, "[" + p.width + "]",
+                      (p.optional ? "optional, reads 0 when unconnected. " : "") + p.doc});
+    return rows;
+  };
+  table("inputs", ports(d.inputs));
+  table("outputs", ports(d.outputs));
+  std::vector<std::vector<std::string>> params = {
+      {"name", "type", "unit", "default", "constraint", "meaning"}};
+  for (const ParamSpec& p : d.params) {
+    std::string def = p.required ? "required" : (p.default_value.empty() ? "-" : p.default_value);
+    std::string constraint = p.constraint.ToString();
+    if (!p.choices.empty()) {
+      constraint = "one of:";
+      for (const std::string& c : p.choices) constraint += " " + c;
+    }
+    params.push_back({p.name, TypeName(p.type), p.unit.empty() ? "-" : p.unit, def,
+                      constraint.empty() ? "-" : constraint, p.doc});
+  }
+  table("parameters", params);
   return 0;
 }
 

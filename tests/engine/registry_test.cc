@@ -21,6 +21,14 @@ TEST(RegistryTest, ADefaultThatIsNotYamlIsRefusedAtRegistration) {
   EXPECT_THROW(r.Register(d, &Constant::Make), std::invalid_argument);
 }
 
+TEST(RegistryTest, AUnitThatDoesNotParseIsRefusedAtRegistration) {
+  BlockRegistry r;
+  BlockDescriptor d = Constant::Describe();
+  d.type = "broken";
+  d.params[0].unit = "furlong/fortnight";
+  EXPECT_THROW(r.Register(d, &Constant::Make), std::invalid_argument);
+}
+
 TEST(RegistryTest, VectorTypesGetAWidthParameter) {
   BlockRegistry r = BuiltinBlockRegistry();
   ASSERT_TRUE(r.Find("gain"));
