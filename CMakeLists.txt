@@ -38,6 +38,13 @@ file(GLOB BLOCKFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/cli
 add_executable(blockflow ${BLOCKFLOW_CLI_SOURCES})
 target_link_libraries(blockflow PRIVATE blockflow_engine CLI11::CLI11)
 
+# Registers a diagram test file (*.test.yaml) in ctest: it runs
+# `blockflow test FILE`, which fails when an expectation does not hold.
+function(blockflow_add_diagram_test NAME FILE)
+  add_test(NAME ${NAME} COMMAND blockflow test ${FILE})
+  set_tests_properties(${NAME} PROPERTIES LABELS diagram)
+endfunction()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

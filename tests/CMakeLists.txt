@@ -27,3 +27,10 @@ target_link_libraries(allocation_test PRIVATE blockflow_engine GTest::gtest)
 target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME allocation_test COMMAND allocation_test)
 add_subdirectory(cli)
+
+# Malformed diagrams and failing runs, each with the error it must give.
+foreach(dir bad_diagrams failing_runs fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
