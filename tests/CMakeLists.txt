@@ -34,3 +34,10 @@ foreach(dir bad_diagrams failing_runs fuzz)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The shipped diagrams' tests, one ctest each, and the runner's own lag test.
+file(GLOB shipped_diagram_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/diagrams/tests/*.test.yaml)
+foreach(file ${shipped_diagram_tests} ${CMAKE_CURRENT_SOURCE_DIR}/diagram_tests/lag.test.yaml)
+  get_filename_component(stem ${file} NAME_WE)
+  blockflow_add_diagram_test(diagram.${stem} ${file})
+endforeach()

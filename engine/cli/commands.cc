@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "engine/diagram_test.h"
 #include "engine/log_sink.h"
 #include "engine/metrics.h"
 #include "engine/units.h"
@@ -144,6 +145,42 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
        << st.std * scale << std::setw(15) << st.rms * scale << "\n";
   }
   return 0;
+}
+
+int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostream& os) {
+  std::vector<std::string> files = FindDiagramTests(args.paths);
+  if (files.empty())
+    throw InputError(ErrorKind::kIncludeMissing, SourceLoc{},
+                     "no *.test.yaml files found in the given paths");
+  std::vector<DiagramTestResult> results;
+  DiagramTestOptions options;
+  options.update_golden = args.update_golden;
+  bool bad_input = false;
+  int failed_files = 0;
+  size_t expectations = 0, failed = 0;
+  for (const std::string& file : files) {
+    try {
+      DiagramTestResult r = RunDiagramTest(file, registry, options);
+      PrintDiagramTestResult(r, os);
+      failed_files += !r.passed();
+      expectations += r.expectations.size();
+      for (const ExpectationResult& e : r.expectations) failed += !e.passed;
+      results.push_back(std::move(r));
+    } catch (const InputError& e) {
+      std::cerr << e.what() << "\n";
+      bad_input = true;
+      DiagramTestResult r;
+      r.file = file;
+      r.name = file;
+      r.failure = e.what();
+      results.push_back(std::move(r));
+    }
+  }
+  os << files.size() << " test files, " << expectations << " expectations, " << failed
+     << " failed" << (bad_input ? ", some files are bad input" : "") << "\n";
+  if (!args.junit.empty()) WriteJUnit(results, args.junit);
+  if (bad_input) return 2;
+  return failed_files > 0 ? 1 : 0;
 }
 
 namespace {

@@ -32,6 +32,15 @@ struct StatsArgs {
 
 int StatsCommand(const StatsArgs& args, std::ostream& os);
 
+struct TestArgs {
+  std::vector<std::string> paths;  // test files or directories
+  std::string junit;               // JUnit XML to write
+  bool update_golden = false;
+};
+
+// 0 when every expectation holds, 1 when one fails, 2 on bad input.
+int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostream& os);
+
 int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os);
 
 }  // namespace blockflow

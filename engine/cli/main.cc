@@ -4,6 +4,7 @@
 //                              [--t-end T] [--out FILE.csv]
 //   blockflow check DIAGRAM.yaml
 //   blockflow blocks [TYPE]
+//   blockflow test PATH... [--junit FILE.xml] [--update-golden]
 //   blockflow stats FILE.csv --signal NAME [--from T0] [--to T1] [--minus X] [--unit U]
 //
 // Exit codes: 0 success, 1 a simulation failure, 2 bad input.
@@ -50,6 +51,12 @@ int main(int argc, char** argv) {
                         "subtract a value (\"57 deg\") or a column; one, or one per column");
   stats_cmd->add_option("--unit", stats.unit, "print in this unit, e.g. deg");
 
+  TestArgs test;
+  CLI::App* test_cmd = app.add_subcommand("test", "Run diagram tests (*.test.yaml files, or directories of them)");
+  test_cmd->add_option("paths", test.paths, "test files or directories")->required();
+  test_cmd->add_option("--junit", test.junit, "write JUnit XML here");
+  test_cmd->add_flag("--update-golden", test.update_golden, "rewrite golden CSVs from this run");
+
   std::string type;
   CLI::App* blocks_cmd = app.add_subcommand("blocks", "List the block types, or describe one");
   blocks_cmd->add_option("type", type, "a block type");
@@ -67,6 +74,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return CheckCommand(check_diagram, check_load, registry);
     if (*blocks_cmd) return BlocksCommand(type, registry, std::cout);
     if (*stats_cmd) return StatsCommand(stats, std::cout);
+    if (*test_cmd) return TestCommand(test, registry, std::cout);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -37,3 +37,12 @@ cli_test(stats_over_a_window 0 "a\\.y\\[0\\] +3 +1\\.66667 +2\\.0548 +2\\.64575"
 cli_test(stats_minus_a_column 0 "a\\.y\\[0\\] +3 +0\\.666667"
          -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0] --from 1 --to 3 --minus a.y[1])
 cli_test(stats_unknown_signal 2 "did you mean 'a\\.y\\[0\\]'" -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[9])
+# blockflow test: the shipped diagrams pass; a broken expectation fails with
+# its measured value (exit 1); a malformed test file is bad input (exit 2).
+cli_test(test_shipped_diagrams_pass 0 "^5 test files, [0-9]+ expectations, 0 failed$"
+         -- ${CLI} test ${DIAGRAMS} --junit ${OUT}/diagrams.junit.xml)
+cli_test(test_broken_expectation_fails 1 "FAIL  final lag\\.y  measured 0\\.999955, expected 2 \\+- 0\\.01"
+         "PASS  final lag\\.y" "1 failed" -- ${CLI} test ${CMAKE_SOURCE_DIR}/tests/diagram_tests/broken_expectation.test.yaml)
+cli_test(test_bad_field_is_bad_input 2 "bad_field\\.test\\.yaml:6:5: error\\[unknown-key\\]"
+         -- ${CLI} test ${CMAKE_SOURCE_DIR}/tests/diagram_tests/bad_field.test.yaml)
+cli_test(test_missing_path_is_bad_input 2 "no such file" -- ${CLI} test ${HERE}/nowhere)
