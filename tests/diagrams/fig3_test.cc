@@ -7,9 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/simulator.h"
+#include "engine/testing.h"
 
 namespace blockflow {
 namespace {
@@ -20,36 +18,19 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const double kRef[3] = {57 * kDeg, -86 * kDeg, 115 * kDeg};
 const double kB[3] = {1 / 0.094, 1 / 0.094, 1 / 0.086};
 
-struct DiagramRun {
-  LoadedDiagram loaded;
-  MemorySink sink;
-  std::vector<std::string> columns;
-};
-
 // Runs a diagram; `extra` names more signals to log after the diagram's own.
 DiagramRun RunDiagram(const std::string& file, const LoadOptions& options = {},
-               const std::vector<std::string>& extra = {}) {
-  BlockRegistry registry = BuiltinBlockRegistry();
-  DiagramRun r;
-  r.loaded = LoadDiagram(file, registry, options);
-  const Diagram& d = *r.loaded.diagram;
-  std::vector<PortRef> log = r.loaded.log_signals;
-  for (const std::string& name : extra) {
-    size_t dot = name.rfind('.');
-    int b = d.FindBlock(name.substr(0, dot));
-    EXPECT_GE(b, 0) << name;
-    log.push_back({b, d.block(b).FindOutput(name.substr(dot + 1))});
-  }
-  Simulator sim(d, r.loaded.options);
-  sim.SetLog(log, &r.sink);
-  sim.Run();
+                      const std::vector<std::string>& extra = {}) {
+  DiagramRun r(file, options);
+  for (const std::string& name : extra) r.Log(name);
+  r.Run();
   return r;
 }
 
 double At(const DiagramRun& r, size_t row, const std::string& column) {
-  int c = r.sink.FindColumn(column);
+  int c = r.sink().FindColumn(column);
   EXPECT_GE(c, 0) << column;
-  return r.sink.value(row, c);
+  return r.sink().value(row, c);
 }
 
 std::vector<std::string> ExpectedColumns() {
@@ -76,8 +57,8 @@ std::array<double, 3> DisturbanceTrackingRatio(const DiagramRun& r) {
   std::array<double, 3> ratio{};
   for (int axis = 0; axis < 3; ++axis) {
     double err = 0, sig = 0;
-    for (size_t row = 0; row < r.sink.num_rows(); ++row) {
-      if (r.sink.times()[row] < 2.0) continue;
+    for (size_t row = 0; row < r.sink().num_rows(); ++row) {
+      if (r.sink().times()[row] < 2.0) continue;
       const std::string i = "[" + std::to_string(axis) + "]";
       const double f = At(r, row, "plant.accel" + i) - kB[axis] * At(r, row, "rotors.tau" + i);
       const double z3 = At(r, row, "observer.z[" + std::to_string(3 * axis + 2) + "]");
@@ -93,14 +74,14 @@ class Fig3Test : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Fig3Test, RunsTenSecondsAndLogsThePapersColumnsAtEveryHit) {
   DiagramRun r = RunDiagram(kDiagrams + GetParam() + ".yaml");
-  EXPECT_EQ(r.sink.columns(), ExpectedColumns());
-  ASSERT_EQ(r.sink.num_rows(), 501u);
-  for (size_t k = 0; k < r.sink.num_rows(); ++k) EXPECT_EQ(r.sink.times()[k], k * 0.02);
+  EXPECT_EQ(r.sink().columns(), ExpectedColumns());
+  ASSERT_EQ(r.sink().num_rows(), 501u);
+  for (size_t k = 0; k < r.sink().num_rows(); ++k) EXPECT_EQ(r.sink().times()[k], k * 0.02);
 }
 
 TEST_P(Fig3Test, AnglesEndWithinTwoDegreesOfTheirReferences) {
   DiagramRun r = RunDiagram(kDiagrams + GetParam() + ".yaml");
-  const size_t last = r.sink.num_rows() - 1;
+  const size_t last = r.sink().num_rows() - 1;
   for (int axis = 0; axis < 3; ++axis) {
     const double angle = At(r, last, "plant.angles[" + std::to_string(axis) + "]");
     EXPECT_LT(std::fabs(angle - kRef[axis]), 2 * kDeg) << "axis " << axis;
@@ -137,18 +118,18 @@ TEST(Fig3WiringTest, SwappingTheControllerByOverlayEqualsTheLadrcDiagram) {
   overlay.overlay_files = {kExamples + "ladrc_ctrl.params.yaml"};
   DiagramRun swapped = RunDiagram(kDiagrams + "fig3_smc_leso.yaml", overlay);
   DiagramRun ladrc = RunDiagram(kDiagrams + "fig3_ladrc.yaml");
-  ASSERT_EQ(swapped.sink.num_rows(), ladrc.sink.num_rows());
-  for (size_t row = 0; row < ladrc.sink.num_rows(); ++row)
-    for (size_t c = 0; c < ladrc.sink.columns().size(); ++c)
-      ASSERT_EQ(swapped.sink.value(row, c), ladrc.sink.value(row, c)) << row << " " << c;
+  ASSERT_EQ(swapped.sink().num_rows(), ladrc.sink().num_rows());
+  for (size_t row = 0; row < ladrc.sink().num_rows(); ++row)
+    for (size_t c = 0; c < ladrc.sink().columns().size(); ++c)
+      ASSERT_EQ(swapped.sink().value(row, c), ladrc.sink().value(row, c)) << row << " " << c;
 }
 
 TEST(Fig3WiringTest, OneChannelWrittenOnceAndUsedThreeTimesMatchesTheVectorDiagram) {
   DiagramRun vector = RunDiagram(kDiagrams + "fig3_smc_leso.yaml");
   DiagramRun channels = RunDiagram(kDiagrams + "fig3_smc_leso_channels.yaml");
-  ASSERT_EQ(vector.sink.num_rows(), channels.sink.num_rows());
+  ASSERT_EQ(vector.sink().num_rows(), channels.sink().num_rows());
   double worst = 0;
-  for (size_t row = 0; row < vector.sink.num_rows(); ++row)
+  for (size_t row = 0; row < vector.sink().num_rows(); ++row)
     for (int axis = 0; axis < 3; ++axis) {
       const std::string i = "[" + std::to_string(axis) + "]";
       worst = std::max(worst, std::fabs(At(vector, row, "plant.angles" + i) -
