@@ -56,6 +56,16 @@ void Context::SetParameterElement(int block, int param, int index, double value)
   params_[diagram_->ParameterOffset(block, param) + index] = value;
 }
 
+void Context::ResetParameters() {
+  for (int b = 0; b < diagram_->num_blocks(); ++b) {
+    const Block& block = diagram_->block(b);
+    for (int p = 0; p < block.num_parameters(); ++p) {
+      const std::vector<double>& v = block.parameter(p).value;
+      std::copy(v.begin(), v.end(), params_.data() + diagram_->ParameterOffset(b, p));
+    }
+  }
+}
+
 void Context::ResetState() {
   time_ = 0.0;
   for (int b = 0; b < diagram_->num_blocks(); ++b) {

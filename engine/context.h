@@ -51,6 +51,9 @@ class Context {
   void SetParameter(int block, int param, std::span<const double> value);
   void SetParameterElement(int block, int param, int index, double value);
 
+  // Sets every parameter back to the value its block was built with.
+  void ResetParameters();
+
   // Sets time to 0 and every state to its initial value, from the current
   // parameters.
   void ResetState();

@@ -271,7 +271,7 @@ bool Simulator::StepOnce() {
 }
 
 void Simulator::Run() {
-  if (!initialized_) Initialize();
+  Initialize();
   while (StepOnce()) {
   }
 }

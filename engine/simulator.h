@@ -91,7 +91,8 @@ class Simulator final : private OdeSystem {
   // Performs the next major step and integrates to the one after. Returns
   // false once the step at t_end has been done.
   bool StepOnce();
-  // Initialize() if needed, then steps until t_end; finishes the log.
+  // Initialize(), then steps until t_end; finishes the log. A simulator
+  // may Run() many times (with new parameters in its context).
   void Run();
 
   double time() const { return t_major_; }
