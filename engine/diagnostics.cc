@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace blockflow {
@@ -47,18 +48,6 @@ std::string_view ErrorKindName(ErrorKind kind) {
 
 namespace {
 
-std::string JoinReport(const std::vector<Diagnostic>& ds) {
-  std::string out;
-  for (const Diagnostic& d : ds) {
-    if (!out.empty()) out += '\n';
-    out += FormatDiagnostic(d);
-  }
-  if (ds.size() > 1) {
-    out += "\n" + std::to_string(ds.size()) + " errors";
-  }
-  return out;
-}
-
 // The given 1-based line of a file, or "" if it cannot be read. Files are
 // small (the loader refuses large ones), so reading from the start is fine.
 std::string SourceLine(const std::string& file, int line) {
@@ -66,9 +55,58 @@ std::string SourceLine(const std::string& file, int line) {
   if (!in) return "";
   std::string text;
   for (int i = 1; i <= line && std::getline(in, text); ++i) {
-    if (i == line) return text.size() > 200 ? text.substr(0, 200) : text;
+    if (i == line) return text;
   }
   return "";
+}
+
+// "file:line:col: error[kind]: message", then the source line and a caret
+// under the column when `text` (the cited line) is known. Of a long line,
+// 200 characters around the column are shown.
+std::string Format(const Diagnostic& d, const std::string& text) {
+  constexpr size_t kShown = 200;
+  std::string out;
+  std::string where = d.loc.ToString();
+  if (!where.empty()) out += where + ": ";
+  out += "error[";
+  out += ErrorKindName(d.kind);
+  out += "]: " + d.message;
+  if (!text.empty()) {
+    const size_t col = std::clamp<size_t>(d.loc.column, 1, text.size() + 1);
+    const size_t first = text.size() > kShown && col > kShown / 2 ? col - kShown / 2 : 0;
+    const std::string lead = first > 0 ? "..." : "";
+    out += "\n  " + lead + text.substr(first, kShown) + "\n  " + std::string(lead.size(), ' ');
+    for (size_t i = first + 1; i < col; ++i) out += (text[i - 1] == '\t') ? '\t' : ' ';
+    out += '^';
+  }
+  return out;
+}
+
+bool HasSourceLine(const Diagnostic& d) { return d.loc.known() && !d.loc.file.empty(); }
+
+// The report of every diagnostic. The cited lines are read in one pass over
+// each file, so that a file with many mistakes is not read once per mistake.
+std::string JoinReport(const std::vector<Diagnostic>& ds) {
+  std::map<std::string, std::map<int, std::string>> lines;  // file -> line -> text
+  for (const Diagnostic& d : ds)
+    if (HasSourceLine(d)) lines[d.loc.file][d.loc.line];
+  for (auto& [file, wanted] : lines) {
+    std::ifstream in(file);
+    std::string text;
+    int n = 0;
+    for (auto it = wanted.begin(); it != wanted.end() && std::getline(in, text);) {
+      if (++n == it->first) (it++)->second = text;
+    }
+  }
+  std::string out;
+  for (const Diagnostic& d : ds) {
+    if (!out.empty()) out += '\n';
+    out += Format(d, HasSourceLine(d) ? lines[d.loc.file][d.loc.line] : std::string());
+  }
+  if (ds.size() > 1) {
+    out += "\n" + std::to_string(ds.size()) + " errors";
+  }
+  return out;
 }
 
 }  // namespace
@@ -86,22 +124,7 @@ bool InputError::Has(ErrorKind kind) const {
 }
 
 std::string FormatDiagnostic(const Diagnostic& d) {
-  std::string out;
-  std::string where = d.loc.ToString();
-  if (!where.empty()) out += where + ": ";
-  out += "error[";
-  out += ErrorKindName(d.kind);
-  out += "]: " + d.message;
-  if (d.loc.known() && !d.loc.file.empty()) {
-    std::string text = SourceLine(d.loc.file, d.loc.line);
-    if (!text.empty()) {
-      out += "\n  " + text + "\n  ";
-      int col = std::min<int>(d.loc.column, static_cast<int>(text.size()) + 1);
-      for (int i = 1; i < col; ++i) out += (text[i - 1] == '\t') ? '\t' : ' ';
-      out += '^';
-    }
-  }
-  return out;
+  return Format(d, HasSourceLine(d) ? SourceLine(d.loc.file, d.loc.line) : std::string());
 }
 
 void DiagnosticList::ThrowIfAny() {

@@ -128,6 +128,9 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   }
   std::vector<PortRef> drivers(num_inputs);
   std::vector<const SourceLoc*> driver_loc(num_inputs, nullptr);
+  // Inputs that some wire names, even a wire refused below (an unknown
+  // source, a width mismatch): those are not also reported as unconnected.
+  std::vector<bool> wired(num_inputs, false);
 
   // Wires.
   auto find_block = [&](const std::string& name, const SourceLoc& loc) -> int {
@@ -160,6 +163,8 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
                        ") has no input '" + w.to_port + "'" +
                        Suggest(w.to_port, PortNames(b, true)) +
                        "; its inputs are: " + PortList(b, true));
+      else
+        wired[input_begin[tb] + tp] = true;
     }
     if (fp < 0 || tp < 0) continue;
     const int out_w = blocks_[fb].block->output(fp).width;
@@ -188,7 +193,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   for (int b = 0; b < nb; ++b) {
     const Block& block = *blocks_[b].block;
     for (int i = 0; i < block.num_inputs(); ++i) {
-      if (drivers[input_begin[b] + i].block < 0 && !block.input(i).optional)
+      if (!wired[input_begin[b] + i] && !block.input(i).optional)
         errors.Add(ErrorKind::kNotDriven, blocks_[b].loc,
                    "input " + block.name() + "." + block.input(i).name +
                        " (width " + std::to_string(block.input(i).width) +

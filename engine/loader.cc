@@ -144,6 +144,9 @@ void Elaborator::Parameters(const RawDiagram& raw,
 void Elaborator::Subsystem(const RawBlock& rb, const RawDiagram& raw, const std::string& prefix,
                            const Scope& scope, std::vector<std::string>& stack, Flat& flat) {
   const std::string flat_id = prefix + rb.id;
+  // Declared even if it cannot be included, so that the wires to it are not
+  // reported again as wires to a block that does not exist.
+  flat.declared.insert(flat_id);
   const RawEntry* file = nullptr;
   const RawEntry* params = nullptr;
   for (const RawEntry& p : rb.params) {
@@ -200,7 +203,6 @@ void Elaborator::Subsystem(const RawBlock& rb, const RawDiagram& raw, const std:
   stack.push_back(key);
   Exposure exposure;
   exposure.loc = rb.loc;
-  flat.declared.insert(flat_id);
   Run(sub, flat_id + "/", overrides, stack, flat, &exposure, nullptr);
   stack.pop_back();
   flat.subsystems[flat_id] = std::move(exposure);
@@ -587,16 +589,24 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   if (raw.log_dt) sim.log_dt = TimeValue(*raw.log_dt, scope, "log_dt", false, errors, 0.0);
   std::vector<std::pair<std::string, SourceLoc>> log_names;
   if (raw.log) {
+    // Nodes are rebound with reset(): assigning one would overwrite the node
+    // it refers to, in the diagram's tree.
     YAML::Node list = raw.log->value;
+    SourceLoc list_loc = raw.log->value_loc();
     if (list.IsMap()) {
+      YAML::Node signals;
       for (const RawEntry& p : MapEntries(list, raw.log->origin, "log", errors)) {
-        if (p.key == "signals") list = p.value;
-        else if (p.key == "log_dt") sim.log_dt = TimeValue(p, scope, "log_dt", false, errors, 0.0);
-        else
+        if (p.key == "signals") {
+          signals.reset(p.value);
+          list_loc = p.value_loc();
+        } else if (p.key == "log_dt") {
+          sim.log_dt = TimeValue(p, scope, "log_dt", false, errors, 0.0);
+        } else {
           errors.Add(ErrorKind::kUnknownKey, p.loc(),
                      "unknown key '" + p.key + "' in log: (expected signals and log_dt)");
+        }
       }
-      if (list.IsMap()) list = YAML::Node();
+      list.reset(signals);
     }
     if (list.IsSequence()) {
       for (const YAML::Node& s : list) {
@@ -604,9 +614,9 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         else errors.Add(ErrorKind::kBadValue, LocOf(s, raw.log->origin), "a logged signal is block.port");
       }
     } else if (list.IsScalar()) {
-      log_names.push_back({list.Scalar(), raw.log->value_loc()});
+      log_names.push_back({list.Scalar(), list_loc});
     } else if (list.IsDefined() && !list.IsNull()) {
-      errors.Add(ErrorKind::kBadValue, raw.log->value_loc(),
+      errors.Add(ErrorKind::kBadValue, list_loc,
                  "log: must be a list of block.port, or {signals: [...], log_dt: T}");
     }
   }

@@ -1,5 +1,8 @@
 #include "engine/loader_raw.h"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +18,58 @@ namespace {
 const std::vector<std::string> kTopKeys = {
     "file_format", "name", "description", "t_end", "solver", "parameters", "blocks",
     "connections", "log", "log_dt", "inputs", "outputs"};
+
+// Remembers where the last list or map opened. yaml-cpp's depth guard
+// (YAML::DeepRecursion) reports where its scanner had got to, which for
+// nested flow collections is their end, often the end of the file; the
+// innermost collection opened before the guard tripped is the place to cite.
+class LastOpening final : public YAML::EventHandler {
+ public:
+  YAML::Mark mark = YAML::Mark::null_mark();
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override { mark = m; }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override { mark = m; }
+  void OnMapEnd() override {}
+};
+
+SourceLoc LocOfMark(const std::string& file, const YAML::Mark& m) {
+  return m.line >= 0 ? SourceLoc{file, m.line + 1, m.column + 1} : SourceLoc{file};
+}
+
+// Parses YAML text; a syntax error is reported at its place in `label`.
+bool ParseText(const std::string& text, const std::string& label, YAML::Node* root,
+               DiagnosticList& errors) {
+  try {
+    *root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // Parse again, events only, to find the innermost opening; the parser
+    // stops at the same depth, so this is bounded too.
+    LastOpening last;
+    std::istringstream in(text);
+    try {
+      YAML::Parser parser(in);
+      parser.HandleNextDocument(last);
+    } catch (const YAML::Exception&) {
+    }
+    errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, last.mark.line >= 0 ? last.mark : e.mark),
+               "YAML syntax: lists and maps nested " + std::to_string(e.depth()) +
+                   " deep, more than the parser allows");
+    return false;
+  } catch (const YAML::Exception& e) {
+    errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, e.mark), "YAML syntax: " + e.msg);
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -42,7 +97,7 @@ bool ReadYaml(const std::string& path, size_t max_bytes, const SourceLoc& cited_
   }
   auto size = fs::file_size(path, ec);
   if (!ec && size > max_bytes) {
-    errors.Add(ErrorKind::kFileTooLarge, SourceLoc{path},
+    errors.Add(ErrorKind::kFileTooLarge, SourceLoc{path, 1, 1},
                "the file is " + std::to_string(size) + " bytes; diagrams are limited to " +
                    std::to_string(max_bytes) + " bytes");
     return false;
@@ -55,15 +110,7 @@ bool ReadYaml(const std::string& path, size_t max_bytes, const SourceLoc& cited_
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string text = ss.str();
-  try {
-    *root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    SourceLoc loc{path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                  e.mark.column >= 0 ? e.mark.column + 1 : 0};
-    errors.Add(ErrorKind::kYamlSyntax, loc, "YAML syntax: " + e.msg);
-    return false;
-  }
+  if (!ParseText(ss.str(), path, root, errors)) return false;
   if (!root->IsDefined() || root->IsNull()) {
     errors.Add(ErrorKind::kEmptyFile, SourceLoc{path, 1, 1},
                "the file is empty; a diagram starts with 'file_format: 1'");
@@ -74,14 +121,7 @@ bool ReadYaml(const std::string& path, size_t max_bytes, const SourceLoc& cited_
 
 bool ParseYamlText(const std::string& text, const std::string& label, YAML::Node* root,
                    DiagnosticList& errors) {
-  try {
-    *root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    SourceLoc loc{label, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                  e.mark.column >= 0 ? e.mark.column + 1 : 0};
-    errors.Add(ErrorKind::kYamlSyntax, loc, "YAML syntax: " + e.msg);
-    return false;
-  }
+  if (!ParseText(text, label, root, errors)) return false;
   if (!root->IsDefined() || root->IsNull()) {
     errors.Add(ErrorKind::kEmptyFile, SourceLoc{label, 1, 1},
                "the text is empty; a diagram starts with 'file_format: 1'");
@@ -217,18 +257,45 @@ std::string Describe(const YAML::Node& n) {
 // ---------------------------------------------------------------------------
 // Overlays and --set.
 
+namespace {
+
+// Overrides put a copy of an entry in place of another. YAML::Node's
+// assignment does not rebind a node: it gives the node it refers to the
+// other's value, so every alias of that node would change too (`kd: *gain`
+// would follow `--set kp=2`). Entries are replaced by rebinding their nodes.
+void Replace(RawEntry& to, const RawEntry& from) {
+  to.key = from.key;
+  to.key_node.reset(from.key_node);
+  to.value.reset(from.value);
+  to.origin = from.origin;
+}
+
+void Replace(std::optional<RawEntry>& to, const std::optional<RawEntry>& from) {
+  to.reset();
+  if (from) to.emplace(*from);
+}
+
+void Replace(RawBlock& to, const RawBlock& from) {
+  to.id = from.id;
+  to.loc = from.loc;
+  Replace(to.type, from.type);
+  std::vector<RawEntry>(from.params).swap(to.params);
+}
+
+}  // namespace
+
 void ApplyOverlay(const RawDiagram& overlay, RawDiagram& base, DiagnosticList& errors) {
   for (const RawEntry& p : overlay.parameters) {
     auto it = std::find_if(base.parameters.begin(), base.parameters.end(),
                            [&](const RawEntry& e) { return e.key == p.key; });
-    if (it != base.parameters.end()) *it = p;
+    if (it != base.parameters.end()) Replace(*it, p);
     else base.parameters.push_back(p);
   }
   for (const RawBlock& ob : overlay.blocks) {
     auto it = std::find_if(base.blocks.begin(), base.blocks.end(),
                            [&](const RawBlock& b) { return b.id == ob.id; });
     if (ob.type) {
-      if (it != base.blocks.end()) *it = ob;
+      if (it != base.blocks.end()) Replace(*it, ob);
       else base.blocks.push_back(ob);
       continue;
     }
@@ -245,14 +312,14 @@ void ApplyOverlay(const RawDiagram& overlay, RawDiagram& base, DiagnosticList& e
     for (const RawEntry& p : ob.params) {
       auto pit = std::find_if(it->params.begin(), it->params.end(),
                               [&](const RawEntry& e) { return e.key == p.key; });
-      if (pit != it->params.end()) *pit = p;
+      if (pit != it->params.end()) Replace(*pit, p);
       else it->params.push_back(p);
     }
   }
-  if (overlay.t_end) base.t_end = overlay.t_end;
-  if (overlay.solver) base.solver = overlay.solver;
-  if (overlay.log) base.log = overlay.log;
-  if (overlay.log_dt) base.log_dt = overlay.log_dt;
+  if (overlay.t_end) Replace(base.t_end, overlay.t_end);
+  if (overlay.solver) Replace(base.solver, overlay.solver);
+  if (overlay.log) Replace(base.log, overlay.log);
+  if (overlay.log_dt) Replace(base.log_dt, overlay.log_dt);
   for (const RawEntry& c : overlay.connections) base.connections.push_back(c);
 }
 
@@ -286,7 +353,7 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
                      (close.empty() ? "" : " (did you mean '" + close + "'?)"));
       return;
     }
-    *it = RawEntry{path, key_node, value, origin};
+    Replace(*it, RawEntry{path, key_node, value, origin});
     return;
   }
   std::string block = path.substr(0, dot), param = path.substr(dot + 1);
@@ -303,7 +370,7 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
   }
   RawEntry entry{param, key_node, value, origin};
   if (param == "type") {
-    it->type = entry;
+    Replace(it->type, entry);
     return;
   }
   const bool subsystem = it->type && it->type->value.IsScalar() &&
@@ -316,13 +383,13 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
     if (pit != it->params.end() && pit->value.IsMap()) params = YAML::Clone(pit->value);
     params[param] = value;
     RawEntry p{"parameters", key_node, params, origin};
-    if (pit != it->params.end()) *pit = p;
+    if (pit != it->params.end()) Replace(*pit, p);
     else it->params.push_back(p);
     return;
   }
   auto pit = std::find_if(it->params.begin(), it->params.end(),
                           [&](const RawEntry& e) { return e.key == param; });
-  if (pit != it->params.end()) *pit = entry;
+  if (pit != it->params.end()) Replace(*pit, entry);
   else it->params.push_back(entry);
 }
 

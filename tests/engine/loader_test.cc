@@ -287,6 +287,69 @@ TEST_F(LoaderTest, SetOverridesABlockParameterOrADiagramParameter) {
   EXPECT_TRUE(Error(yaml, o).Has(ErrorKind::kUnknownParameter));
 }
 
+TEST_F(LoaderTest, OverridesDoNotChangeAnAliasOfTheValue) {
+  // kd is written as an alias of kp's value; overriding kp leaves kd alone.
+  const std::string yaml =
+      "file_format: 1\nparameters:\n  kp: &gain 0.8\n  kd: *gain\n"
+      "blocks:\n  p: {type: gain, k: \"= kp\"}\n  d: {type: gain, k: \"= kd\"}\n"
+      "  c: {type: constant}\nconnections: [c.y -> p.u, c.y -> d.u]\n";
+  LoadOptions o;
+  o.sets = {"kp=2"};
+  LoadedDiagram d = Load(yaml, o);
+  EXPECT_EQ(Parameter(d, "p", "k"), 2.0);
+  EXPECT_EQ(Parameter(d, "d", "k"), 0.8);
+}
+
+TEST_F(LoaderTest, AFailedIncludeIsReportedOnce) {
+  // Not again as "no block named 'law'" at each of its connections.
+  InputError e = Error(
+      "file_format: 1\nblocks:\n  c: {type: constant}\n"
+      "  law: {type: subsystem, file: no_such_law.yaml}\n  k: {type: gain}\n"
+      "connections:\n  - c.y -> law.e\n  - law.u -> k.u\n");
+  ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+  ExpectAt(e, ErrorKind::kIncludeMissing, 4, 32);
+}
+
+TEST_F(LoaderTest, AMiswiredInputIsNotAlsoReportedUnconnected) {
+  InputError e = Error(
+      "file_format: 1\nblocks:\n  c: {type: constant, value: [1, 2]}\n  k: {type: gain, width: 3}\n"
+      "  x: {type: integrator}\n  h: {type: zoh, sample_time: 0.1}\n"
+      "connections:\n  - c.y -> k.u\n  - x.yy -> h.u\n  - h.y -> x.u\n");
+  ExpectAt(e, ErrorKind::kWidthMismatch, 8, 5);
+  ExpectAt(e, ErrorKind::kUnknownPort, 9, 5);
+  EXPECT_FALSE(e.Has(ErrorKind::kNotDriven)) << e.what();
+}
+
+TEST_F(LoaderTest, DeepNestingIsASyntaxErrorAtTheInnermostList) {
+  // yaml-cpp's depth guard stops the parser; the error cites the innermost
+  // list opened before it, on line 2, not the end of the text.
+  const int depth = 10000;
+  InputError e = Error("file_format: 1\nblocks: " + std::string(depth, '[') + std::string(depth, ']') + "\n");
+  const Diagnostic* d = Find(e, ErrorKind::kYamlSyntax);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->loc.line, 2);
+  EXPECT_GT(d->loc.column, 9);
+  EXPECT_LT(d->loc.column, depth);
+  EXPECT_NE(d->message.find("nested"), std::string::npos) << d->message;
+}
+
+TEST_F(LoaderTest, LogSignalsMustBeAList) {
+  ExpectAt(Error("file_format: 1\nblocks:\n  s: {type: step}\nlog: {signals: {s: y}}\n"),
+           ErrorKind::kBadValue, 4, 16);
+}
+
+TEST_F(LoaderTest, ATooLargeFileIsRefusedAtItsFirstLine) {
+  LoadOptions o;
+  o.max_file_bytes = 100;
+  const std::string path = std::string(BLOCKFLOW_SOURCE_DIR) + "/diagrams/mixed_rate_servo.yaml";
+  try {
+    LoadDiagram(path, registry_, o);
+    ADD_FAILURE() << "a file larger than max_file_bytes loaded";
+  } catch (const InputError& e) {
+    ExpectAt(e, ErrorKind::kFileTooLarge, 1, 1);
+  }
+}
+
 TEST_F(LoaderTest, ContextParametersMayBeOverriddenPerRun) {
   LoadedDiagram d = Load("file_format: 1\nblocks:\n  k: {type: gain, k: [1, 2, 3]}\n"
                          "  c: {type: constant, value: [1, 1, 1]}\nconnections: [c.y -> k.u]\n");
