@@ -112,8 +112,12 @@ std::string JoinReport(const std::vector<Diagnostic>& ds) {
 }  // namespace
 
 InputError::InputError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(JoinReport(diagnostics)),
-      diagnostics_(std::move(diagnostics)) {}
+    : diagnostics_(std::move(diagnostics)) {}
+
+const char* InputError::what() const noexcept {
+  if (report_.empty()) report_ = JoinReport(diagnostics_);
+  return report_.c_str();
+}
 
 InputError::InputError(ErrorKind kind, SourceLoc loc, std::string message)
     : InputError(std::vector<Diagnostic>{{kind, std::move(loc), std::move(message)}}) {}

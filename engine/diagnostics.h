@@ -64,17 +64,21 @@ struct Diagnostic {
   std::string message;
 };
 
-// Several diagnostics, thrown together. what() is the formatted report.
-class InputError : public std::runtime_error {
+// Several diagnostics, thrown together. what() is the formatted report,
+// made (reading the cited source lines) the first time it is asked for, so
+// that errors caught and merged into a longer list cost nothing.
+class InputError : public std::exception {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics);
   InputError(ErrorKind kind, SourceLoc loc, std::string message);
 
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   bool Has(ErrorKind kind) const;
+  const char* what() const noexcept override;
 
  private:
   std::vector<Diagnostic> diagnostics_;
+  mutable std::string report_;
 };
 
 // Formats one diagnostic as

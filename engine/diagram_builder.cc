@@ -88,9 +88,8 @@ void DiagramBuilder::Connect(const std::string& from, const std::string& to,
 }
 
 const Block* DiagramBuilder::FindBlock(const std::string& name) const {
-  for (const Entry& e : blocks_)
-    if (e.block->name() == name) return e.block.get();
-  return nullptr;
+  auto it = index_.find(name);
+  return it == index_.end() ? nullptr : blocks_[it->second].block.get();
 }
 
 std::unique_ptr<Diagram> DiagramBuilder::Build() {
@@ -473,6 +472,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     if (d->layouts_[p.block].eval_class == EvalClass::kContinuous)
       d->continuous_outputs_.push_back(p);
   for (Entry& e : blocks_) d->blocks_.push_back(std::move(e.block));
+  index_.clear();
   d->index_ = std::move(index);
   blocks_.clear();
   wires_.clear();

@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/block.h"
@@ -33,6 +34,7 @@ class DiagramBuilder {
   template <class B>
   B* AddBlock(std::unique_ptr<B> block, SourceLoc loc = {}) {
     B* raw = block.get();
+    index_.emplace(raw->name(), static_cast<int>(blocks_.size()));
     blocks_.push_back({std::move(block), std::move(loc)});
     return raw;
   }
@@ -62,6 +64,7 @@ class DiagramBuilder {
   };
 
   std::vector<Entry> blocks_;
+  std::unordered_map<std::string, int> index_;  // the first block of each name
   std::vector<Wire> wires_;
 };
 
