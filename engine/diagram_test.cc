@@ -12,6 +12,7 @@
 #include "engine/loader_values.h"
 #include "engine/log_sink.h"
 #include "engine/metrics.h"
+#include "engine/study_file.h"
 #include "engine/simulator.h"
 #include "engine/testing.h"
 #include "engine/units.h"
@@ -74,71 +75,20 @@ std::string Suggestion(const std::string& name, const std::vector<std::string>& 
   return close.empty() ? "" : " (did you mean '" + close + "'?)";
 }
 
-std::string Resolve(const std::string& dir, const std::string& file) {
-  fs::path p(file);
-  return (p.is_relative() ? fs::path(dir) / p : p).lexically_normal().string();
-}
-
 TestFile ParseTestFile(const std::string& path) {
   DiagnosticList errors;
-  YAML::Node root;
-  if (!ReadYaml(path, 1u << 20, SourceLoc{}, ErrorKind::kIncludeMissing, &root, errors))
-    errors.ThrowIfAny();
+  YAML::Node root = ReadStudyFile(path, errors);
   const Origin origin{path};
   TestFile t;
   t.path = path;
   t.dir = fs::path(path).parent_path().string();
-  t.name = fs::path(path).filename().string();
-  if (!root.IsMap()) {
-    errors.Add(ErrorKind::kBadValue, LocOf(root, origin),
-               "a test file is a map with diagram: and expect:");
-    errors.ThrowIfAny();
-  }
-  const std::vector<std::string> keys = {"file_format", "name", "description", "diagram",
-                                         "set", "params", "t_end", "expect"};
-  bool has_format = false, has_diagram = false, has_expect = false;
+  std::vector<std::string> keys = StudyKeys();
+  keys.push_back("expect");
+  StudyHeader header;
+  bool has_expect = false;
   for (const RawEntry& e : MapEntries(root, origin, "the test file", errors)) {
-    auto scalars = [&](const char* what) {
-      std::vector<std::string> out;
-      if (e.value.IsScalar()) out.push_back(e.value.Scalar());
-      else if (e.value.IsSequence())
-        for (const YAML::Node& n : e.value) {
-          if (n.IsScalar()) out.push_back(n.Scalar());
-          else errors.Add(ErrorKind::kBadValue, LocOf(n, origin), std::string(what) + " items are text");
-        }
-      else errors.Add(ErrorKind::kBadValue, e.value_loc(), std::string(what) + " is a list");
-      return out;
-    };
-    if (e.key == "file_format") {
-      has_format = true;
-      if (!e.value.IsScalar() || e.value.Scalar() != "1")
-        errors.Add(ErrorKind::kFileFormat, e.value_loc(), "file_format must be 1");
-    } else if (e.key == "name") {
-      if (e.value.IsScalar()) t.name = e.value.Scalar();
-    } else if (e.key == "description") {
-    } else if (e.key == "diagram") {
-      has_diagram = true;
-      if (!e.value.IsScalar()) errors.Add(ErrorKind::kBadValue, e.value_loc(), "diagram: is a file name");
-      else t.diagram = Resolve(t.dir, e.value.Scalar());
-    } else if (e.key == "set") {
-      if (e.value.IsMap()) {
-        for (const RawEntry& s : MapEntries(e.value, origin, "set", errors)) {
-          YAML::Emitter out;
-          out << YAML::Flow << s.value;
-          t.load.sets.push_back(s.key + "=" + out.c_str());
-        }
-      } else {
-        for (const std::string& s : scalars("set")) t.load.sets.push_back(s);
-      }
-    } else if (e.key == "params") {
-      for (const std::string& s : scalars("params")) t.load.overlay_files.push_back(Resolve(t.dir, s));
-    } else if (e.key == "t_end") {
-      ParamValue v;
-      if (NodeToValue(e.value, origin, "s", Scope{}, "t_end", &v, errors)) {
-        if (v.shape != ParamValue::Shape::kScalar || !(v.data[0] > 0) || !std::isfinite(v.data[0]))
-          errors.Add(ErrorKind::kOutOfRange, e.value_loc(), "t_end must be a finite time > 0");
-        else t.load.t_end = v.data[0];
-      }
+    if (ParseStudyKey(e, t.dir, header, errors)) {
+      continue;
     } else if (e.key == "expect") {
       has_expect = true;
       if (!e.value.IsSequence() || e.value.size() == 0) {
@@ -191,7 +141,7 @@ TestFile ParseTestFile(const std::string& path) {
             errors.Add(ErrorKind::kMissingKey, x.loc, "'" + x.kind + "' needs '" + r + "'");
         if (x.kind == "metric" && !x.fields.count("min") && !x.fields.count("max"))
           errors.Add(ErrorKind::kMissingKey, x.loc, "'metric' needs 'min' or 'max'");
-        if (x.kind == "golden") x.subject = Resolve(t.dir, x.subject);
+        if (x.kind == "golden") x.subject = ResolveRelative(t.dir, x.subject);
         t.expectations.push_back(std::move(x));
       }
     } else {
@@ -201,10 +151,13 @@ TestFile ParseTestFile(const std::string& path) {
                      "t_end, expect");
     }
   }
-  if (!has_format) errors.Add(ErrorKind::kFileFormat, LocOf(root, origin), "missing 'file_format: 1'");
-  if (!has_diagram) errors.Add(ErrorKind::kMissingKey, LocOf(root, origin), "missing 'diagram:'");
+  if (!header.has_format) errors.Add(ErrorKind::kFileFormat, LocOf(root, origin), "missing 'file_format: 1'");
+  if (!header.has_diagram) errors.Add(ErrorKind::kMissingKey, LocOf(root, origin), "missing 'diagram:'");
   if (!has_expect) errors.Add(ErrorKind::kMissingKey, LocOf(root, origin), "missing 'expect:'");
   errors.ThrowIfAny();
+  t.name = header.name.empty() ? fs::path(path).filename().string() : header.name;
+  t.diagram = header.diagram;
+  t.load = header.load;
   return t;
 }
 
