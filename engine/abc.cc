@@ -17,6 +17,8 @@ void AbcOptions::Validate(int dimensions) const {
   if (limit < 0) throw std::invalid_argument("ABC limit must be >= 0 (0: SN * dimensions)");
   if (max_cycles < 0) throw std::invalid_argument("ABC max_cycles must be >= 0");
   if (max_evaluations < 0) throw std::invalid_argument("ABC max_evaluations must be >= 0");
+  if (!initial.empty() && static_cast<int>(initial.size()) != dimensions)
+    throw std::invalid_argument("ABC initial point has the wrong number of values");
 }
 
 namespace {
@@ -39,6 +41,9 @@ class Colony {
   AbcResult Run(const std::function<void(const AbcCycle&)>& on_cycle) {
     x_.resize(sources_);
     for (auto& xi : x_) xi = RandomPoint();
+    if (!options_.initial.empty()) {
+      for (int j = 0; j < dims_; ++j) x_[0][j] = std::clamp(options_.initial[j], lower_[j], upper_[j]);
+    }
     cost_of_ = Evaluate(x_);
     trials_.assign(sources_, 0);
     Record(0, on_cycle);

@@ -12,7 +12,8 @@
 //     cost), and search its neighbourhood the same way;
 //   - scout: the source whose trials exceed `limit` (the one with the most)
 //     is abandoned and replaced by a uniform random point.
-// The best point ever evaluated is kept.
+// The best point ever evaluated is kept. With `initial`, the first source
+// starts there (for a tuner: the diagram's own values).
 //
 // Parallel evaluation: the candidates of one phase are drawn first (every
 // random number from one seeded stream, in a fixed order), evaluated as a
@@ -35,6 +36,10 @@ struct AbcOptions {
   int max_cycles = 50;
   long max_evaluations = 0;  // 0: no budget beyond max_cycles
   std::uint32_t seed = 1;
+  // When given, the first food source starts here (clipped to the bounds)
+  // instead of at a random point, so that the result is never worse than
+  // it; the other sources start at random.
+  std::vector<double> initial;
 
   void Validate(int dimensions) const;  // throws std::invalid_argument
 };

@@ -86,6 +86,8 @@ struct StudyBase {
 //     - {name: nominal}            # variants, each with set: and params:
 //     - {name: heavier, set: ["plant.inertia_scale=1.2"]}
 //   abc: {colony_size: 20, limit: 0, max_cycles: 30, seed: 1}
+// The first food source starts at the diagram's own values, so the tuned
+// objective is never worse than theirs.
 struct TuneParameter {
   std::string name;
   double lower = 0.0, upper = 0.0;
@@ -108,6 +110,7 @@ struct TuneOutcome {
   AbcResult abc;
   double before = 0.0;              // the objective at the diagram's own values
   std::vector<double> initial;      // those values
+  long failed_runs = 0;              // evaluations whose run failed (cost infinite)
   double seconds = 0.0;
   int threads = 1;
 };

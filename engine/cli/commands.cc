@@ -11,6 +11,7 @@
 #include "engine/metrics.h"
 #include "engine/units.h"
 #include "engine/simulator.h"
+#include "engine/study.h"
 
 namespace blockflow {
 
@@ -181,6 +182,51 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
   if (!args.junit.empty()) WriteJUnit(results, args.junit);
   if (bad_input) return 2;
   return failed_files > 0 ? 1 : 0;
+}
+
+int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os) {
+  TuneSpec spec = LoadTuneSpec(args.file);
+  TuneOutcome outcome = RunTune(spec, registry, args.threads, !args.quiet);
+  os << std::setprecision(8) << spec.base.name << ": objective " << outcome.before << " at the diagram's values, "
+     << outcome.abc.best_cost << " tuned; " << outcome.abc.evaluations << " evaluations ("
+     << outcome.failed_runs << " failed runs), "
+     << std::setprecision(3) << outcome.seconds << " s on " << outcome.threads << " threads\n";
+  os << std::setprecision(8);
+  for (size_t j = 0; j < spec.parameters.size(); ++j)
+    os << "  " << spec.parameters[j].name << ": " << outcome.initial[j] << " -> " << outcome.abc.best[j]
+       << "   (bounds [" << spec.parameters[j].lower << ", " << spec.parameters[j].upper << "])\n";
+  for (const std::string& path : WriteTuneOutputs(spec, outcome, registry, args.out_dir))
+    os << "wrote " << path << "\n";
+  return 0;
+}
+
+int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os) {
+  SweepSpec spec = LoadSweepSpec(args.file);
+  size_t begin = 0, end = spec.runs;
+  if (!args.runs.empty()) {
+    const size_t colon = args.runs.find(':');
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      begin = std::stoul(args.runs.substr(0, colon));
+      end = colon + 1 < args.runs.size() ? std::stoul(args.runs.substr(colon + 1)) : spec.runs;
+    } catch (const std::exception&) {
+      throw InputError(ErrorKind::kBadValue, SourceLoc{"--runs"}, "expected A:B, a range of run indices");
+    }
+    if (begin >= end || end > spec.runs)
+      throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--runs"},
+                       "the sweep has runs 0 to " + std::to_string(spec.runs - 1));
+  }
+  std::string out = args.out;
+  if (out.empty()) {
+    std::string stem = fs::path(args.file).filename().string();
+    stem = stem.substr(0, stem.find('.'));
+    out = "out/" + stem + ".summary.csv";
+  }
+  SweepOutcome outcome = RunSweep(spec, registry, args.threads, begin, end, !args.quiet, args.save_runs);
+  WriteSweepSummary(outcome, out);
+  PrintSweepAggregate(outcome, os);
+  os << "wrote " << out << "\n";
+  return 0;
 }
 
 namespace {

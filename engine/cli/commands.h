@@ -41,6 +41,24 @@ struct TestArgs {
 // 0 when every expectation holds, 1 when one fails, 2 on bad input.
 int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostream& os);
 
+struct TuneArgs {
+  std::string file;
+  int threads = 0;
+  std::string out_dir = "out/tune";
+  bool quiet = false;
+};
+int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os);
+
+struct SweepArgs {
+  std::string file;
+  int threads = 0;
+  std::string runs;  // "A:B" (a range of run indices), or all
+  std::string out;   // the summary CSV (default out/<sweep>.summary.csv)
+  std::string save_runs;  // a directory for one CSV per run
+  bool quiet = false;
+};
+int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os);
+
 int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os);
 
 }  // namespace blockflow

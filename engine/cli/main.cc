@@ -5,6 +5,8 @@
 //   blockflow check DIAGRAM.yaml
 //   blockflow blocks [TYPE]
 //   blockflow test PATH... [--junit FILE.xml] [--update-golden]
+//   blockflow tune FILE.tune.yaml [--threads N] [--out-dir DIR]
+//   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv]
 //   blockflow stats FILE.csv --signal NAME [--from T0] [--to T1] [--minus X] [--unit U]
 //
 // Exit codes: 0 success, 1 a simulation failure, 2 bad input.
@@ -57,6 +59,22 @@ int main(int argc, char** argv) {
   test_cmd->add_option("--junit", test.junit, "write JUnit XML here");
   test_cmd->add_flag("--update-golden", test.update_golden, "rewrite golden CSVs from this run");
 
+  TuneArgs tune;
+  CLI::App* tune_cmd = app.add_subcommand("tune", "Tune a diagram's parameters with an artificial bee colony");
+  tune_cmd->add_option("file", tune.file, "a tune file (YAML)")->required();
+  tune_cmd->add_option("--threads", tune.threads, "worker threads (default: all cores)");
+  tune_cmd->add_option("--out-dir", tune.out_dir, "where the best values, history and plot go (default out/tune)");
+  tune_cmd->add_flag("-q,--quiet", tune.quiet, "no progress bar");
+
+  SweepArgs sweep;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a grid or Monte Carlo sweep of a diagram");
+  sweep_cmd->add_option("file", sweep.file, "a sweep file (YAML)")->required();
+  sweep_cmd->add_option("--threads", sweep.threads, "worker threads (default: all cores)");
+  sweep_cmd->add_option("--runs", sweep.runs, "a range of run indices A:B (default: all)");
+  sweep_cmd->add_option("--out", sweep.out, "the summary CSV (default out/<sweep>.summary.csv)");
+  sweep_cmd->add_option("--save-runs", sweep.save_runs, "write each run's CSV into this directory");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");
+
   std::string type;
   CLI::App* blocks_cmd = app.add_subcommand("blocks", "List the block types, or describe one");
   blocks_cmd->add_option("type", type, "a block type");
@@ -75,6 +93,8 @@ int main(int argc, char** argv) {
     if (*blocks_cmd) return BlocksCommand(type, registry, std::cout);
     if (*stats_cmd) return StatsCommand(stats, std::cout);
     if (*test_cmd) return TestCommand(test, registry, std::cout);
+    if (*tune_cmd) return TuneCommand(tune, registry, std::cout);
+    if (*sweep_cmd) return SweepCommand(sweep, registry, std::cout);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
