@@ -51,6 +51,12 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
+# Benchmarks, when Google Benchmark is installed: `make bench`.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
 # Example programs.
 add_executable(example_build_in_cpp examples/build_in_cpp.cc)
 target_link_libraries(example_build_in_cpp PRIVATE blockflow_engine)

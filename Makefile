@@ -7,9 +7,9 @@ DEMO ?= diagrams/fig3_smc_leso.yaml
 
 # Debian packages the build needs (found by CMake's find_package).
 PACKAGES = cmake ninja-build g++ make libeigen3-dev libsundials-dev libyaml-cpp-dev \
-           libgtest-dev libcli11-dev libmuparser-dev
+           libgtest-dev libcli11-dev libmuparser-dev libbenchmark-dev gnuplot-nox
 
-.PHONY: all deps configure build demo test clean
+.PHONY: all deps configure build demo test bench clean
 
 all: build
 
@@ -39,6 +39,9 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/bin/blockflow_bench --benchmark_counters_tabular=true
 
 clean:
 	rm -rf $(BUILD) out

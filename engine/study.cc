@@ -510,16 +510,22 @@ std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcom
   }
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     const std::string png = base + ".history.png";
+    std::string title = spec.base.name;
+    title.erase(std::remove_if(title.begin(), title.end(), [](char c) { return c == '"' || c == '\\'; }),
+                title.end());
     std::ofstream script(base + ".history.gp");
     script << "set terminal png size 800,480\nset output '" << png << "'\n"
            << "set datafile separator ','\nset key autotitle columnhead\n"
-           << "set title 'ABC convergence: " << spec.base.name << "'\n"
+           << "set title \"ABC convergence: " << title << "\"\n"
            << "set xlabel 'cycle'\nset ylabel 'objective'\nset logscale y\nset grid\n"
            << "plot '" << base << ".history.csv' using 1:2 with lines lw 2 title 'best', "
            << "'' using 1:3 with lines title 'mean of the colony'\n";
     script.close();
-    if (std::system(("gnuplot '" + base + ".history.gp' 2>/dev/null").c_str()) == 0)
+    if (std::system(("gnuplot '" + base + ".history.gp' 2>/dev/null").c_str()) == 0 &&
+        fs::exists(png) && fs::file_size(png) > 0)
       written.push_back(png);
+    else
+      written.push_back("(no plot: gnuplot failed)");
     fs::remove(base + ".history.gp");
   } else {
     written.push_back("(no plot: gnuplot is not installed)");

@@ -46,3 +46,13 @@ cli_test(test_broken_expectation_fails 1 "FAIL  final lag\\.y  measured 0\\.9999
 cli_test(test_bad_field_is_bad_input 2 "bad_field\\.test\\.yaml:6:5: error\\[unknown-key\\]"
          -- ${CLI} test ${CMAKE_SOURCE_DIR}/tests/diagram_tests/bad_field.test.yaml)
 cli_test(test_missing_path_is_bad_input 2 "no such file" -- ${CLI} test ${HERE}/nowhere)
+# blockflow tune and sweep on small studies.
+set(STUDY ${CMAKE_SOURCE_DIR}/tests/data/study)
+cli_test(tune_writes_overlay_history 0 "objective [0-9.e+-]+ at the diagram's values, [0-9.e+-]+ tuned; [0-9]+ evaluations"
+         "wrote ${OUT}/tune/pd\\.params\\.yaml" "wrote ${OUT}/tune/pd\\.history\\.csv"
+         -- ${CLI} tune ${STUDY}/pd.tune.yaml --out-dir ${OUT}/tune --threads 2 -q)
+cli_test(sweep_prints_aggregate 0 "^12 runs, 0 failed" "^itae +[0-9.e+-]+ " "wrote ${OUT}/grid\\.csv"
+         -- ${CLI} sweep ${STUDY}/grid.sweep.yaml --out ${OUT}/grid.csv -q)
+cli_test(sweep_range 0 "^3 runs, 0 failed" -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 4:7 --out ${OUT}/mc.csv -q)
+cli_test(sweep_bad_range 2 "the sweep has runs 0 to 23" -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 20:30 -q)
+cli_test(tune_bad_file 2 "error\\[unknown-key\\]" -- ${CLI} tune ${STUDY}/grid.sweep.yaml -q)
