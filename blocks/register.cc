@@ -27,6 +27,7 @@
 #include "blocks/step.h"
 #include "blocks/sum.h"
 #include "blocks/transfer_function.h"
+#include "blocks/uniform_noise.h"
 #include "blocks/unit_delay.h"
 #include "blocks/zoh.h"
 
@@ -60,6 +61,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Step::Describe(), &Step::Make);
   registry.Register(Sum::Describe(), &Sum::Make);
   registry.Register(TransferFunction::Describe(), &TransferFunction::Make);
+  registry.Register(UniformNoise::Describe(), &UniformNoise::Make);
   registry.Register(UnitDelay::Describe(), &UnitDelay::Make);
   registry.Register(Zoh::Describe(), &Zoh::Make);
 }

@@ -53,6 +53,7 @@ const std::map<std::string, Case>& Cases() {
       {"step", {"width: 2", 2, {}}},
       {"sum", {"width: 2, signs: \"+-+\"", 2, {{"u0", 2}, {"u1", 2}, {"u2", 2}}}},
       {"transfer_function", {"width: 2, den: [1, 1]", 2, {{"u", 2}}}},
+      {"uniform_noise", {"width: 2, amplitude: 0.3, seed: 3", 2, {}}},
       {"unit_delay", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
       {"zoh", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
   };
