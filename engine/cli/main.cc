@@ -7,6 +7,7 @@
 //   blockflow test PATH... [--junit FILE.xml] [--update-golden]
 //   blockflow tune FILE.tune.yaml [--threads N] [--out-dir DIR]
 //   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv]
+//   blockflow plot FILE.csv --signal NAME ... [--vs FILE2.csv] --out FIG.png|svg
 //   blockflow stats FILE.csv --signal NAME [--from T0] [--to T1] [--minus X] [--unit U]
 //
 // Exit codes: 0 success, 1 a simulation failure, 2 bad input.
@@ -19,6 +20,7 @@
 #include "blocks/register.h"
 #include "engine/cli/commands.h"
 #include "engine/diagnostics.h"
+#include "engine/plot.h"
 
 int main(int argc, char** argv) {
   using namespace blockflow;
@@ -75,6 +77,21 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--save-runs", sweep.save_runs, "write each run's CSV into this directory");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");
 
+  PlotRequest plot;
+  std::vector<std::string> plot_vs;
+  std::string plot_csv;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Plot logged signals over time through gnuplot");
+  plot_cmd->add_option("csv", plot_csv, "a CSV written by blockflow run")->required();
+  plot_cmd->add_option("--signal", plot.signals, "a column, or a port for all its columns (repeatable)")->required();
+  plot_cmd->add_option("--vs", plot_vs, "the same signals from another run (repeatable)");
+  plot_cmd->add_option("--label", plot.labels, "a legend label per run, in order (repeatable)");
+  plot_cmd->add_option("--out", plot.out, "the figure, .png or .svg")->required();
+  plot_cmd->add_option("--title", plot.title, "the title");
+  plot_cmd->add_option("--ylabel", plot.ylabel, "the value axis label");
+  plot_cmd->add_option("--unit", plot.unit, "show values in this unit, e.g. deg");
+  plot_cmd->add_option("--from", plot.from, "start time in s");
+  plot_cmd->add_option("--to", plot.to, "end time in s");
+
   std::string type;
   CLI::App* blocks_cmd = app.add_subcommand("blocks", "List the block types, or describe one");
   blocks_cmd->add_option("type", type, "a block type");
@@ -94,6 +111,18 @@ int main(int argc, char** argv) {
     if (*stats_cmd) return StatsCommand(stats, std::cout);
     if (*test_cmd) return TestCommand(test, registry, std::cout);
     if (*tune_cmd) return TuneCommand(tune, registry, std::cout);
+    if (*plot_cmd) {
+      plot.csv = {plot_csv};
+      plot.csv.insert(plot.csv.end(), plot_vs.begin(), plot_vs.end());
+      try {
+        Plot(plot);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+      }
+      std::cout << "wrote " << plot.out << "\n";
+      return 0;
+    }
     if (*sweep_cmd) return SweepCommand(sweep, registry, std::cout);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";

@@ -56,3 +56,13 @@ cli_test(sweep_prints_aggregate 0 "^12 runs, 0 failed" "^itae +[0-9.e+-]+ " "wro
 cli_test(sweep_range 0 "^3 runs, 0 failed" -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 4:7 --out ${OUT}/mc.csv -q)
 cli_test(sweep_bad_range 2 "the sweep has runs 0 to 23" -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 20:30 -q)
 cli_test(tune_bad_file 2 "error\\[unknown-key\\]" -- ${CLI} tune ${STUDY}/grid.sweep.yaml -q)
+# blockflow plot through gnuplot (when it is installed).
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)
+  cli_test(plot_writes_png 0 "wrote ${OUT}/stats\\.png"
+           -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y --out ${OUT}/stats.png --title "a test")
+  cli_test(plot_writes_svg 0 "wrote ${OUT}/stats\\.svg"
+           -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y[0] --vs ${HERE}/stats_fixture.csv --out ${OUT}/stats.svg)
+endif()
+cli_test(plot_unknown_column 2 "no column 'a\\.z'" -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.z --out ${OUT}/x.png)
+cli_test(plot_bad_extension 2 "must be \\.png or \\.svg" -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y --out ${OUT}/x.pdf)
