@@ -203,21 +203,6 @@ bool LooksLikeSignal(const std::string& text) {
          text.find('.') != std::string::npos;
 }
 
-// The time at which y first reaches `level` going from y[i-1] to y[i],
-// interpolated; -1 if never.
-double FirstCrossing(const std::vector<double>& t, const std::vector<double>& y, double level,
-                     double direction) {
-  for (size_t i = 0; i < y.size(); ++i) {
-    if (direction * (y[i] - level) >= 0) {
-      if (i == 0) return t[0];
-      const double a = y[i - 1], b = y[i];
-      const double f = (b == a) ? 1.0 : (level - a) / (b - a);
-      return t[i - 1] + f * (t[i] - t[i - 1]);
-    }
-  }
-  return -1;
-}
-
 struct Evaluation {
   bool ok = false;
   std::string measured, bound;
@@ -329,52 +314,33 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
   } else if (x.kind == "overshoot" || x.kind == "settling_time" || x.kind == "rise_time") {
     const double target = f.Number("target");
     const double initial = f.Number("initial", y.front());
-    const double step = target - initial;
-    const double dir = step >= 0 ? 1.0 : -1.0;
-    if (step == 0) {
+    if (target == initial) {
       e.measured = "no step (initial = target)";
       return e;
     }
+    StepOptions so;
+    so.band_percent = f.Number("band_percent", 2.0);
+    so.rise_from_percent = f.Number("from_percent", 10.0);
+    so.rise_to_percent = f.Number("to_percent", 90.0);
+    const StepInfo info = MeasureStep(t, y, initial, target, f.Number("step_time", t.front()), so);
     if (x.kind == "overshoot") {
-      double peak = 0;
-      for (double v : y) peak = std::max(peak, dir * (v - target) / std::fabs(step));
       const double max_percent = f.Number("max_percent");
-      e.ok = 100.0 * peak <= max_percent;
-      e.measured = Num(100.0 * peak) + " %";
+      e.ok = info.overshoot_percent <= max_percent;
+      e.measured = Num(info.overshoot_percent) + " %";
       e.bound = "<= " + Num(max_percent) + " %";
     } else if (x.kind == "settling_time") {
-      const double band = f.Number("band_percent", 2.0) / 100.0 * std::fabs(step);
       const double max = f.Number("max");
-      e.bound = "<= " + Num(max) + " s (band " + Num(f.Number("band_percent", 2.0)) + " %)";
-      size_t last_out = y.size();
-      for (size_t i = 0; i < y.size(); ++i)
-        if (std::fabs(y[i] - target) > band) last_out = i;
-      double settle;
-      if (last_out == y.size()) {
-        settle = t.front() - f.Number("step_time", t.front());
-      } else if (last_out + 1 == y.size()) {
-        e.measured = "never settles (outside the band at the end)";
-        return e;
-      } else {
-        // Interpolate where it enters the band for the last time.
-        const double a = std::fabs(y[last_out] - target), b = std::fabs(y[last_out + 1] - target);
-        const double frac = a == b ? 1.0 : (a - band) / (a - b);
-        settle = t[last_out] + frac * (t[last_out + 1] - t[last_out]) - f.Number("step_time", t.front());
-      }
-      e.ok = settle <= max;
-      e.measured = Num(settle) + " s";
+      e.bound = "<= " + Num(max) + " s (band " + Num(so.band_percent) + " %)";
+      e.ok = info.settling_time <= max;
+      e.measured = std::isnan(info.settling_time) ? "never settles (outside the band at the end)"
+                                                  : Num(info.settling_time) + " s";
     } else {
-      const double lo = f.Number("from_percent", 10.0) / 100.0, hi = f.Number("to_percent", 90.0) / 100.0;
       const double max = f.Number("max");
-      e.bound = "<= " + Num(max) + " s (" + Num(100 * lo) + " % to " + Num(100 * hi) + " %)";
-      const double t_lo = FirstCrossing(t, y, initial + lo * step, dir);
-      const double t_hi = FirstCrossing(t, y, initial + hi * step, dir);
-      if (t_lo < 0 || t_hi < 0) {
-        e.measured = "never rises to " + Num(100 * hi) + " %";
-        return e;
-      }
-      e.ok = t_hi - t_lo <= max;
-      e.measured = Num(t_hi - t_lo) + " s";
+      e.bound = "<= " + Num(max) + " s (" + Num(so.rise_from_percent) + " % to " +
+                Num(so.rise_to_percent) + " %)";
+      e.ok = info.rise_time <= max;
+      e.measured = std::isnan(info.rise_time) ? "never rises to " + Num(so.rise_to_percent) + " %"
+                                              : Num(info.rise_time) + " s";
     }
   } else if (x.kind == "bound") {
     const double max_abs = f.Number("max_abs");

@@ -40,6 +40,54 @@ ErrorStats WindowStats(const std::vector<double>& times, const std::vector<doubl
   return s;
 }
 
+namespace {
+
+// The time at which y first reaches `level` moving in `direction`,
+// interpolated between samples; NaN if never.
+double FirstCrossing(const std::vector<double>& t, const std::vector<double>& y, double level,
+                     double direction) {
+  for (size_t i = 0; i < y.size(); ++i) {
+    if (direction * (y[i] - level) >= 0) {
+      if (i == 0) return t[0];
+      const double a = y[i - 1], b = y[i];
+      const double f = (b == a) ? 1.0 : (level - a) / (b - a);
+      return t[i - 1] + f * (t[i] - t[i - 1]);
+    }
+  }
+  return NAN;
+}
+
+}  // namespace
+
+StepInfo MeasureStep(const std::vector<double>& t, const std::vector<double>& y, double initial,
+                     double target, double step_time, const StepOptions& options) {
+  StepInfo info;
+  const double step = target - initial;
+  if (step == 0 || y.empty()) return {NAN, NAN, NAN};
+  const double dir = step > 0 ? 1.0 : -1.0;
+  double peak = 0;
+  for (double v : y) peak = std::max(peak, dir * (v - target) / std::fabs(step));
+  info.overshoot_percent = 100.0 * peak;
+  const double t_lo = FirstCrossing(t, y, initial + options.rise_from_percent / 100.0 * step, dir);
+  const double t_hi = FirstCrossing(t, y, initial + options.rise_to_percent / 100.0 * step, dir);
+  info.rise_time = t_hi - t_lo;  // NaN if either never happens
+  const double band = options.band_percent / 100.0 * std::fabs(step);
+  size_t last_out = y.size();
+  for (size_t i = 0; i < y.size(); ++i)
+    if (std::fabs(y[i] - target) > band) last_out = i;
+  if (last_out == y.size()) {
+    info.settling_time = t.front() - step_time;
+  } else if (last_out + 1 == y.size()) {
+    info.settling_time = NAN;
+  } else {
+    // Where it enters the band for the last time.
+    const double a = std::fabs(y[last_out] - target), b = std::fabs(y[last_out + 1] - target);
+    const double frac = a == b ? 1.0 : (a - band) / (a - b);
+    info.settling_time = t[last_out] + frac * (t[last_out + 1] - t[last_out]) - step_time;
+  }
+  return info;
+}
+
 int CsvTable::Find(const std::string& name) const {
   for (size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return static_cast<int>(i);

@@ -21,6 +21,25 @@ struct ErrorStats {
 ErrorStats WindowStats(const std::vector<double>& times, const std::vector<double>& values,
                        double t0, double t1);
 
+// Step-response figures of a signal y(t) that steps from `initial` to
+// `target`, as MATLAB's stepinfo: crossing times interpolated linearly
+// between samples. NaN where a figure does not exist (no step, never rises,
+// still outside the band at the end).
+struct StepInfo {
+  double rise_time = 0.0;         // from rise_from to rise_to of the step, s
+  double settling_time = 0.0;     // entering the band for good, after step_time, s
+  double overshoot_percent = 0.0; // beyond target, in % of the step (0 if none)
+};
+
+struct StepOptions {
+  double band_percent = 2.0;
+  double rise_from_percent = 10.0, rise_to_percent = 90.0;
+};
+
+StepInfo MeasureStep(const std::vector<double>& times, const std::vector<double>& y,
+                     double initial, double target, double step_time,
+                     const StepOptions& options = {});
+
 // A CSV written by `blockflow run`: a header row of names, then numbers;
 // lines that start with '#' are comments.
 struct CsvTable {

@@ -116,13 +116,32 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
     if (!u) throw InputError(ErrorKind::kBadUnit, SourceLoc{"--unit"}, err);
     scale = 1.0 / u->factor;
   }
+  if (!args.target.empty() && args.target.size() != 1 && args.target.size() != columns.size())
+    throw InputError(ErrorKind::kBadValue, SourceLoc{"--target"},
+                     "give one --target, or one per column (" + std::to_string(columns.size()) + ")");
   const std::vector<double>& t = table.data[0];
   const double t0 = args.from.value_or(t.empty() ? 0.0 : t.front());
   const double t1 = args.to.value_or(t.empty() ? 0.0 : t.back());
-  os << std::left << std::setw(24) << "signal" << std::right << std::setw(9) << "samples"
-     << std::setw(15) << "AME" << std::setw(15) << "STD" << std::setw(15) << "RMS" << "\n";
+  const bool step = !args.target.empty();
+  const char* sep = args.as_csv ? "," : "";
+  auto cell = [&](const std::string& text, int width) {
+    if (args.as_csv) os << sep << text;
+    else os << std::setw(width) << text;
+  };
+  auto number = [&](double v) {
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+  };
+  if (args.as_csv) os << "signal";
+  else os << std::left << std::setw(24) << "signal" << std::right;
+  for (const char* h : {"samples", "AME", "STD", "RMS"}) cell(h, std::string(h) == "samples" ? 9 : 15);
+  if (step)
+    for (const char* h : {"rise_s", "settling_s", "overshoot_%"}) cell(h, 13);
+  os << "\n";
   for (size_t k = 0; k < columns.size(); ++k) {
-    std::vector<double> e = table.data[columns[k]];
+    const std::vector<double>& y = table.data[columns[k]];
+    std::vector<double> e = y;
     if (!args.minus.empty()) {
       const std::string& m = args.minus[args.minus.size() == 1 ? 0 : k];
       double offset = 0.0;
@@ -141,9 +160,19 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
     } catch (const std::invalid_argument& ex) {
       throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--from/--to"}, ex.what());
     }
-    os << std::left << std::setw(24) << table.columns[columns[k]] << std::right << std::setw(9)
-       << st.samples << std::setprecision(6) << std::setw(15) << st.ame * scale << std::setw(15)
-       << st.std * scale << std::setw(15) << st.rms * scale << "\n";
+    if (args.as_csv) os << table.columns[columns[k]];
+    else os << std::left << std::setw(24) << table.columns[columns[k]] << std::right;
+    cell(std::to_string(st.samples), 9);
+    for (double v : {st.ame, st.std, st.rms}) cell(number(v * scale), 15);
+    if (step) {
+      double target = 0.0;
+      const std::string& text = args.target[args.target.size() == 1 ? 0 : k];
+      if (!ParseQuantity(text, &target))
+        throw InputError(ErrorKind::kBadValue, SourceLoc{"--target"}, "'" + text + "' is not a number");
+      const StepInfo info = MeasureStep(t, y, y.empty() ? 0.0 : y.front(), target, args.step_time);
+      for (double v : {info.rise_time, info.settling_time, info.overshoot_percent}) cell(number(v), 13);
+    }
+    os << "\n";
   }
   return 0;
 }

@@ -28,6 +28,9 @@ struct StatsArgs {
   std::vector<std::string> minus;    // a number, a quantity or a column; one, or one per column
   std::optional<double> from, to;
   std::string unit;                  // print in this unit (e.g. deg)
+  std::vector<std::string> target;   // step targets: also rise, settling time and overshoot
+  double step_time = 0.0;            // when the step is applied
+  bool as_csv = false;               // machine-readable output
 };
 
 int StatsCommand(const StatsArgs& args, std::ostream& os);

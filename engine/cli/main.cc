@@ -54,6 +54,11 @@ int main(int argc, char** argv) {
   stats_cmd->add_option("--minus", stats.minus,
                         "subtract a value (\"57 deg\") or a column; one, or one per column");
   stats_cmd->add_option("--unit", stats.unit, "print in this unit, e.g. deg");
+  stats_cmd->add_option("--target", stats.target,
+                        "a step's final value (\"57 deg\"): also print rise time (10-90 %), 2 % settling "
+                        "time and overshoot; one, or one per column");
+  stats_cmd->add_option("--step-time", stats.step_time, "when the step is applied (for the settling time)");
+  stats_cmd->add_flag("--csv", stats.as_csv, "print CSV");
 
   TestArgs test;
   CLI::App* test_cmd = app.add_subcommand("test", "Run diagram tests (*.test.yaml files, or directories of them)");
