@@ -38,6 +38,17 @@ file(GLOB BLOCKFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/cli
 add_executable(blockflow ${BLOCKFLOW_CLI_SOURCES})
 target_link_libraries(blockflow PRIVATE blockflow_engine CLI11::CLI11)
 
+# The Figure 3 loop written by hand, without the engine (bench/hand_written_fig3.h):
+# the reference of the benchmarks and of tests/bench. It needs no Google
+# Benchmark; from blockflow it uses only the portable random stream
+# (engine/random.h).
+add_library(blockflow_hand_written bench/hand_written_fig3.cc)
+target_include_directories(blockflow_hand_written PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(blockflow_hand_written
+  PUBLIC blockflow_engine
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense)
+
 # Registers a diagram test file (*.test.yaml) in ctest: it runs
 # `blockflow test FILE`, which fails when an expectation does not hold.
 function(blockflow_add_diagram_test NAME FILE)

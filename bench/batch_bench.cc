@@ -3,6 +3,7 @@
 // studies cost. Compare the two rows' items_per_second in one run.
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_util.h"
 #include "blocks/register.h"
 #include "engine/batch.h"
 #include "engine/loader.h"
@@ -30,6 +31,7 @@ void BM_Fig3Evaluations(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * batch));
   state.counters["threads"] = static_cast<double>(o.threads);
+  bench::FillCommonCounters(state);  // the columns of the one table
 }
 BENCHMARK(BM_Fig3Evaluations)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 

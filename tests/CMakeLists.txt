@@ -19,6 +19,11 @@ blockflow_test_program(engine_tests engine)
 blockflow_test_program(blocks_tests blocks)
 blockflow_test_program(solver_tests solvers)
 blockflow_test_program(diagram_tests diagrams)
+# The hand-written Figure 3 loop against the engine (bench/hand_written_fig3.h).
+blockflow_test_program(bench_tests bench)
+if(TARGET bench_tests)
+  target_link_libraries(bench_tests PRIVATE blockflow_hand_written)
+endif()
 
 # Counting allocations replaces the global operator new, so this test has a
 # program of its own.

@@ -1,0 +1,67 @@
+// What the benchmarks share: one set of counter columns, so that `make bench`
+// (--benchmark_counters_tabular=true) prints a single table, a wall clock,
+// and the process's resident memory.
+#pragma once
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace blockflow::bench {
+
+// Every column of the table. Google Benchmark starts a new table whenever
+// the set of counter names changes, so each benchmark reports all of them,
+// "nan" where one does not apply:
+//   ratio        engine wall time / hand-written wall time, measured side by side
+//   hand_ms      the hand-written run's wall time
+//   rt_factor    simulated seconds per wall second (the engine's run)
+//   steps, rhs, jac  solver steps, right-hand-side and Jacobian evaluations per run
+//   blocks       blocks in the diagram
+//   ns_blk_step  engine wall time per block per integration step, in ns
+//   rss_MB, peak_MB  resident memory before the run, and its peak during it
+//   threads, items_per_second  the batch runner (batch_bench.cc)
+inline constexpr const char* kColumns[] = {
+    "ratio", "hand_ms", "rt_factor", "steps",  "rhs",     "jac",     "blocks",
+    "ns_blk_step", "rss_MB", "peak_MB", "threads", "items_per_second"};
+
+inline void FillCommonCounters(benchmark::State& state) {
+  for (const char* c : kColumns)
+    if (state.counters.find(c) == state.counters.end()) state.counters[c] = NAN;
+}
+
+using Clock = std::chrono::steady_clock;
+inline double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// A field of /proc/self/status in MB ("VmRSS", "VmHWM"), or -1.
+inline double StatusMegabytes(const char* field) {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1.0;
+  char line[256];
+  double kb = -1.0;
+  const size_t n = std::strlen(field);
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, field, n) == 0 && line[n] == ':') {
+      kb = std::strtod(line + n + 1, nullptr);
+      break;
+    }
+  }
+  std::fclose(f);
+  return kb < 0 ? -1.0 : kb / 1024.0;
+}
+
+// Resets the peak resident set size (VmHWM) to the current one (Linux >= 4.0:
+// "5" in /proc/self/clear_refs). Returns false when it cannot.
+inline bool ResetPeakRss() {
+  std::FILE* f = std::fopen("/proc/self/clear_refs", "w");
+  if (!f) return false;
+  const bool ok = std::fputs("5", f) >= 0;
+  return std::fclose(f) == 0 && ok;
+}
+
+}  // namespace blockflow::bench
