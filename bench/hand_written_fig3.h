@@ -16,7 +16,9 @@
 // (4) the 18 states are integrated to the next major step with tau and q
 // held: CVODE (BDF, Newton, dense, rtol 1e-6, atol 1e-8, max_num_steps
 // 100000) re-initialised at t_k with its stop time at t_{k+1}, or RK4 with
-// the interval split into ceil(span / h) equal steps.
+// the interval split into ceil(span / h - 1e-9) equal steps (the engine's
+// ode4 rule: 0.02 / 1e-3 is 20 in doubles, but a span t_{k+1} - t_k carries
+// the rounding of t, so a bare ceil would sometimes give 21).
 //
 // Only engine/random.h (the portable MT19937 stream of MODEL.md 2) comes
 // from blockflow. Nothing allocates inside Run() once the log is reserved.
