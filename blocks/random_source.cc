@@ -24,7 +24,7 @@ RandomSource::RandomSource(std::string name, std::string type, int width, double
 }
 
 ParamSpec RandomSource::SeedParam() {
-  return {"seed", ParamType::kReal, "", "23341", false, Constraint::Range(0, kMaxSeed), {},
+  return {"seed", ParamType::kInt, "", "23341", false, Constraint::Range(0, kMaxSeed), {},
           "MT19937 seed, an integer in [0, 2^32)"};
 }
 

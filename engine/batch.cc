@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "engine/interrupt.h"
+
 namespace blockflow {
 
 ParameterRef FindParameterRef(const Diagram& diagram, const std::string& name) {
@@ -76,6 +78,7 @@ std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& 
   const int workers = static_cast<int>(std::min<size_t>(threads_, std::max<size_t>(total, 1)));
   const auto start = std::chrono::steady_clock::now();
 
+  std::atomic<int> working{workers};
   auto work = [&]() {
     // Everything a run changes belongs to this worker.
     Simulator sim(diagram_, options_.simulation);
@@ -85,7 +88,10 @@ std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& 
     for (size_t i = next++; i < total; i = next++) {
       const size_t index = begin + i;
       RunOutcome& out = results[i];
-      try {
+      if (InterruptSignal() != 0) {
+        out.interrupted = true;
+        out.failure = "not run: interrupted";
+      } else try {
         sim.context().ResetParameters();
         if (setup) setup(index, sim.context());
         sim.Run();
@@ -97,6 +103,10 @@ std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& 
             out.failure = "a measured value is not finite";
           }
         }
+      } catch (const Interrupted& e) {
+        out.ok = false;
+        out.interrupted = true;
+        out.failure = e.what();
       } catch (const std::exception& e) {
         out.ok = false;
         out.failure = e.what();
@@ -106,6 +116,10 @@ std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& 
         finished.notify_all();
       }
     }
+    if (--working == 0) {
+      std::lock_guard<std::mutex> lock(mutex);
+      finished.notify_all();
+    }
   };
 
   std::vector<std::thread> pool;
@@ -114,7 +128,7 @@ std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& 
     // The calling thread reports; the workers compute.
     pool.emplace_back(work);
     std::unique_lock<std::mutex> lock(mutex);
-    while (done.load() < total) {
+    while (done.load() < total && working.load() > 0) {
       finished.wait_for(lock, std::chrono::duration<double>(options_.progress_interval));
       BatchProgress p{done.load(), total,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};

@@ -10,7 +10,9 @@
 // from seeded streams in a fixed order; SeedForRun derives a run's seed).
 //
 // A run that fails (a solver error, a NaN, an exception in a block or in
-// Measure) is recorded with its reason and the batch goes on.
+// Measure) is recorded with its reason and the batch goes on. A request to
+// stop (engine/interrupt.h) stops the runs in progress and every run not yet
+// started; they are marked `interrupted`, and the finished ones are kept.
 //
 // Runs are addressed by index ranges [begin, end), so that a later
 // distributed backend can split one batch across machines.
@@ -49,6 +51,9 @@ std::uint32_t SeedForRun(std::uint64_t batch_seed, std::uint64_t index);
 
 struct RunOutcome {
   bool ok = false;
+  // Stopped by a request to stop (Ctrl-C), or never started because of
+  // one: neither a result nor a failure.
+  bool interrupted = false;
   std::string failure;         // why it failed, when !ok
   std::vector<double> values;  // what Measure returned
 };

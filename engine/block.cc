@@ -1,5 +1,7 @@
 #include "engine/block.h"
 
+#include "engine/descriptor.h"
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -127,8 +129,17 @@ void Block::DeclareDiscreteState(int n, int initial_parameter) {
 }
 
 int Block::DeclareParameter(std::string name, std::vector<double> value) {
-  decl_->parameters.push_back({std::move(name), std::move(value)});
+  decl_->parameters.push_back({std::move(name), std::move(value), {}});
   return num_parameters() - 1;
+}
+
+void Block::AdoptParameterRules(const BlockDescriptor& descriptor) {
+  for (ParameterDecl& p : decl_->parameters) {
+    const ParamSpec* spec = descriptor.FindParam(p.name);
+    if (!spec) continue;
+    p.rule.constraint = spec->constraint;
+    p.rule.integer = spec->type == ParamType::kInt;
+  }
 }
 
 }  // namespace blockflow

@@ -20,9 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/constraint.h"
 #include "engine/sample_time.h"
 
 namespace blockflow {
+
+struct BlockDescriptor;
 
 // The widest port a block may declare. A wider one is refused as bad input
 // (std::invalid_argument) before anything of that size is allocated, so
@@ -52,6 +55,9 @@ struct OutputPortDecl {
 struct ParameterDecl {
   std::string name;
   std::vector<double> value;  // the value the block was built with
+  // What a value set in a context must satisfy: the constraint of the
+  // descriptor's parameter of the same name (see AdoptParameterRules).
+  ValueRule rule;
 };
 
 // What a block's Calc methods see of the context: a cheap view, made for
@@ -117,6 +123,16 @@ class Block {
   const ParameterDecl& parameter(int i) const { return decl_->parameters[i]; }
   int FindParameter(const std::string& name) const;
 
+  // True when the block's output changes with time even with its inputs
+  // held (a step, a sine): such a block cannot be constant, and the
+  // builder refuses a sample time that would make it so.
+  bool time_varying() const { return decl_->time_varying; }
+
+  // Gives each context parameter the rule (constraint, whole number) of the
+  // descriptor's parameter of the same name. The loader calls it on every
+  // block a registered factory makes, before the block joins a diagram.
+  void AdoptParameterRules(const BlockDescriptor& descriptor);
+
   // Computes output `port` into y (its declared width).
   virtual void CalcOutput(const BlockContext& c, int port, double* y) const = 0;
 
@@ -152,6 +168,8 @@ class Block {
   void DeclareContinuousState(int n, int initial_parameter = -1);
   void DeclareDiscreteState(int n, int initial_parameter = -1);
   void DeclareSampleTime(SampleTime sample_time) { decl_->sample_time = sample_time; }
+  // The output depends on time itself (see time_varying()).
+  void DeclareTimeVarying() { decl_->time_varying = true; }
   // A numeric parameter that lives in the context, so that a run may
   // override it without rebuilding the diagram. Returns its index.
   int DeclareParameter(std::string name, std::vector<double> value);
@@ -171,6 +189,7 @@ class Block {
     int continuous_initial_parameter = -1;
     int discrete_initial_parameter = -1;
     SampleTime sample_time = SampleTime::Inherited();
+    bool time_varying = false;
   };
   std::unique_ptr<Declarations> decl_;
 };

@@ -41,6 +41,10 @@ void Context::SetParameter(int block, int param, std::span<const double> value) 
         "parameter " + b.name() + "." + b.parameter(param).name + " has " +
         std::to_string(n) + " values, got " + std::to_string(value.size()));
   }
+  const ParameterDecl& decl = b.parameter(param);
+  for (double v : value)
+    if (std::string problem = decl.rule.Check(v); !problem.empty())
+      throw std::invalid_argument("parameter " + b.name() + "." + decl.name + " " + problem);
   double* dst = params_.data() + diagram_->ParameterOffset(block, param);
   for (size_t i = 0; i < n; ++i) dst[i] = value.size() == 1 ? value[0] : value[i];
 }
@@ -53,6 +57,9 @@ void Context::SetParameterElement(int block, int param, int index, double value)
                                 b.parameter(param).name + " has no element " +
                                 std::to_string(index));
   }
+  if (std::string problem = b.parameter(param).rule.Check(value); !problem.empty())
+    throw std::invalid_argument("parameter " + b.name() + "." + b.parameter(param).name + "[" +
+                                std::to_string(index) + "] " + problem);
   params_[diagram_->ParameterOffset(block, param) + index] = value;
 }
 

@@ -45,7 +45,9 @@ class Context {
   // A parameter's current value.
   std::span<const double> parameter(int block, int param) const;
   // Overrides a parameter; `value` has the declared size, or one value that
-  // is used for every entry. Throws std::invalid_argument otherwise. Takes
+  // is used for every entry, and every entry satisfies the parameter's rule
+  // (ParameterDecl::rule: its constraint, a whole number). Throws
+  // std::invalid_argument, changing nothing, otherwise. Takes
   // effect for what is computed next; call ResetState() to apply it to
   // initial states.
   void SetParameter(int block, int param, std::span<const double> value);

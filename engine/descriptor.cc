@@ -5,27 +5,6 @@
 
 namespace blockflow {
 
-bool Constraint::Admits(double v) const {
-  switch (kind) {
-    case Kind::kNone: return true;
-    case Kind::kPositive: return v > 0.0;
-    case Kind::kNonNegative: return v >= 0.0;
-    case Kind::kRange: return v >= lo && v <= hi;
-  }
-  return true;
-}
-
-std::string Constraint::ToString() const {
-  std::ostringstream os;
-  switch (kind) {
-    case Kind::kNone: return "";
-    case Kind::kPositive: return "> 0";
-    case Kind::kNonNegative: return ">= 0";
-    case Kind::kRange: os << "in [" << lo << ", " << hi << "]"; return os.str();
-  }
-  return "";
-}
-
 const ParamSpec* BlockDescriptor::FindParam(const std::string& name) const {
   for (const ParamSpec& p : params)
     if (p.name == name) return &p;

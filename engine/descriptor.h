@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/block.h"
+#include "engine/constraint.h"
 #include "engine/diagnostics.h"
 #include "engine/sample_time.h"
 
@@ -31,20 +32,6 @@ enum class ParamType {
   kSampleTime,  // a period > 0, [period, offset], or continuous/inherited/constant
   kTable,       // a list of rows [t, value...], e.g. [[0, 1], [2, 0.5]]
   kString,      // any text ("+-" for a sum's signs)
-};
-
-struct Constraint {
-  enum class Kind { kNone, kPositive, kNonNegative, kRange };
-  Kind kind = Kind::kNone;
-  double lo = 0.0, hi = 0.0;
-
-  static Constraint None() { return {}; }
-  static Constraint Positive() { return {Kind::kPositive, 0, 0}; }
-  static Constraint NonNegative() { return {Kind::kNonNegative, 0, 0}; }
-  static Constraint Range(double lo, double hi) { return {Kind::kRange, lo, hi}; }
-
-  bool Admits(double v) const;
-  std::string ToString() const;  // "> 0", ">= 0", "in [0, 1]", ""
 };
 
 struct ParamSpec {

@@ -711,6 +711,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     try {
       BlockArgs args(fb.id, &fb.type->descriptor, fb.width, fb.values, fb.loc);
       std::unique_ptr<blockflow::Block> b = fb.type->factory(args);
+      b->AdoptParameterRules(fb.type->descriptor);
       if (b->name() != fb.id)
         throw std::logic_error("factory of '" + fb.type->descriptor.type + "' named its block '" +
                                b->name() + "'");

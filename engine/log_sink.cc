@@ -1,15 +1,23 @@
 #include "engine/log_sink.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <stdexcept>
+
+#include "engine/files.h"
 
 namespace blockflow {
 
 namespace {
 constexpr int kDigits = 17;
 constexpr size_t kMaxNumberChars = 32;
+constexpr size_t kBufferBytes = size_t{1} << 16;
 
 // Appends a number with 17 significant digits (like printf's %.17g).
 char* PutNumber(char* p, double v) {
@@ -18,51 +26,105 @@ char* PutNumber(char* p, double v) {
 }
 }  // namespace
 
-CsvSink::CsvSink(const std::string& path) {
+CsvSink::CsvSink(const std::string& path) : path_(path == "-" ? "standard output" : path) {
   if (path == "-") {
-    file_ = stdout;
+    fd_ = STDOUT_FILENO;
   } else {
-    file_ = std::fopen(path.c_str(), "w");
-    if (!file_)
-      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    // Not O_TRUNC: a file another process is writing is refused before it
+    // is touched; it is emptied once the lock is held.
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw WriteError(path, std::strerror(errno));
     owns_ = true;
-    std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
+    struct stat st;
+    if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) {
+      if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        const int err = errno;
+        ::close(fd_);
+        fd_ = -1;
+        throw WriteError(path, err == EWOULDBLOCK ? "another process is writing it"
+                                                  : std::strerror(err));
+      }
+      if (::ftruncate(fd_, 0) != 0) {
+        const int err = errno;
+        ::close(fd_);
+        fd_ = -1;
+        throw WriteError(path, std::strerror(err));
+      }
+    }
   }
+  buffer_.resize(kBufferBytes);
 }
 
 CsvSink::~CsvSink() {
-  if (owns_ && file_) std::fclose(file_);
+  // Rows not yet written are written; a failure here cannot be reported.
+  if (!failed_ && used_ > 0) {
+    try {
+      Flush();
+    } catch (const WriteError&) {
+    }
+  }
+  if (owns_ && fd_ >= 0) ::close(fd_);
+}
+
+void CsvSink::Flush() {
+  if (failed_) throw WriteError(path_, "an earlier write failed");
+  const char* p = buffer_.data();
+  size_t left = used_;
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failed_ = true;
+      used_ = 0;
+      throw WriteError(path_, n < 0 ? std::strerror(errno) : "nothing was written");
+    }
+    p += n;
+    left -= static_cast<size_t>(n);
+  }
+  used_ = 0;
+}
+
+void CsvSink::Append(std::string_view text) {
+  if (used_ + text.size() > buffer_.size()) {
+    Flush();
+    if (text.size() > buffer_.size()) buffer_.resize(text.size());
+  }
+  std::memcpy(buffer_.data() + used_, text.data(), text.size());
+  used_ += text.size();
 }
 
 void CsvSink::Begin(const std::vector<std::string>& columns) {
-  std::fputs("t", file_);
-  for (const std::string& c : columns) {
-    std::fputc(',', file_);
-    std::fputs(c.c_str(), file_);
-  }
-  std::fputc('\n', file_);
-  line_.assign((columns.size() + 1) * (kMaxNumberChars + 1) + 2, '\0');
+  std::string header = "t";
+  for (const std::string& c : columns) header += "," + c;
+  header += '\n';
+  Append(header);
+  row_capacity_ = (columns.size() + 1) * (kMaxNumberChars + 1) + 2;
+  if (buffer_.size() < 2 * row_capacity_) buffer_.resize(2 * row_capacity_);
 }
 
 void CsvSink::Record(double t, const double* values, int n) {
-  char* p = line_.data();
-  p = PutNumber(p, t);
+  // The row is formatted in place; the buffer is written first when the
+  // row might not fit, so that a write always ends on a row boundary.
+  if (used_ + row_capacity_ > buffer_.size()) Flush();
+  char* const start = buffer_.data() + used_;
+  char* p = PutNumber(start, t);
   for (int i = 0; i < n; ++i) {
     *p++ = ',';
     p = PutNumber(p, values[i]);
   }
   *p++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<size_t>(p - line_.data()), file_);
+  used_ += static_cast<size_t>(p - start);
 }
 
 void CsvSink::Finish(std::string_view failure) {
+  if (failed_) return;
   if (!failure.empty()) {
     std::string text(failure);
     for (char& c : text)
-      if (c == '\n') c = ' ';
-    std::fprintf(file_, "# stopped: %s\n", text.c_str());
+      if (c == '\n' || c == '\r') c = ' ';
+    Append("# stopped: " + text + "\n");
   }
-  std::fflush(file_);
+  Flush();
 }
 
 void MemorySink::Begin(const std::vector<std::string>& columns) {

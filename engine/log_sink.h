@@ -4,7 +4,6 @@
 // into a buffer it owns, the memory sink writes into reserved storage.
 #pragma once
 
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -24,11 +23,20 @@ class LogSink {
 };
 
 // Streams CSV: header "t,<columns>", one line per row, numbers with 17
-// significant digits; a failure adds a final "# stopped: ..." line.
+// significant digits; a run that stops early adds a last "# stopped: ..."
+// line (a failure, or "interrupted by SIGINT at t = ..."). Rows go to the
+// file whole: they are gathered in a buffer that is written, with one
+// write(2), only up to the end of a row, so that even a killed process
+// leaves no torn number that still parses. Every write is checked; a
+// failure (a full disk, an I/O error) throws WriteError ("could not write
+// FILE: reason").
+//
+// The file is locked (flock, advisory) while it is written, so that two
+// blockflow processes never write one file at once: the second is refused.
 class CsvSink final : public LogSink {
  public:
-  // Writes to `path` ("-" is standard output). Throws std::runtime_error if
-  // the file cannot be opened.
+  // Writes to `path` ("-" is standard output). Throws WriteError if the
+  // file cannot be opened or is being written by another process.
   explicit CsvSink(const std::string& path);
   ~CsvSink() override;
   CsvSink(const CsvSink&) = delete;
@@ -39,9 +47,17 @@ class CsvSink final : public LogSink {
   void Finish(std::string_view failure) override;
 
  private:
-  std::FILE* file_ = nullptr;
+  // Writes the buffered rows; throws WriteError.
+  void Flush();
+  void Append(std::string_view text);
+
+  std::string path_;
+  int fd_ = -1;
   bool owns_ = false;
-  std::vector<char> line_;
+  bool failed_ = false;
+  std::vector<char> buffer_;  // whole rows waiting to be written
+  size_t used_ = 0;
+  size_t row_capacity_ = 0;   // the longest row
 };
 
 // Keeps rows in memory, for tests, the tuner and `blockflow test`.

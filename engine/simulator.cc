@@ -5,6 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/files.h"
+#include "engine/interrupt.h"
+
 namespace blockflow {
 
 namespace {
@@ -267,9 +270,10 @@ bool Simulator::StepOnce() {
   const std::vector<SampleTime>& rates = diagram_.rates();
   for (size_t r = 0; r < rates.size(); ++r)
     rate_hit_[r] = SameHit(rates[r].HitTime(next_hit_[r]), t);
-  const bool log_now =
-      options_.log_dt == 0.0 ||
-      SameHit(static_cast<double>(next_log_) * options_.log_dt, t);
+  const bool last = t >= options_.t_end || SameHit(t, options_.t_end);
+  // The row at t_end is written even when log_dt does not divide t_end.
+  const bool on_log_grid = SameHit(static_cast<double>(next_log_) * options_.log_dt, t);
+  const bool log_now = options_.log_dt == 0.0 || on_log_grid || last;
   eval_time_ = t;
   try {
     // 1. Outputs in sorted order.
@@ -286,6 +290,13 @@ bool Simulator::StepOnce() {
       }
       sink_->Record(t, log_row_.data(), static_cast<int>(log_row_.size()));
     }
+    // A request to stop (Ctrl-C) is honoured here: the row of t is whole.
+    if (const int signal = InterruptSignal(); signal != 0 && !last) {
+      Interrupted stop(t, signal);
+      finished_ = true;
+      if (sink_) sink_->Finish(stop.what());
+      throw stop;
+    }
 
     // 3. Discrete updates of the blocks with a hit.
     for (int b : diagram_.discrete_blocks()) {
@@ -299,10 +310,10 @@ bool Simulator::StepOnce() {
     current_block_ = -1;
     for (size_t r = 0; r < rates.size(); ++r)
       if (rate_hit_[r]) ++next_hit_[r];
-    if (log_now) ++next_log_;
+    if (on_log_grid) ++next_log_;
     ++major_steps_;
 
-    if (t >= options_.t_end || SameHit(t, options_.t_end)) {
+    if (last) {
       finished_ = true;
       if (sink_) sink_->Finish("");
       return false;
@@ -323,6 +334,13 @@ bool Simulator::StepOnce() {
     }
     t_major_ = t_next;
   } catch (const SimulationError&) {
+    throw;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const WriteError&) {
+    // The log cannot be written: not the diagram's failure, and the sink
+    // cannot take a last line.
+    finished_ = true;
     throw;
   } catch (const SolverError& e) {
     int block = current_block_;

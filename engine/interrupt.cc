@@ -1,0 +1,57 @@
+#include "engine/interrupt.h"
+
+#include <atomic>
+#include <csignal>
+#include <sstream>
+
+namespace blockflow {
+
+namespace {
+
+// A lock-free atomic is safe to write from a signal handler, and to read
+// from every worker thread.
+std::atomic<int> pending{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void OnSignal(int signal) {
+  pending.store(signal, std::memory_order_relaxed);
+  // The next one of the same kind ends the program, as usual.
+  std::signal(signal, SIG_DFL);
+}
+
+}  // namespace
+
+void InstallInterruptHandlers() {
+  struct sigaction action = {};
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+void RequestInterrupt(int signal) { pending.store(signal, std::memory_order_relaxed); }
+
+int InterruptSignal() { return pending.load(std::memory_order_relaxed); }
+
+void ClearInterrupt() { pending.store(0, std::memory_order_relaxed); }
+
+std::string SignalName(int signal) {
+  if (signal == SIGINT) return "SIGINT";
+  if (signal == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal);
+}
+
+namespace {
+std::string Describe(double time, int signal) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "interrupted by " << SignalName(signal) << " at t = " << time << " s";
+  return os.str();
+}
+}  // namespace
+
+Interrupted::Interrupted(double time, int signal)
+    : std::runtime_error(Describe(time, signal)), time_(time), signal_(signal) {}
+
+}  // namespace blockflow
