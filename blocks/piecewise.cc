@@ -22,6 +22,7 @@ Piecewise::Piecewise(std::string name, std::vector<double> times, std::vector<do
   DeclareOutputPort("ydot", width_, {});
   DeclareOutputPort("yddot", width_, {});
   DeclareSampleTime(sample_time);
+  DeclareTimeVarying();
 }
 
 BlockDescriptor Piecewise::Describe() {

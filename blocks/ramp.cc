@@ -27,6 +27,7 @@ Ramp::Ramp(std::string name, std::vector<double> slope, std::vector<double> star
       "initial_output", PerChannel(std::move(initial_output), n, "initial_output"));
   DeclareOutputPort("y", width_, /* feedthrough = */ {});
   DeclareSampleTime(sample_time);
+  DeclareTimeVarying();
 }
 
 BlockDescriptor Ramp::Describe() {

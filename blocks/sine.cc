@@ -31,6 +31,7 @@ Sine::Sine(std::string name, std::vector<double> amplitude, std::vector<double> 
   DeclareOutputPort("ydot", width_, /* feedthrough = */ {});
   DeclareOutputPort("yddot", width_, /* feedthrough = */ {});
   DeclareSampleTime(sample_time);
+  DeclareTimeVarying();
 }
 
 BlockDescriptor Sine::Describe() {

@@ -12,6 +12,7 @@ Step::Step(std::string name, std::vector<double> time, std::vector<double> initi
   DeclareOutputPort("ydot", width_, {});
   DeclareOutputPort("yddot", width_, {});
   DeclareSampleTime(sample_time);
+  DeclareTimeVarying();
 }
 
 BlockDescriptor Step::Describe() {

@@ -44,6 +44,8 @@ std::string_view ErrorKindName(ErrorKind kind) {
     case ErrorKind::kFileTooLarge: return "file-too-large";
     case ErrorKind::kBadOverride: return "bad-override";
     case ErrorKind::kPlugin: return "plugin";
+    case ErrorKind::kIncludeDepth: return "include-depth";
+    case ErrorKind::kTooManyBlocks: return "too-many-blocks";
   }
   return "unknown";
 }

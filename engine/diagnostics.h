@@ -53,6 +53,8 @@ enum class ErrorKind {
   kFileTooLarge,
   kBadOverride,
   kPlugin,            // a plugin library that cannot be loaded or registered
+  kIncludeDepth,      // subsystems nested deeper than allowed
+  kTooManyBlocks,     // more blocks after subsystems are expanded than allowed
 };
 
 // The stable name of a kind, e.g. "unknown-parameter"; used in messages

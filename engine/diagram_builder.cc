@@ -274,6 +274,15 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   for (int b = 0; b < nb; ++b) {
     const Block& block = *blocks_[b].block;
     if (timing[b].level == Timing::kUnknown) timing[b] = {Timing::kConstant, -1};
+    // A source whose output moves with time, computed once, would hold its
+    // value at t = 0 for the whole run.
+    if (block.time_varying() && timing[b].level == Timing::kConstant)
+      errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
+                 "block '" + block.name() + "' (" + block.type_name() +
+                     ") has an output that changes with time, but its sample time '" +
+                     block.sample_time().ToString() +
+                     "' makes it constant (nothing drives it to inherit a rate from); give it "
+                     "'continuous' or a period");
     if (block.num_discrete_states() > 0 && timing[b].level != Timing::kDiscrete) {
       errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
                  "block '" + block.name() + "' (" + block.type_name() +

@@ -91,14 +91,16 @@ ProgramResult RunProgram(const std::vector<std::string>& argv, const std::string
 }
 
 std::string GnuplotString(std::string_view text) {
-  std::string out = "'";
+  std::string out = "\"";
   for (char c : text) {
     const unsigned char u = static_cast<unsigned char>(c);
-    if (c == '\'') out += "''";
+    if (c == '\\') out += "\\\\";
+    else if (c == '"') out += "\\\"";
+    else if (c == '`') out += "\\140";
     else if (u < 0x20 || u == 0x7f) out += ' ';
     else out += c;
   }
-  out += '\'';
+  out += '"';
   return out;
 }
 

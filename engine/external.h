@@ -27,11 +27,13 @@ struct ProgramResult {
 ProgramResult RunProgram(const std::vector<std::string>& argv, const std::string& stdout_path = "");
 
 // `text` as a gnuplot string literal that gnuplot reads back as exactly
-// that text (as far as gnuplot can print it): single-quoted, since gnuplot
-// substitutes backquoted commands and expands @macros inside double quotes
-// but not inside single quotes; a quote is doubled (''); a line break or
-// another control character, which would end the command, becomes a
-// space.
+// that text: double-quoted, with a backslash and a double quote escaped
+// (\\ and \"), a backquote written as the octal escape \140 (gnuplot runs
+// `commands` on the raw line before it reads strings, so no backquote may
+// appear as one; macros, @name, are not expanded inside quotes), and a line
+// break or another control character, which would end the command, as a
+// space. Single quotes would need a quote doubled, which gnuplot 5.4
+// misreads where two doubled quotes meet.
 std::string GnuplotString(std::string_view text);
 
 }  // namespace blockflow

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -189,6 +190,23 @@ std::string AbsolutePath(const std::string& path) {
   fs::path p = fs::absolute(path, ec);
   if (ec) return path;
   return p.lexically_normal().string();
+}
+
+TemporaryDirectory::TemporaryDirectory(const std::string& prefix) {
+  std::error_code ec;
+  const fs::path base = fs::temp_directory_path(ec);
+  std::string pattern = ((ec ? fs::path("/tmp") : base) / (prefix + "_XXXXXX")).string();
+  if (!::mkdtemp(pattern.data())) throw WriteError(pattern, std::strerror(errno));
+  path_ = pattern;
+}
+
+TemporaryDirectory::~TemporaryDirectory() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+std::string TemporaryDirectory::File(const std::string& name) const {
+  return (fs::path(path_) / name).string();
 }
 
 }  // namespace blockflow

@@ -1,5 +1,6 @@
 // Reading files that may come from anyone, and writing files a user relies
-// on (docs/safety.md says what the program reads and writes).
+// on (README.md, "Trust and safety", says what the program reads and
+// writes).
 //
 // Reading: only regular files are read (a directory, a FIFO or a device is
 // refused by name, and a FIFO is never waited on), and never more than a
@@ -78,5 +79,25 @@ bool PathIsInside(const std::string& path, const std::string& dir);
 
 // The absolute, normalised form of a path, for messages ("wrote /abs/x").
 std::string AbsolutePath(const std::string& path);
+
+// A directory of its own under the system's temporary directory, made by
+// mkdtemp (so no other process can have chosen its name), and removed with
+// everything in it when the object goes. For the data and script files of
+// the external programs (gnuplot, dot).
+class TemporaryDirectory {
+ public:
+  // "blockflow_plot" gives /tmp/blockflow_plot_XXXXXX. Throws WriteError.
+  explicit TemporaryDirectory(const std::string& prefix);
+  ~TemporaryDirectory();
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+
+  const std::string& path() const { return path_; }
+  // The path of a file in it.
+  std::string File(const std::string& name) const;
+
+ private:
+  std::string path_;
+};
 
 }  // namespace blockflow

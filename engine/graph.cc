@@ -1,7 +1,5 @@
 #include "engine/graph.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +9,8 @@
 #include <sstream>
 
 #include "engine/diagnostics.h"
+#include "engine/external.h"
+#include "engine/files.h"
 
 namespace blockflow {
 
@@ -25,11 +25,13 @@ struct Wire {
   bool reversed = false;  // drawn against the layout (feedback)
 };
 
-// "a&b" -> "a&amp;b", for HTML-like labels.
+// "a&b" -> "a&amp;b", for HTML-like labels; a control character, which
+// Graphviz refuses there, becomes a space.
 std::string Html(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += ' ';
+    else if (c == '&') out += "&amp;";
     else if (c == '<') out += "&lt;";
     else if (c == '>') out += "&gt;";
     else if (c == '"') out += "&quot;";
@@ -38,15 +40,20 @@ std::string Html(const std::string& s) {
   return out;
 }
 
-// A DOT quoted string.
+// A DOT quoted string: quotes and backslashes escaped, a line break as
+// DOT's \n, any other control character a space.
 std::string Quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
     if (c == '\n') {
       out += "\\n";
       continue;
     }
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += ' ';
+      continue;
+    }
+    if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
   return out + "\"";
@@ -356,56 +363,34 @@ std::string DiagramDot(const LoadedDiagram& loaded) {
   return dot.str();
 }
 
-bool HaveDot() { return std::system("command -v dot > /dev/null 2>&1") == 0; }
-
-namespace {
-
-// A shell word.
-std::string ShellQuoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
-  }
-  return out + "'";
-}
-
-}  // namespace
+bool HaveDot() { return HaveProgram("dot"); }
 
 void WriteGraph(const std::string& dot, const std::string& out) {
   const std::string ext = fs::path(out).extension().string();
   if (ext != ".dot" && ext != ".svg" && ext != ".png")
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--out"},
                      "the picture must be .svg, .png or .dot, got '" + out + "'");
-  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
   if (ext == ".dot") {
-    std::ofstream file(out);
-    file << dot;
-    if (!file) throw std::runtime_error("cannot write " + out);
+    WriteFileAtomically(out, dot);
     return;
   }
   if (!HaveDot())
     throw MissingProgram("Graphviz's dot is not installed (Debian: apt-get install graphviz); "
                          "--out FIG.dot writes the DOT text without it");
-  const fs::path work = fs::temp_directory_path() /
-                        ("blockflow_graph_" + std::to_string(std::hash<std::string>{}(out)) + "_" +
-                         std::to_string(::getpid()));
-  fs::create_directories(work);
-  const std::string source = (work / "diagram.dot").string();
-  const std::string errors = (work / "err.txt").string();
-  std::ofstream(source) << dot;
-  const int status = std::system(("dot -T" + ext.substr(1) + " -o " + ShellQuoted(out) + " " +
-                                  ShellQuoted(source) + " 2> " + ShellQuoted(errors)).c_str());
-  std::string message;
-  {
-    std::ifstream in(errors);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    message = ss.str();
-  }
-  fs::remove_all(work);
-  if (status != 0 || !fs::exists(out) || fs::file_size(out) == 0)
-    throw std::runtime_error("dot failed: " + message);
+  // dot reads a file of ours and draws into our directory (argv only, no
+  // shell); the picture is then written to its place whole.
+  TemporaryDirectory work("blockflow_graph");
+  const std::string source = work.File("diagram.dot");
+  const std::string picture = work.File("picture" + ext);
+  WriteFileAtomically(source, dot);
+  const ProgramResult result = RunProgram({"dot", "-T" + ext.substr(1), "-o", picture, source});
+  std::error_code ec;
+  if (!result.ok() || !fs::exists(picture, ec) || fs::file_size(picture, ec) == 0)
+    throw std::runtime_error("dot failed: " + result.error);
+  std::ifstream in(picture, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  WriteFileAtomically(out, bytes.str());
 }
 
 }  // namespace blockflow

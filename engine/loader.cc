@@ -12,6 +12,7 @@
 
 #include "engine/diagram_builder.h"
 #include "engine/expression.h"
+#include "engine/integers.h"
 #include "engine/loader_raw.h"
 #include "engine/loader_values.h"
 #include "engine/plugin.h"
@@ -23,6 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace loader_internal;
+
+constexpr long long kMaxNumSteps = 2147483647LL;
 
 // ---------------------------------------------------------------------------
 // Elaboration: raw tree -> flat list of blocks and wires.
@@ -49,6 +52,8 @@ struct FlatWire {
 struct Exposure {
   std::map<std::string, std::vector<Endpoint>> inputs;
   std::map<std::string, Endpoint> outputs;
+  // Where each exposed port is mapped, in the subsystem's file.
+  std::map<std::string, SourceLoc> input_locs, output_locs;
   SourceLoc loc;
   std::string file;  // the subsystem's file, as the diagram names it
 };
@@ -80,10 +85,117 @@ bool ValidId(const std::string& id) {
   return true;
 }
 
+// Where a subsystem block's file is: its path as shown in messages, and
+// the key that identifies it (canonical when it can be).
+struct IncludePath {
+  std::string shown, key;
+};
+
+// Returns nullptr when the block is not a subsystem with a file.
+const RawEntry* SubsystemFile(const RawBlock& rb) {
+  if (!rb.type || !rb.type->value.IsScalar() || rb.type->value.Scalar() != "subsystem") return nullptr;
+  for (const RawEntry& p : rb.params)
+    if (p.key == "file") return p.value.IsScalar() ? &p : nullptr;
+  return nullptr;
+}
+
+IncludePath ResolveInclude(const RawEntry& file, const std::string& dir) {
+  fs::path path = fs::path(file.value.Scalar());
+  if (path.is_relative()) path = fs::path(dir) / path;
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(path, ec);
+  return {path.lexically_normal().string(), ec ? path.string() : canonical.string()};
+}
+
+// Counts, on the files alone, how many blocks a diagram holds once its
+// subsystems are expanded, and how deep they nest: each file is read and
+// parsed once (its parsed tree is kept for the elaboration), and the
+// count of a file is remembered, so that a file used a million times costs
+// one addition per use. Problems of reading a file are left to the
+// elaboration, which reports them where the file is named.
+class IncludeCensus {
+ public:
+  IncludeCensus(const LoadOptions& options, DiagnosticList& errors)
+      : options_(options), errors_(errors) {}
+
+  // The size of a diagram level: its blocks once expanded (saturating at
+  // SIZE_MAX) and how many levels of subsystems lie under it.
+  struct Size {
+    size_t blocks = 0;
+    int height = 0;
+  };
+
+  // Counts `raw`, which lies at depth stack.size(), reporting a nesting
+  // deeper than allowed.
+  Size Count(const RawDiagram& raw, std::vector<std::string>& stack) {
+    Size total;
+    for (const RawBlock& rb : raw.blocks) {
+      const RawEntry* file = SubsystemFile(rb);
+      Size n{1, 0};
+      if (file) {
+        n = CountFile(*file, raw.dir, stack);
+        ++n.height;
+      }
+      total.blocks = total.blocks > SIZE_MAX - n.blocks ? SIZE_MAX : total.blocks + n.blocks;
+      total.height = std::max(total.height, n.height);
+    }
+    return total;
+  }
+
+  // The parsed tree of an included file that was read without problems.
+  const YAML::Node* Root(const std::string& key) const {
+    auto it = roots_.find(key);
+    return it == roots_.end() ? nullptr : &it->second;
+  }
+
+  bool too_deep() const { return too_deep_; }
+
+ private:
+  Size CountFile(const RawEntry& file, const std::string& dir, std::vector<std::string>& stack) {
+    const IncludePath path = ResolveInclude(file, dir);
+    if (std::find(stack.begin(), stack.end(), path.key) != stack.end()) return {};  // a cycle: reported later
+    // The included file is subsystem level `level` (the diagram is level 0).
+    const int level = static_cast<int>(stack.size());
+    auto known = sizes_.find(path.key);
+    if (known == sizes_.end() && level <= options_.max_subsystem_depth) {
+      DiagnosticList ignored;  // reported by the elaboration, where the file is used
+      YAML::Node root;
+      RawDiagram sub;
+      Size n;
+      if (ReadYaml(path.shown, options_.max_file_bytes, file.value_loc(), ErrorKind::kIncludeMissing,
+                   &root, ignored) &&
+          ParseRaw(root, Origin{path.shown}, fs::path(path.shown).parent_path().string(), &sub, ignored,
+                   false)) {
+        roots_[path.key] = root;
+        stack.push_back(path.key);
+        n = Count(sub, stack);
+        stack.pop_back();
+      }
+      known = sizes_.emplace(path.key, n).first;
+    }
+    if (known == sizes_.end() || level + known->second.height > options_.max_subsystem_depth) {
+      if (!too_deep_)
+        errors_.Add(ErrorKind::kIncludeDepth, file.value_loc(),
+                    "subsystems nest more than " + std::to_string(options_.max_subsystem_depth) +
+                        " deep from here (a file that includes a file ...)");
+      too_deep_ = true;
+      return {};
+    }
+    return known->second;
+  }
+
+  const LoadOptions& options_;
+  DiagnosticList& errors_;
+  std::map<std::string, Size> sizes_;
+  std::map<std::string, YAML::Node> roots_;
+  bool too_deep_ = false;
+};
+
 class Elaborator {
  public:
-  Elaborator(const BlockRegistry& registry, const LoadOptions& options, DiagnosticList& errors)
-      : registry_(registry), options_(options), errors_(errors) {}
+  Elaborator(const BlockRegistry& registry, const LoadOptions& options, const IncludeCensus& census,
+             DiagnosticList& errors)
+      : registry_(registry), options_(options), census_(census), errors_(errors) {}
 
   // Elaborates `raw` into `flat`, with ids prefixed by `prefix` and
   // parameters overridden by `overrides`. `stack` holds the files being
@@ -115,6 +227,7 @@ class Elaborator {
 
   const BlockRegistry& registry_;
   const LoadOptions& options_;
+  const IncludeCensus& census_;
   DiagnosticList& errors_;
   size_t numbers_ = 0;
   bool too_many_numbers_ = false;
@@ -200,11 +313,8 @@ void Elaborator::Subsystem(const RawBlock& rb, const RawDiagram& raw, const std:
                 "subsystem '" + rb.id + "' needs 'file: other.yaml'");
     return;
   }
-  fs::path path = fs::path(file->value.Scalar());
-  if (path.is_relative()) path = fs::path(raw.dir) / path;
-  std::error_code ec;
-  fs::path canonical = fs::weakly_canonical(path, ec);
-  const std::string key = ec ? path.string() : canonical.string();
+  const IncludePath include = ResolveInclude(*file, raw.dir);
+  const std::string& key = include.key;
   if (std::find(stack.begin(), stack.end(), key) != stack.end()) {
     std::string chain;
     for (const std::string& s : stack) chain += fs::path(s).filename().string() + " -> ";
@@ -228,12 +338,17 @@ void Elaborator::Subsystem(const RawBlock& rb, const RawDiagram& raw, const std:
     }
   }
   YAML::Node root;
-  const std::string shown = path.lexically_normal().string();
-  if (!ReadYaml(shown, options_.max_file_bytes, file->value_loc(), ErrorKind::kIncludeMissing,
-                &root, errors_))
+  const std::string& shown = include.shown;
+  // Read once, by the census; a file it could not read is read again here,
+  // so that its problem is reported where this instance names it.
+  if (const YAML::Node* known = census_.Root(key)) {
+    root = *known;
+  } else if (!ReadYaml(shown, options_.max_file_bytes, file->value_loc(), ErrorKind::kIncludeMissing,
+                       &root, errors_)) {
     return;
+  }
   RawDiagram sub;
-  if (!ParseRaw(root, Origin{shown}, path.parent_path().string(), &sub, errors_, false)) return;
+  if (!ParseRaw(root, Origin{shown}, fs::path(shown).parent_path().string(), &sub, errors_, false)) return;
   if (!sub.plugins.empty())
     errors_.Add(ErrorKind::kPlugin, sub.plugins.front().loc,
                 "a subsystem file cannot load plugins: name them under plugins: in the diagram "
@@ -459,6 +574,7 @@ void Elaborator::Run(const RawDiagram& raw, const std::string& prefix,
         std::vector<Endpoint> dsts;
         if (ResolveInputs(e, prefix, flat, in.value_loc(), &dsts))
           for (const Endpoint& d : dsts) exposure->inputs[in.key].push_back(d);
+        exposure->input_locs[in.key] = in.value_loc();
       }
     }
     for (const RawEntry& out : raw.outputs) {
@@ -468,7 +584,10 @@ void Elaborator::Run(const RawDiagram& raw, const std::string& prefix,
                     "output '" + out.key + "' must name block.port");
         continue;
       }
-      if (ResolveOutput(e, prefix, flat, out.value_loc(), &src)) exposure->outputs[out.key] = src;
+      if (ResolveOutput(e, prefix, flat, out.value_loc(), &src)) {
+        exposure->outputs[out.key] = src;
+        exposure->output_locs[out.key] = out.value_loc();
+      }
     }
   }
   if (scope_out) *scope_out = std::move(scope);
@@ -535,7 +654,15 @@ void ParseSolver(const RawEntry& e, SimulationOptions& options, const Scope& sco
     else if (p.key == "max_num_steps") {
       double d = static_cast<double>(s.max_num_steps);
       number(p, &d, true, "");
-      s.max_num_steps = static_cast<long>(d);
+      // CVODE counts its steps in a long; 2^31 - 1 is more than any run needs.
+      if (std::optional<long long> n = ExactInteger(d, 1, kMaxNumSteps)) {
+        s.max_num_steps = static_cast<long>(*n);
+      } else {
+        std::ostringstream os;
+        os.precision(12);
+        os << "solver max_num_steps: must be a whole number in [1, " << kMaxNumSteps << "], got " << d;
+        errors.Add(ErrorKind::kOutOfRange, p.value_loc(), os.str());
+      }
     } else {
       std::string close = ClosestName(p.key, keys);
       errors.Add(ErrorKind::kUnknownKey, p.loc(),
@@ -605,8 +732,18 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     bool loaded = true;
     for (const RawPlugin& p : raw.plugins) {
       try {
+        std::error_code ec;
+        const std::string canonical = fs::weakly_canonical(fs::absolute(p.path, ec), ec).string();
+        // Already loaded with the user's consent (--plugin LIB).
+        if (!ec && with_plugins->HasPlugin(canonical)) continue;
         if (!options.allow_plugins)
-          throw InputError(ErrorKind::kPlugin, p.loc, "plugins are not allowed here");
+          throw InputError(ErrorKind::kPlugin, p.loc,
+                           "this names a plugin, a shared library whose code would run in this "
+                           "program: '" + (ec ? p.path : canonical) +
+                               "'; it is loaded only with your consent: pass --allow-plugins to "
+                               "load the plugins the diagram names, or --plugin " +
+                               (ec ? p.path : canonical) + " to load this one");
+        if (options.before_plugin) options.before_plugin(ec ? p.path : canonical, p.loc);
         LoadPlugin(p.path, *with_plugins, p.loc);
       } catch (const InputError& e) {
         errors.Append(e);
@@ -628,7 +765,20 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     fs::path canonical = fs::weakly_canonical(file, ec);
     stack.push_back(ec ? file : canonical.string());
   }
-  Elaborator elaborator(types, options, errors);
+  // How large the diagram is once expanded, before anything is expanded.
+  IncludeCensus census(options, errors);
+  {
+    const size_t blocks = census.Count(raw, stack).blocks;
+    if (census.too_deep()) errors.ThrowIfAny();
+    if (blocks > options.max_blocks) {
+      errors.Add(ErrorKind::kTooManyBlocks, raw.root_loc,
+                 "the diagram holds " + (blocks == SIZE_MAX ? std::string("more than 2^64") : std::to_string(blocks)) +
+                     " blocks once its subsystems are expanded, more than the " +
+                     std::to_string(options.max_blocks) + " allowed");
+      errors.ThrowIfAny();
+    }
+  }
+  Elaborator elaborator(types, options, census, errors);
   elaborator.Run(raw, "", {}, stack, flat, nullptr, &scope);
 
   LoadedDiagram out;
@@ -647,7 +797,12 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     else sim.t_end = *options.t_end;
   }
   if (raw.solver) ParseSolver(*raw.solver, sim, scope, errors);
-  if (raw.log_dt) sim.log_dt = TimeValue(*raw.log_dt, scope, "log_dt", false, errors, 0.0);
+  // Where log_dt is written, for what the run would make of it.
+  SourceLoc log_dt_loc = raw.log ? raw.log->value_loc() : raw.root_loc;
+  if (raw.log_dt) {
+    sim.log_dt = TimeValue(*raw.log_dt, scope, "log_dt", false, errors, 0.0);
+    log_dt_loc = raw.log_dt->value_loc();
+  }
   std::vector<std::pair<std::string, SourceLoc>> log_names;
   if (raw.log) {
     // Nodes are rebound with reset(): assigning one would overwrite the node
@@ -662,6 +817,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
           list_loc = p.value_loc();
         } else if (p.key == "log_dt") {
           sim.log_dt = TimeValue(p, scope, "log_dt", false, errors, 0.0);
+          log_dt_loc = p.value_loc();
         } else {
           errors.Add(ErrorKind::kUnknownKey, p.loc(),
                      "unknown key '" + p.key + "' in log: (expected signals and log_dt)");
@@ -783,7 +939,36 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     auto it = built.find(fb.id);
     if (it != built.end()) builder.AddBlock(std::move(it->second), fb.loc);
   }
+  // A subsystem that exposes a port its block does not have is reported at
+  // its inputs:/outputs: entry (the cause), and the wires through it are
+  // not reported again at the parent's connections.
+  std::set<std::string> bad_exposed;  // "block.port"
+  for (const auto& [id, exposure] : flat.subsystems) {
+    auto check = [&](const std::string& name, const Endpoint& e, bool input, const SourceLoc& loc) {
+      const blockflow::Block* b = builder.FindBlock(e.block);
+      if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
+      std::vector<std::string> ports;
+      const int n = input ? b->num_inputs() : b->num_outputs();
+      for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
+      std::string list;
+      for (const std::string& p : ports) list += (list.empty() ? "" : ", ") + p;
+      const std::string close = ClosestName(e.port, ports);
+      const std::string local = e.block.substr(id.size() + 1);
+      errors.Add(ErrorKind::kUnknownPort, loc,
+                 std::string(input ? "input '" : "output '") + name + "' of this subsystem maps to '" + local +
+                     "." + e.port + "', but block '" + local + "' (" + b->type_name() + ") has no " +
+                     (input ? "input '" : "output '") + e.port + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; its " +
+                     (input ? "inputs" : "outputs") + " are: " + (list.empty() ? "none" : list));
+      bad_exposed.insert(e.block + "." + e.port);
+    };
+    for (const auto& [name, endpoint] : exposure.outputs) check(name, endpoint, false, exposure.output_locs.at(name));
+    for (const auto& [name, endpoints] : exposure.inputs)
+      for (const Endpoint& e : endpoints) check(name, e, true, exposure.input_locs.at(name));
+  }
   for (const FlatWire& w : flat.wires) {
+    if (bad_exposed.count(w.from.block + "." + w.from.port) || bad_exposed.count(w.to.block + "." + w.to.port))
+      continue;
     const bool from_missing = !builder.FindBlock(w.from.block);
     const bool to_missing = !builder.FindBlock(w.to.block);
     // A wire to a block that was declared but could not be made has
@@ -878,6 +1063,21 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     sim.Validate();
   } catch (const std::invalid_argument& e) {
     errors.Add(ErrorKind::kOutOfRange, raw.root_loc, e.what());
+  }
+  // What the run would need (major steps, solver memory), before it starts.
+  if (out.diagram && errors.empty()) {
+    const SourceLoc& log_dt = log_dt_loc;
+    const SourceLoc solver = raw.solver ? raw.solver->value_loc() : raw.root_loc;
+    for (const SimulationProblem& p : CheckSimulation(*out.diagram, sim)) {
+      switch (p.setting) {
+        case SimulationProblem::Setting::kRate:
+          errors.Add(ErrorKind::kSampleTime, out.diagram->layout(p.block).loc,
+                     "block '" + out.diagram->block(p.block).name() + "': " + p.message);
+          break;
+        case SimulationProblem::Setting::kLogDt: errors.Add(ErrorKind::kOutOfRange, log_dt, p.message); break;
+        case SimulationProblem::Setting::kSolver: errors.Add(ErrorKind::kOutOfRange, solver, p.message); break;
+      }
+    }
   }
   errors.ThrowIfAny();
   return out;

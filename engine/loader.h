@@ -14,6 +14,7 @@
 // type is looked up, into a copy of the registry given.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,9 +43,23 @@ struct LoadOptions {
   // max_file_bytes holds when written out): YAML aliases let a small file
   // repeat one long list in many places.
   size_t max_numbers = 1u << 20;
-  // Whether a diagram's `plugins:` are loaded (engine/plugin.h); when not,
-  // naming one is an error (the fuzzer loads untrusted text).
-  bool allow_plugins = true;
+  // Subsystems nest at most this deep (a file including a file ...), and a
+  // diagram holds at most max_blocks blocks once every subsystem is
+  // expanded. Both are checked on the files alone, before anything is
+  // expanded: a file that uses the next one twice, thirty times over, would
+  // otherwise ask for 2^30 blocks.
+  int max_subsystem_depth = 64;
+  size_t max_blocks = 250000;
+  // Whether the `plugins:` a diagram or an overlay names are loaded
+  // (engine/plugin.h). Loading a plugin runs its code, so it needs the
+  // user's consent (`--allow-plugins`); without it, a diagram that names a
+  // plugin the registry does not already hold is refused, with a message
+  // that says how to allow it. A plugin loaded beforehand (`--plugin LIB`)
+  // satisfies the diagram's entry for the same file.
+  bool allow_plugins = false;
+  // Told of each plugin just before it is loaded: its resolved path and the
+  // entry that names it (the program prints them).
+  std::function<void(const std::string& path, const SourceLoc& named_at)> before_plugin;
 };
 
 // A subsystem instance of a loaded diagram: its blocks are the diagram's

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
+
+#include "engine/files.h"
 
 namespace blockflow::loader_internal {
 
@@ -45,10 +48,19 @@ SourceLoc LocOfMark(const std::string& file, const YAML::Mark& m) {
 }
 
 // Parses YAML text; a syntax error is reported at its place in `label`.
+// A file holds one document: a second one ("---" and more) is an error, not
+// silently dropped.
 bool ParseText(const std::string& text, const std::string& label, YAML::Node* root,
                DiagnosticList& errors) {
   try {
-    *root = YAML::Load(text);
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, documents[1].Mark()),
+                 "a second YAML document in the file: a blockflow file is one document (remove "
+                 "the '---' and what follows, or make it a file of its own)");
+      return false;
+    }
+    *root = documents.empty() ? YAML::Node() : documents[0];
   } catch (const YAML::DeepRecursion& e) {
     // Parse again, events only, to find the innermost opening; the parser
     // stops at the same depth, so this is bounded too.
@@ -70,6 +82,15 @@ bool ParseText(const std::string& text, const std::string& label, YAML::Node* ro
   return true;
 }
 
+// True when the text looks meant as a blockflow file: it has a
+// `file_format:` key at the start of a line.
+bool MentionsFileFormat(const std::string& text) {
+  for (size_t at = text.find("file_format"); at != std::string::npos;
+       at = text.find("file_format", at + 1))
+    if (at == 0 || text[at - 1] == '\n' || text[at - 1] == '{' || text[at - 1] == ' ') return true;
+  return false;
+}
+
 }  // namespace
 
 SourceLoc LocOf(const YAML::Node& node, const Origin& origin) {
@@ -88,36 +109,32 @@ SourceLoc LocOf(const YAML::Node& node, const Origin& origin) {
 // Reads and parses one file; returns false (with diagnostics) if it cannot.
 bool ReadYaml(const std::string& path, size_t max_bytes, const SourceLoc& cited_from,
               ErrorKind missing_kind, YAML::Node* root, DiagnosticList& errors) {
-  std::error_code ec;
-  if (!fs::exists(path, ec) || fs::is_directory(path, ec)) {
-    errors.Add(missing_kind, cited_from.known() ? cited_from : SourceLoc{path},
-               "cannot read '" + path + "': no such file");
+  const SourceLoc where = cited_from.known() ? cited_from : SourceLoc{path};
+  // Only a regular file is read: a directory, a FIFO (which would stall)
+  // or a device is refused by name.
+  FileText file = ReadRegularFile(path, max_bytes);
+  switch (file.problem) {
+    case FileText::Problem::kNone: break;
+    case FileText::Problem::kTooLarge:
+      errors.Add(ErrorKind::kFileTooLarge, SourceLoc{path, 1, 1}, file.message);
+      return false;
+    case FileText::Problem::kMissing:
+      errors.Add(missing_kind, where, "cannot read '" + path + "': no such file");
+      return false;
+    default:
+      errors.Add(missing_kind, where, file.message);
+      return false;
+  }
+  // A file a diagram includes (cited_from is its `file:` entry) may be any
+  // file at all: unless it is meant as a blockflow file, its text is never
+  // quoted in a message, so that an error cannot show what it holds.
+  const bool included = cited_from.known();
+  if (included && !MentionsFileFormat(file.text)) {
+    errors.Add(missing_kind, cited_from,
+               "'" + path + "' is not a blockflow diagram (it has no 'file_format: 1')");
     return false;
   }
-  auto too_large = [&](const std::string& size) {
-    errors.Add(ErrorKind::kFileTooLarge, SourceLoc{path, 1, 1},
-               "the file is " + size + " bytes; diagrams are limited to " +
-                   std::to_string(max_bytes) + " bytes");
-    return false;
-  };
-  auto size = fs::file_size(path, ec);
-  if (!ec && size > max_bytes) return too_large(std::to_string(size));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    errors.Add(missing_kind, cited_from.known() ? cited_from : SourceLoc{path},
-               "cannot open '" + path + "'");
-    return false;
-  }
-  // The size above is not known for a device or a pipe (/dev/zero never
-  // ends) and may be wrong (a file in /proc, one that grows): stop as soon
-  // as more than allowed has been read.
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > max_bytes) return too_large("more than " + std::to_string(max_bytes));
-  }
-  if (!ParseText(text, path, root, errors)) return false;
+  if (!ParseText(file.text, path, root, errors)) return false;
   if (!root->IsDefined() || root->IsNull()) {
     errors.Add(ErrorKind::kEmptyFile, SourceLoc{path, 1, 1},
                "the file is empty; a diagram starts with 'file_format: 1'");
@@ -265,7 +282,26 @@ bool ParseRaw(const YAML::Node& root, const Origin& origin, const std::string& d
                      "parameters, blocks, connections, log, log_dt, inputs, outputs, plugins");
     }
   }
-  if (!is_overlay) {
+  if (is_overlay) {
+    // An overlay changes a diagram; what it cannot change is refused, not
+    // ignored.
+    for (const std::optional<RawEntry>* e : {&raw->name})
+      if (*e)
+        errors.Add(ErrorKind::kUnknownKey, (*e)->loc(),
+                   "an overlay cannot rename the diagram; it may give: file_format, description, "
+                   "t_end, solver, parameters, blocks, connections, log, log_dt, plugins");
+    for (const std::vector<RawEntry>* list : {&raw->inputs, &raw->outputs})
+      for (const RawEntry& e : *list)
+        errors.Add(ErrorKind::kUnknownKey, e.loc(),
+                   "an overlay cannot change what a subsystem exposes ('" + e.key +
+                       "' under inputs:/outputs:); edit the subsystem file");
+    if (raw->file_format) {
+      const YAML::Node& v = raw->file_format->value;
+      if (!v.IsScalar() || v.Scalar() != "1")
+        errors.Add(ErrorKind::kFileFormat, raw->file_format->value_loc(),
+                   "file_format must be 1 (this blockflow reads format 1), got " + Describe(v));
+    }
+  } else {
     if (!raw->file_format) {
       errors.Add(ErrorKind::kFileFormat, raw->root_loc, "missing 'file_format: 1' (the first line of a diagram)");
     } else {

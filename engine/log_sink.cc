@@ -37,6 +37,7 @@ CsvSink::CsvSink(const std::string& path) : path_(path == "-" ? "standard output
     owns_ = true;
     struct stat st;
     if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) {
+      regular_ = true;
       if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
         const int err = errno;
         ::close(fd_);
@@ -74,13 +75,18 @@ void CsvSink::Flush() {
     const ssize_t n = ::write(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "nothing was written";
       failed_ = true;
       used_ = 0;
-      throw WriteError(path_, n < 0 ? std::strerror(errno) : "nothing was written");
+      // A write cut short (a disk that filled in the middle of it) leaves
+      // part of a row: the file is cut back to the last whole row.
+      if (regular_) (void)::ftruncate(fd_, static_cast<off_t>(written_));
+      throw WriteError(path_, reason);
     }
     p += n;
     left -= static_cast<size_t>(n);
   }
+  written_ += used_;
   used_ = 0;
 }
 

@@ -29,7 +29,7 @@ class LogSink {
 // write(2), only up to the end of a row, so that even a killed process
 // leaves no torn number that still parses. Every write is checked; a
 // failure (a full disk, an I/O error) throws WriteError ("could not write
-// FILE: reason").
+// FILE: reason"), and a write cut short is cut back to the last whole row.
 //
 // The file is locked (flock, advisory) while it is written, so that two
 // blockflow processes never write one file at once: the second is refused.
@@ -55,6 +55,8 @@ class CsvSink final : public LogSink {
   int fd_ = -1;
   bool owns_ = false;
   bool failed_ = false;
+  bool regular_ = false;      // a regular file (not a pipe or a device)
+  size_t written_ = 0;        // bytes of whole rows in the file
   std::vector<char> buffer_;  // whole rows waiting to be written
   size_t used_ = 0;
   size_t row_capacity_ = 0;   // the longest row

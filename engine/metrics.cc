@@ -1,11 +1,12 @@
 #include "engine/metrics.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <string_view>
 
+#include "engine/files.h"
 #include "engine/sample_time.h"
 
 namespace blockflow {
@@ -94,25 +95,51 @@ int CsvTable::Find(const std::string& name) const {
   return -1;
 }
 
+namespace {
+
+// A cell as a message may show it: printable characters, at most 32.
+std::string Shown(std::string_view cell) {
+  std::string out;
+  for (char c : cell.substr(0, 32)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  return cell.size() > 32 ? out + "..." : out;
+}
+
+}  // namespace
+
 CsvTable ReadCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  FileText file = ReadRegularFile(path, kMaxCsvBytes);
+  if (!file.ok()) throw std::runtime_error(file.message);
+  const std::string_view text = file.text;
   CsvTable table;
-  std::string line;
   int number = 0;
-  while (std::getline(in, line)) {
+  size_t at = 0;
+  while (at < text.size()) {
+    size_t end = text.find('\n', at);
+    if (end == std::string_view::npos) {
+      // No line end: a row cut short by a killed writer is not read.
+      table.truncated = true;
+      break;
+    }
+    std::string_view line = text.substr(at, end - at);
+    at = end + 1;
     ++number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty()) continue;
     if (line[0] == '#') {
-      table.comment = line.substr(1);
+      table.comment = std::string(line.substr(1));
+      constexpr std::string_view kStopped = "# stopped: ";
+      if (line.substr(0, kStopped.size()) == kStopped) table.stopped = std::string(line.substr(kStopped.size()));
       continue;
     }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    std::vector<std::string_view> cells;
+    for (size_t start = 0;;) {
+      const size_t comma = line.find(',', start);
+      cells.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
     if (table.columns.empty()) {
-      table.columns = cells;
+      for (std::string_view c : cells) table.columns.emplace_back(c);
       table.data.resize(cells.size());
       continue;
     }
@@ -122,10 +149,10 @@ CsvTable ReadCsv(const std::string& path) {
                                std::to_string(table.columns.size()));
     for (size_t c = 0; c < cells.size(); ++c) {
       double v = 0.0;
-      const std::string& text = cells[c];
-      auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (r.ec != std::errc() || r.ptr != text.data() + text.size())
-        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + text +
+      const std::string_view cell = cells[c];
+      auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + Shown(cell) +
                                  "' is not a number");
       table.data[c].push_back(v);
     }

@@ -41,17 +41,28 @@ StepInfo MeasureStep(const std::vector<double>& times, const std::vector<double>
                      const StepOptions& options = {});
 
 // A CSV written by `blockflow run`: a header row of names, then numbers;
-// lines that start with '#' are comments.
+// lines that start with '#' are comments. Lines may end in "\r\n".
 struct CsvTable {
   std::vector<std::string> columns;  // "t" first
   std::vector<std::vector<double>> data;  // one vector per column
   std::string comment;  // the text of the last comment line, if any
+  // The text after "# stopped: " when the run that wrote the file stopped
+  // early (a failure, or "interrupted by SIGINT at t = ... s"); "" else.
+  std::string stopped;
+  // The last line had no line end: the writer was killed in the middle of
+  // it. That line is not read (it may hold a cut number).
+  bool truncated = false;
 
   // Column index by name, or -1.
   int Find(const std::string& name) const;
 };
 
-// Throws std::runtime_error with file:line on a malformed file.
+// The most bytes ReadCsv reads.
+constexpr size_t kMaxCsvBytes = size_t{2} << 30;
+
+// Reads a regular file of at most kMaxCsvBytes. Throws std::runtime_error
+// with file:line on a malformed file; a cell quoted in a message is cut to
+// a few printable characters.
 CsvTable ReadCsv(const std::string& path);
 
 }  // namespace blockflow

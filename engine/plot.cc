@@ -1,7 +1,5 @@
 #include "engine/plot.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +8,8 @@
 #include <stdexcept>
 
 #include "engine/diagnostics.h"
+#include "engine/external.h"
+#include "engine/files.h"
 #include "engine/metrics.h"
 #include "engine/units.h"
 
@@ -17,17 +17,15 @@ namespace blockflow {
 
 namespace fs = std::filesystem;
 
-bool HaveGnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+bool HaveGnuplot() { return HaveProgram("gnuplot"); }
 
 namespace {
 
-std::string Quote(std::string s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return "\"" + out + "\"";
+std::string ReadWhole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 // The columns a signal names in a table: itself, or every "signal[i]".
@@ -77,11 +75,10 @@ void Plot(const PlotRequest& r) {
     }
   }
   // One data file per panel and run, with the chosen columns scaled;
-  // gnuplot reads them.
-  const fs::path work = fs::temp_directory_path() /
-                        ("blockflow_plot_" + std::to_string(std::hash<std::string>{}(r.out)) + "_" +
-                         std::to_string(::getpid()));
-  fs::create_directories(work);
+  // gnuplot reads them. Every string gnuplot sees (file names, titles,
+  // labels: text from the CSV files and the command line) is quoted by
+  // GnuplotString, so none of it is ever run.
+  TemporaryDirectory work("blockflow_plot");
   std::vector<std::string> plot_lines;
   for (size_t p = 0; p < panels.size(); ++p) {
     std::ostringstream plots;
@@ -91,8 +88,7 @@ void Plot(const PlotRequest& r) {
       std::vector<int> cols;
       for (const std::string& s : panels[p].signals)
         for (int c : ColumnsOf(table, s, r.csv[k])) cols.push_back(c);
-      const std::string data =
-          (work / ("panel" + std::to_string(p) + "_run" + std::to_string(k) + ".dat")).string();
+      const std::string data = work.File("panel" + std::to_string(p) + "_run" + std::to_string(k) + ".dat");
       std::ofstream out(data);
       out.precision(12);
       for (size_t row = 0; row < table.data[0].size(); ++row) {
@@ -102,22 +98,25 @@ void Plot(const PlotRequest& r) {
         for (int c : cols) out << ' ' << table.data[c][row] * scale;
         out << '\n';
       }
+      if (!out.flush()) throw std::runtime_error("cannot write the plot's data file " + data);
       const std::string label = k < r.labels.size() ? r.labels[k] : fs::path(r.csv[k]).stem().string();
       for (size_t j = 0; j < cols.size(); ++j) {
-        plots << (series++ ? ", " : "") << Quote(data) << " using 1:" << j + 2 << " with lines lw "
+        plots << (series++ ? ", " : "") << GnuplotString(data) << " using 1:" << j + 2 << " with lines lw "
               << (k == 0 ? 2 : 1) << " dt " << (k == 0 ? 1 : 2) << " lc " << j + 1 << " title "
-              << Quote(table.columns[cols[j]] + (r.csv.size() > 1 ? " (" + label + ")" : ""));
+              << GnuplotString(table.columns[cols[j]] + (r.csv.size() > 1 ? " (" + label + ")" : ""));
       }
     }
     plot_lines.push_back(plots.str());
   }
-  const std::string script = (work / "plot.gp").string();
-  {
-    std::ofstream gp(script);
+  // gnuplot draws into our directory; the figure is then written to its
+  // place whole, every write checked.
+  const std::string figure = work.File(terminal == "png" ? "figure.png" : "figure.svg");
+  auto script_for = [&](const std::string& terminal_name) {
+    std::ostringstream gp;
     const int height = r.height * static_cast<int>(panels.size());
-    gp << "set terminal " << (terminal == "png" ? "pngcairo" : "svg") << " size " << r.width << ","
-       << height << (terminal == "png" ? " font \"sans,10\"" : "") << "\n"
-       << "set output " << Quote(r.out) << "\n"
+    gp << "set terminal " << terminal_name << " size " << r.width << "," << height
+       << (terminal == "png" ? " font 'sans,10'" : "") << "\n"
+       << "set output " << GnuplotString(figure) << "\n"
        // Names are shown as written: no subscripts for fig3_smc_leso.
        << "set termoption noenhanced\n"
        << "set grid\nset key outside right\n";
@@ -126,45 +125,33 @@ void Plot(const PlotRequest& r) {
     if (panels.size() > 1)
       gp << "set lmargin at screen 0.09\nset rmargin at screen 0.72\n"
          << "set multiplot layout " << panels.size() << ",1"
-         << (r.title.empty() ? std::string() : " title " + Quote(r.title)) << "\n";
+         << (r.title.empty() ? std::string() : " title " + GnuplotString(r.title)) << "\n";
     else if (!r.title.empty())
-      gp << "set title " << Quote(r.title) << "\n";
+      gp << "set title " << GnuplotString(r.title) << "\n";
     for (size_t p = 0; p < panels.size(); ++p) {
       const std::string ylabel = !panels[p].ylabel.empty()
                                      ? panels[p].ylabel
                                      : "value" + (r.unit.empty() ? std::string() : " (" + r.unit + ")");
       // The time axis is labelled once, under the last panel.
-      gp << "set xlabel " << Quote(p + 1 == panels.size() ? r.xlabel : "") << "\n"
-         << "set ylabel " << Quote(ylabel) << "\n"
+      gp << "set xlabel " << GnuplotString(p + 1 == panels.size() ? r.xlabel : "") << "\n"
+         << "set ylabel " << GnuplotString(ylabel) << "\n"
          << "plot " << plot_lines[p] << "\n";
     }
     if (panels.size() > 1) gp << "unset multiplot\n";
-  }
-  if (fs::path(r.out).has_parent_path()) fs::create_directories(fs::path(r.out).parent_path());
-  int status = std::system(("gnuplot " + Quote(script) + " 2>" + Quote((work / "err.txt").string())).c_str());
-  if (status != 0 && terminal == "png") {
-    // No cairo: gnuplot's own png terminal.
-    std::string text;
-    {
-      std::ifstream in(script);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      text = ss.str();
-    }
-    text.replace(text.find("pngcairo"), 8, "png");
-    std::ofstream(script) << text;
-    status = std::system(("gnuplot " + Quote(script) + " 2>" + Quote((work / "err.txt").string())).c_str());
-  }
-  std::string err;
-  {
-    std::ifstream in(work / "err.txt");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    err = ss.str();
-  }
-  fs::remove_all(work);
-  if (status != 0 || !fs::exists(r.out) || fs::file_size(r.out) == 0)
-    throw std::runtime_error("gnuplot failed: " + err);
+    return gp.str();
+  };
+  const std::string script = work.File("plot.gp");
+  auto draw = [&](const std::string& terminal_name) {
+    std::ofstream(script) << script_for(terminal_name);
+    return RunProgram({"gnuplot", script});
+  };
+  ProgramResult result = draw(terminal == "png" ? "pngcairo" : "svg");
+  // Without cairo: gnuplot's own png terminal.
+  if (!result.ok() && terminal == "png") result = draw("png");
+  std::error_code ec;
+  if (!result.ok() || !fs::exists(figure, ec) || fs::file_size(figure, ec) == 0)
+    throw std::runtime_error("gnuplot failed: " + result.error);
+  WriteFileAtomically(r.out, ReadWhole(figure));
 }
 
 }  // namespace blockflow

@@ -7,9 +7,12 @@
 #include <sstream>
 
 #include "engine/diagram_test.h"
+#include "engine/files.h"
 #include "engine/graph.h"
+#include "engine/interrupt.h"
 #include "engine/log_sink.h"
 #include "engine/metrics.h"
+#include "engine/plot.h"
 #include "engine/units.h"
 #include "engine/simulator.h"
 #include "engine/study.h"
@@ -18,18 +21,28 @@ namespace blockflow {
 
 namespace fs = std::filesystem;
 
+std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load) {
+  std::vector<std::string> inputs = {loaded.file};
+  inputs.insert(inputs.end(), load.overlay_files.begin(), load.overlay_files.end());
+  for (const SubsystemInstance& s : loaded.subsystems) inputs.push_back(s.file);
+  return inputs;
+}
+
 int RunCommand(RunArgs args, const BlockRegistry& registry) {
   if (args.t_end) args.load.t_end = args.t_end;
   LoadedDiagram loaded = LoadDiagram(args.diagram, registry, args.load);
   std::string out = args.out;
-  if (out.empty()) {
-    fs::create_directories("out");
-    out = (fs::path("out") / fs::path(args.diagram).stem()).string() + ".csv";
-  } else if (out != "-" && fs::path(out).has_parent_path()) {
-    fs::create_directories(fs::path(out).parent_path());
+  if (out.empty()) out = (fs::path("out") / fs::path(args.diagram).stem()).string() + ".csv";
+  if (out != "-") {
+    RefuseToOverwriteInput(out, InputsOf(loaded, args.load));
+    std::error_code ec;
+    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
+    if (ec) throw WriteError(out, "cannot create its directory: " + ec.message());
   }
-  CsvSink sink(out);
+  // The simulator (and its solver's memory) first: a failure there leaves
+  // an existing log as it was.
   Simulator sim(*loaded.diagram, loaded.options);
+  CsvSink sink(out);
   sim.SetLog(loaded.log_signals, &sink);
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -38,6 +51,9 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
     std::cerr << "error: " << e.what() << "\n";
     if (out != "-") std::cerr << "the log up to the failure is in " << out << "\n";
     return 1;
+  } catch (const Interrupted& e) {
+    std::cerr << e.what() << (out != "-" ? "; the log up to there is in " + out : std::string()) << "\n";
+    return InterruptExitCode(e.signal());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!args.quiet) {
@@ -66,6 +82,7 @@ int CheckCommand(const std::string& diagram, const LoadOptions& load, const Bloc
 
 int GraphCommand(const GraphArgs& args, const BlockRegistry& registry) {
   LoadedDiagram loaded = LoadDiagram(args.diagram, registry, args.load);
+  RefuseToOverwriteInput(args.out, InputsOf(loaded, args.load));
   try {
     WriteGraph(DiagramDot(loaded), args.out);
   } catch (const MissingProgram& e) {
@@ -76,6 +93,22 @@ int GraphCommand(const GraphArgs& args, const BlockRegistry& registry) {
     return 1;
   }
   std::cout << "wrote " << args.out << "\n";
+  return 0;
+}
+
+int PlotCommand(const PlotRequest& request) {
+  RefuseToOverwriteInput(request.out, request.csv);
+  try {
+    Plot(request);
+  } catch (const InputError&) {
+    throw;
+  } catch (const WriteError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << request.out << "\n";
   return 0;
 }
 
@@ -104,6 +137,13 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
   }
   if (table.columns.empty() || table.columns[0] != "t")
     throw InputError(ErrorKind::kBadValue, where, "the first column must be t");
+  // A log that ends early says so: the statistics are of the part that ran.
+  if (!table.stopped.empty())
+    std::cerr << "note: " << args.csv << " ends with '# stopped: " << table.stopped
+              << "': the statistics cover the run up to there\n";
+  if (table.truncated)
+    std::cerr << "note: the last line of " << args.csv
+              << " has no line end (its writer was stopped in the middle of it); it was not read\n";
   // Expand each signal to its columns.
   std::vector<int> columns;
   for (const std::string& s : args.signals) {

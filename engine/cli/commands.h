@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/loader.h"
+#include "engine/plot.h"
 #include "engine/registry.h"
 
 namespace blockflow {
@@ -19,6 +20,10 @@ struct RunArgs {
   std::string out;
   bool quiet = false;
 };
+
+// The files a loaded diagram was read from (the diagram, its overlays, its
+// subsystems): what an output must never replace.
+std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load);
 
 int RunCommand(RunArgs args, const BlockRegistry& registry);
 int CheckCommand(const std::string& diagram, const LoadOptions& load, const BlockRegistry& registry);
@@ -44,6 +49,9 @@ struct StatsArgs {
 };
 
 int StatsCommand(const StatsArgs& args, std::ostream& os);
+
+// Draws the plot; 0 when it is written, 1 when gnuplot is missing or fails.
+int PlotCommand(const PlotRequest& request);
 
 struct TestArgs {
   std::vector<std::string> paths;  // test files or directories

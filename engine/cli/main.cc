@@ -17,13 +17,18 @@
 // Exit codes: 0 success, 1 a simulation failure, 2 bad input.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
 #include "blocks/register.h"
 #include "engine/cli/commands.h"
 #include "engine/diagnostics.h"
+#include "engine/files.h"
+#include "engine/interrupt.h"
 #include "engine/plot.h"
 #include "engine/plugin.h"
 
@@ -114,9 +119,15 @@ int main(int argc, char** argv) {
   CLI::App* blocks_cmd = app.add_subcommand("blocks", "List the block types, or describe one");
   blocks_cmd->add_option("type", type, "a block type");
 
+  // Plugins run code: they are loaded only with the user's consent, given
+  // on the command line (README, "Trust and safety").
   std::vector<std::string> plugins;
+  bool allow_plugins = false;
   for (CLI::App* cmd : {run_cmd, check_cmd, graph_cmd, blocks_cmd, test_cmd, tune_cmd, sweep_cmd})
-    cmd->add_option("--plugin", plugins, "a shared library of block types to load (repeatable)");
+    cmd->add_option("--plugin", plugins, "a shared library of block types to load (repeatable; its code runs)");
+  for (CLI::App* cmd : {run_cmd, check_cmd, graph_cmd, test_cmd, tune_cmd, sweep_cmd})
+    cmd->add_flag("--allow-plugins", allow_plugins,
+                  "load the plugins (shared libraries, whose code runs) that the diagram names under plugins:");
 
   try {
     app.parse(argc, argv);
@@ -125,36 +136,54 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  InstallInterruptHandlers();
+  // Each plugin is named on stderr before its code is loaded.
+  auto announce = [](const std::string& path, const SourceLoc& named_at) {
+    std::cerr << "loading plugin " << path << " (named at " << named_at.ToString() << ")\n";
+  };
+  for (LoadOptions* load : {&run.load, &check_load, &graph.load}) {
+    load->allow_plugins = allow_plugins;
+    load->before_plugin = announce;
+  }
   BlockRegistry registry = BuiltinBlockRegistry();
+  int code = 0;
   try {
     for (const std::string& plugin : plugins) LoadPlugin(plugin, registry, SourceLoc{"--plugin " + plugin});
-    if (*run_cmd) return RunCommand(run, registry);
-    if (*check_cmd) return CheckCommand(check_diagram, check_load, registry);
-    if (*graph_cmd) return GraphCommand(graph, registry);
-    if (*blocks_cmd) return BlocksCommand(type, registry, std::cout);
-    if (*stats_cmd) return StatsCommand(stats, std::cout);
-    if (*test_cmd) return TestCommand(test, registry, std::cout);
-    if (*tune_cmd) return TuneCommand(tune, registry, std::cout);
-    if (*plot_cmd) {
+    if (*run_cmd) code = RunCommand(run, registry);
+    else if (*check_cmd) code = CheckCommand(check_diagram, check_load, registry);
+    else if (*graph_cmd) code = GraphCommand(graph, registry);
+    else if (*blocks_cmd) code = BlocksCommand(type, registry, std::cout);
+    else if (*stats_cmd) code = StatsCommand(stats, std::cout);
+    else if (*test_cmd) code = TestCommand(test, registry, std::cout);
+    else if (*tune_cmd) code = TuneCommand(tune, registry, std::cout);
+    else if (*plot_cmd) {
       plot.csv = {plot_csv};
       plot.csv.insert(plot.csv.end(), plot_vs.begin(), plot_vs.end());
-      try {
-        Plot(plot);
-      } catch (const std::runtime_error& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 1;
-      }
-      std::cout << "wrote " << plot.out << "\n";
-      return 0;
+      code = PlotCommand(plot);
+    } else if (*sweep_cmd) {
+      code = SweepCommand(sweep, registry, std::cout);
     }
-    if (*sweep_cmd) return SweepCommand(sweep, registry, std::cout);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const WriteError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const Interrupted& e) {
+    std::cerr << e.what() << "\n";
+    return InterruptExitCode(e.signal());
   } catch (const std::exception& e) {
     // A plugin's block may fail in ways the engine does not know.
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  // What went to standard output must have arrived: a full disk or a closed
+  // pipe is an error, not a success.
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "error: could not write standard output" << (errno ? std::string(": ") + std::strerror(errno) : "")
+              << "\n";
+    return code == 0 ? 1 : code;
+  }
+  return code;
 }

@@ -3,7 +3,7 @@
 #   cmake --install build --prefix $HOME/blockflow          # in blockflow's tree
 #   cmake -S examples/plugin -B examples/plugin/build -DCMAKE_PREFIX_PATH=$HOME/blockflow
 #   cmake --build examples/plugin/build
-#   $HOME/blockflow/bin/blockflow run examples/plugin/fig3_super_twisting.yaml
+#   $HOME/blockflow/bin/blockflow run examples/plugin/fig3_super_twisting.yaml --allow-plugins
 #
 # The diagram names build/libblockflow_super_twisting.so under plugins:.
 cmake_minimum_required(VERSION 3.20)

@@ -85,3 +85,59 @@ cli_test(graph_bad_diagram 2 "three_mistakes\\.yaml:3:16: error\\[unknown-block-
          -- ${CLI} graph ${HERE}/three_mistakes.yaml --out ${OUT}/bad.svg)
 cli_test(graph_bad_extension 2 "the picture must be \\.svg, \\.png or \\.dot, got '${OUT}/fig3\\.pdf'"
          -- ${CLI} graph ${DIAGRAMS}/fig3_smc_leso.yaml --out ${OUT}/fig3.pdf)
+# Untrusted files and outputs that must not lie (README, "Trust and safety").
+set(NO_WRITE ${CMAKE_CURRENT_SOURCE_DIR}/no_write.sh)
+cli_test(run_to_a_full_disk_fails 1 "^error: could not write /dev/full: No space left on device$"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out /dev/full)
+add_test(NAME cli.run_to_a_full_standard_output_fails COMMAND bash -c
+         "out=$(${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet 2>&1 > /dev/full); status=$?; echo \"$out\"; [ $status = 1 ] && grep -q '^error: could not write standard output: No space left on device$' <<<\"$out\"")
+add_test(NAME cli.check_to_a_full_standard_output_fails COMMAND ${NO_WRITE} ${CLI} check ${DIAGRAMS}/mixed_rate_servo.yaml)
+add_test(NAME cli.blocks_to_a_full_standard_output_fails COMMAND ${NO_WRITE} ${CLI} blocks gain)
+add_test(NAME cli.stats_to_a_full_standard_output_fails
+         COMMAND ${NO_WRITE} ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0])
+# A picture or a plot whose file is a link to /dev/full: a full disk.
+file(CREATE_LINK /dev/full ${OUT}/full.dot SYMBOLIC)
+file(CREATE_LINK /dev/full ${OUT}/full.png SYMBOLIC)
+cli_test(graph_to_a_full_disk_fails 1 "^error: could not write ${OUT}/full\\.dot: No space left on device$"
+         -- ${CLI} graph ${DIAGRAMS}/fig3_smc_leso.yaml --out ${OUT}/full.dot)
+if(GNUPLOT)
+  cli_test(plot_to_a_full_disk_fails 1 "^error: could not write ${OUT}/full\\.png: No space left on device$"
+           -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y --out ${OUT}/full.png)
+endif()
+# --out naming the diagram (or another input) is refused; the diagram stays.
+configure_file(${DIAGRAMS}/mixed_rate_servo.yaml ${OUT}/own_output.yaml COPYONLY)
+add_test(NAME cli.run_refuses_to_overwrite_its_diagram COMMAND bash -c
+         "before=$(md5sum < ${OUT}/own_output.yaml); ${EXPECT} 1 \"could not write ${OUT}/own_output.yaml: it is one of the inputs\" -- ${CLI} run ${OUT}/own_output.yaml --out ${OUT}/own_output.yaml || exit 1; [ \"$(md5sum < ${OUT}/own_output.yaml)\" = \"$before\" ] || { echo 'the diagram changed'; exit 1; }")
+cli_test(plot_refuses_to_overwrite_its_csv 1 "it is one of the inputs"
+         -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y --vs ${HERE}/stats_fixture.csv --out ${HERE}/stats_fixture.csv)
+# Ctrl-C and SIGTERM: the row in progress is finished, the log ends with a
+# line that says so, one line on stderr, exit 128 + the signal.
+add_test(NAME cli.run_interrupted_by_sigint_leaves_a_whole_csv
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh INT 130 ${OUT}/interrupted_int.csv
+                 -- ${CLI} run ${HERE}/long_run.yaml --out ${OUT}/interrupted_int.csv --quiet)
+add_test(NAME cli.run_interrupted_by_sigterm_leaves_a_whole_csv
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh TERM 143 ${OUT}/interrupted_term.csv
+                 -- ${CLI} run ${HERE}/long_run.yaml --out ${OUT}/interrupted_term.csv --quiet)
+# Two writers of one log: the second is refused while the first runs.
+add_test(NAME cli.a_second_writer_of_one_log_is_refused COMMAND bash -c
+         "rm -f ${OUT}/shared.csv; ${CLI} run ${HERE}/long_run.yaml --out ${OUT}/shared.csv --quiet & pid=$!; for i in $(seq 100); do [ -s ${OUT}/shared.csv ] && break; sleep 0.1; done; ${EXPECT} 1 'could not write ${OUT}/shared.csv: another process is writing it' -- ${CLI} run ${HERE}/long_run.yaml --out ${OUT}/shared.csv --quiet; status=$?; kill -TERM $pid; wait $pid; exit $status")
+# stats says when a log ended early or was cut, reads CRLF, names a
+# directory as one.
+cli_test(stats_says_the_run_stopped 0 "^note: .*stopped\\.csv ends with '# stopped: interrupted by SIGINT at t = 1 s': the statistics cover the run up to there$"
+         "a\\.y\\[0\\] +2 +2 +1 +2\\.23607"
+         -- ${CLI} stats ${HERE}/stopped.csv --signal a.y[0])
+cli_test(stats_reads_crlf 0 "a\\.y\\[0\\] +3 +2 +0\\.816497"
+         -- ${CLI} stats ${HERE}/hostile_columns.csv --signal a.y[0])
+cli_test(stats_of_a_directory_says_so 2 "is a directory, not a file" -- ${CLI} stats ${HERE} --signal a.y[0])
+add_test(NAME cli.stats_of_a_cut_log_says_so COMMAND bash -c
+         "printf 't,a.y[0]\\n0,1\\n1,2\\n2,3.1' > ${OUT}/cut.csv; ${EXPECT} 0 'note: the last line of .*cut\\.csv has no line end' 'a\\.y\\[0\\] +2 +1\\.5 ' -- ${CLI} stats ${OUT}/cut.csv --signal a.y[0]")
+# Text from a file never reaches a shell or gnuplot unquoted.
+if(GNUPLOT)
+  add_test(NAME cli.plot_runs_nothing_a_csv_names
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_hostile.sh ${CLI} ${HERE}/hostile_columns.csv)
+endif()
+if(DOT)
+  configure_file(${HERE}/hostile_name.yaml ${OUT}/hostile_name.yaml COPYONLY)
+  add_test(NAME cli.graph_runs_nothing_a_diagram_names COMMAND bash -c
+           "cd ${OUT} && rm -f MARK* && ${CLI} graph hostile_name.yaml --out hostile_name.svg && ! ls MARK* 2>/dev/null && grep -q 'quote' hostile_name.svg")
+endif()

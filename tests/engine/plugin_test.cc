@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <string>
 
 #include "blocks/register.h"
@@ -85,7 +87,9 @@ TEST(PluginTest, ADiagramsPluginsLeaveTheCallersRegistryAlone) {
                            "  src: {type: constant, value: 1}\n"
                            "  add: {type: test_offset, c: 2}\n"
                            "connections: [src.y -> add.u]\n";
-  LoadedDiagram loaded = LoadDiagramFromString(yaml, "inline.yaml", registry);
+  LoadOptions consent;
+  consent.allow_plugins = true;
+  LoadedDiagram loaded = LoadDiagramFromString(yaml, "inline.yaml", registry, consent);
   EXPECT_EQ(loaded.diagram->block(loaded.diagram->FindBlock("add")).type_name(), "test_offset");
   EXPECT_EQ(registry.Find("test_offset"), nullptr);
 }
@@ -97,8 +101,10 @@ TEST(PluginTest, AFactoryThatThrowsIsAnErrorAtItsBlock) {
                            "  src: {type: constant, value: 1}\n"
                            "  boom: {type: test_throwing}\n"
                            "connections: [src.y -> boom.u]\n";
+  LoadOptions consent;
+  consent.allow_plugins = true;
   try {
-    LoadDiagramFromString(yaml, "inline.yaml", BuiltinBlockRegistry());
+    LoadDiagramFromString(yaml, "inline.yaml", BuiltinBlockRegistry(), consent);
     FAIL() << "the diagram loaded";
   } catch (const InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
@@ -111,17 +117,40 @@ TEST(PluginTest, AFactoryThatThrowsIsAnErrorAtItsBlock) {
   }
 }
 
-TEST(PluginTest, PluginsAreRefusedWhenNotAllowed) {
-  LoadOptions options;
-  options.allow_plugins = false;
+TEST(PluginTest, PluginsAreRefusedWithoutConsent) {
   const std::string yaml = "file_format: 1\nplugins: [" + Plugin("test_blocks") + "]\n";
+  BlockRegistry registry = BuiltinBlockRegistry();
   try {
-    LoadDiagramFromString(yaml, "inline.yaml", BuiltinBlockRegistry(), options);
+    LoadDiagramFromString(yaml, "inline.yaml", registry);  // allow_plugins is false by default
     FAIL() << "the diagram loaded";
   } catch (const InputError& e) {
     EXPECT_TRUE(e.Has(ErrorKind::kPlugin));
     EXPECT_EQ(e.diagnostics()[0].loc.line, 2);
+    EXPECT_NE(std::string(e.what()).find("pass --allow-plugins"), std::string::npos) << e.what();
   }
+  EXPECT_EQ(registry.Find("test_offset"), nullptr);
+}
+
+TEST(PluginTest, ConsentLoadsThemEachAnnouncedFirst) {
+  const std::string yaml = "file_format: 1\nplugins: [" + Plugin("test_blocks") + "]\n";
+  LoadOptions consent;
+  consent.allow_plugins = true;
+  std::vector<std::string> announced;
+  consent.before_plugin = [&](const std::string& path, const SourceLoc& at) {
+    announced.push_back(path + " " + at.ToString());
+  };
+  EXPECT_NO_THROW(LoadDiagramFromString(yaml, "inline.yaml", BuiltinBlockRegistry(), consent));
+  ASSERT_EQ(announced.size(), 1u);
+  EXPECT_EQ(announced[0], std::filesystem::canonical(Plugin("test_blocks")).string() + " inline.yaml:2:11");
+}
+
+TEST(PluginTest, APluginAlreadyLoadedByNameNeedsNoFurtherConsent) {
+  BlockRegistry registry = BuiltinBlockRegistry();
+  LoadPlugin(Plugin("test_blocks"), registry, SourceLoc{"--plugin"});
+  const std::string yaml = "file_format: 1\nplugins: [" + Plugin("test_blocks") + "]\n"
+                           "blocks:\n  src: {type: constant, value: 1}\n  add: {type: test_offset, c: 2}\n"
+                           "connections: [src.y -> add.u]\n";
+  EXPECT_NO_THROW(LoadDiagramFromString(yaml, "inline.yaml", registry));
 }
 
 }  // namespace

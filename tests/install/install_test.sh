@@ -55,7 +55,7 @@ case "$step" in
        "$work/plugin/"
     build_against_prefix "$source/examples/plugin" "$work/plugin/build"
     "$prefix/bin/blockflow" blocks super_twisting --plugin "$work/plugin/build/libblockflow_super_twisting.so"
-    "$prefix/bin/blockflow" test "$work/plugin/fig3_super_twisting.test.yaml"
+    "$prefix/bin/blockflow" test "$work/plugin/fig3_super_twisting.test.yaml" --allow-plugins
     ;;
   *)
     echo "unknown step '$step'"; exit 2 ;;

@@ -1,6 +1,6 @@
 # Block plugins (engine/plugin.h): tiny plugins built as MODULE libraries,
 # and the errors each bad one must give (exit code 2, never a crash).
-foreach(name test_blocks duplicate_type no_entry_point wrong_abi registration_throws)
+foreach(name test_blocks duplicate_type no_entry_point wrong_abi registration_throws marker)
   add_library(blockflow_${name} MODULE ${name}.cc)
   target_link_libraries(blockflow_${name} PRIVATE blockflow_engine)
 endforeach()
@@ -10,7 +10,8 @@ endforeach()
 file(RELATIVE_PATH PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
 set(TEST_BLOCKS ${CMAKE_SHARED_MODULE_PREFIX}blockflow_test_blocks${CMAKE_SHARED_MODULE_SUFFIX})
 set(DUPLICATE_TYPE ${CMAKE_SHARED_MODULE_PREFIX}blockflow_duplicate_type${CMAKE_SHARED_MODULE_SUFFIX})
-foreach(diagram offset_loop factory_throws duplicate_type)
+set(MARKER ${CMAKE_SHARED_MODULE_PREFIX}blockflow_marker${CMAKE_SHARED_MODULE_SUFFIX})
+foreach(diagram offset_loop factory_throws duplicate_type marker)
   configure_file(${diagram}.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/${diagram}.yaml @ONLY)
 endforeach()
 
@@ -26,8 +27,9 @@ endfunction()
 plugin_test(blocks_lists_its_types 0 "^test_offset +y = u \\+ c" "^gain "
             -- ${CLI} blocks --plugin $<TARGET_FILE:blockflow_test_blocks>)
 # x = 0.5 n at t = n: the plugin's block runs in the loop.
-plugin_test(diagram_loads_its_plugins 0 "^t,delay\\.y\\[0\\]$" "^2,1$"
-            -- ${CLI} run ${OUT}/offset_loop.yaml --out - --quiet)
+plugin_test(diagram_loads_its_plugins 0 "^loading plugin /.*libblockflow_test_blocks\\.so \\(named at .*offset_loop\\.yaml:6:11\\)$"
+            "^t,delay\\.y\\[0\\]$" "^2,1$"
+            -- ${CLI} run ${OUT}/offset_loop.yaml --out - --quiet --allow-plugins)
 # Named twice (--plugin and plugins:), a library is loaded once.
 plugin_test(named_twice_is_loaded_once 0 "ok, 2 blocks"
             -- ${CLI} check ${OUT}/offset_loop.yaml --plugin $<TARGET_FILE:blockflow_test_blocks>)
@@ -43,9 +45,35 @@ plugin_test(registration_throws 2 "error\\[plugin\\]: .*its registration failed:
             -- ${CLI} check ${FIG3} --plugin $<TARGET_FILE:blockflow_registration_throws>)
 plugin_test(registers_an_existing_type 2
             "^duplicate_type\\.yaml:6:5: error\\[plugin\\]: .*already exist: 'gain' \\(built in\\)$"
-            -- ${CLI} check duplicate_type.yaml)
+            -- ${CLI} check duplicate_type.yaml --allow-plugins)
 set_tests_properties(plugin.registers_an_existing_type PROPERTIES WORKING_DIRECTORY ${OUT})
 plugin_test(factory_throws 2
             "^factory_throws\\.yaml:7:3: error\\[bad-value\\]: block 'boom' \\(test_throwing\\): its factory failed: the test plugin refuses to make 'boom'$"
-            -- ${CLI} run factory_throws.yaml --out ${OUT}/factory_throws.csv)
+            -- ${CLI} run factory_throws.yaml --out ${OUT}/factory_throws.csv --allow-plugins)
 set_tests_properties(plugin.factory_throws PROPERTIES WORKING_DIRECTORY ${OUT})
+
+# Loading a plugin runs its code, so a diagram's plugins load only with the
+# user's consent: without it nothing is loaded (the marker plugin's
+# constructor would leave a file), with it they are, each named first.
+set(CONSENT ${CMAKE_CURRENT_SOURCE_DIR}/consent.sh)
+foreach(command check graph run)
+  set(extra "")
+  if(command STREQUAL "graph")
+    set(extra --out ${OUT}/marker.dot)
+  elseif(command STREQUAL "run")
+    set(extra --out ${OUT}/marker.csv)
+  endif()
+  add_test(NAME plugin.${command}_loads_nothing_without_consent
+           COMMAND ${CONSENT} ${OUT}/marker.loaded.${command} 2
+                   "marker\\.yaml:4:11: error\\[plugin\\]: this names a plugin, a shared library whose code would run in this program: '/.*libblockflow_marker\\.so'; it is loaded only with your consent: pass --allow-plugins"
+                   -- ${CLI} ${command} ${OUT}/marker.yaml ${extra})
+endforeach()
+add_test(NAME plugin.allow_plugins_loads_them
+         COMMAND ${CONSENT} ${OUT}/marker.loaded.allowed 0 "^loading plugin /.*libblockflow_marker\\.so \\(named at"
+                 -- ${CLI} check ${OUT}/marker.yaml --allow-plugins)
+add_test(NAME plugin.named_on_the_command_line_is_consent
+         COMMAND ${CONSENT} ${OUT}/marker.loaded.named 0 "ok, 1 blocks"
+                 -- ${CLI} check ${OUT}/marker.yaml --plugin $<TARGET_FILE:blockflow_marker>)
+set_tests_properties(plugin.check_loads_nothing_without_consent plugin.graph_loads_nothing_without_consent
+                     plugin.run_loads_nothing_without_consent plugin.allow_plugins_loads_them
+                     plugin.named_on_the_command_line_is_consent PROPERTIES LABELS plugin TIMEOUT 60)
