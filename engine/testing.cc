@@ -1,37 +1,37 @@
 #include "engine/testing.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "blocks/register.h"
 #include "engine/context.h"
+#include "engine/signal_ref.h"
 #include "engine/simulator.h"
 
 namespace blockflow {
 
 namespace {
 
-// Splits "block.port[i]" into its port path and index (-1 when absent).
-void SplitSignal(const std::string& name, std::string* path, int* index) {
-  *index = -1;
-  *path = name;
-  size_t open = name.rfind('[');
-  if (open != std::string::npos && name.back() == ']') {
-    *path = name.substr(0, open);
-    *index = std::stoi(name.substr(open + 1, name.size() - open - 2));
-  }
+// Parses a signal or parameter name; throws std::invalid_argument saying
+// what is wrong with it.
+SignalRef Parse(const std::string& name) {
+  std::string why;
+  std::optional<SignalRef> ref = ParseSignalRef(name, &why);
+  if (!ref) throw std::invalid_argument(why);
+  return *ref;
 }
 
-PortRef FindPort(const Diagram& d, const std::string& path) {
-  size_t dot = path.rfind('.');
-  if (dot == std::string::npos)
-    throw std::invalid_argument("a signal is block.port, got '" + path + "'");
-  const int b = d.FindBlock(path.substr(0, dot));
-  if (b < 0) throw std::invalid_argument("no block '" + path.substr(0, dot) + "'");
-  const int p = d.block(b).FindOutput(path.substr(dot + 1));
-  if (p < 0)
-    throw std::invalid_argument("block '" + path.substr(0, dot) + "' has no output '" +
-                                path.substr(dot + 1) + "'");
+PortRef FindPort(const Diagram& d, const SignalRef& ref) {
+  const int b = d.FindBlock(ref.block);
+  if (b < 0) throw std::invalid_argument("no block '" + ref.block + "'");
+  const int p = d.block(b).FindOutput(ref.port);
+  if (p < 0) throw std::invalid_argument("block '" + ref.block + "' has no output '" + ref.port + "'");
+  const int width = d.block(b).output(p).width;
+  if (ref.index >= width)
+    throw std::invalid_argument("'" + ref.ToString() + "': " + ref.block + "." + ref.port +
+                                " has width " + std::to_string(width) + ", so its index is 0 to " +
+                                std::to_string(width - 1));
   return {b, p};
 }
 
@@ -52,18 +52,15 @@ DiagramRun::DiagramRun(DiagramRun&&) noexcept = default;
 DiagramRun& DiagramRun::operator=(DiagramRun&&) noexcept = default;
 
 DiagramRun& DiagramRun::Set(const std::string& name, const std::vector<double>& value) {
-  std::string path;
-  int index = -1;
-  SplitSignal(name, &path, &index);
-  size_t dot = path.rfind('.');
-  if (dot == std::string::npos) throw std::invalid_argument("a parameter is block.param");
+  const SignalRef ref = Parse(name);
+  const int index = ref.index;
   const Diagram& d = *loaded_.diagram;
-  const int b = d.FindBlock(path.substr(0, dot));
-  if (b < 0) throw std::invalid_argument("no block '" + path.substr(0, dot) + "'");
-  const int p = d.block(b).FindParameter(path.substr(dot + 1));
+  const int b = d.FindBlock(ref.block);
+  if (b < 0) throw std::invalid_argument("no block '" + ref.block + "'");
+  const int p = d.block(b).FindParameter(ref.port);
   if (p < 0)
-    throw std::invalid_argument("block '" + path.substr(0, dot) + "' keeps no parameter '" +
-                                path.substr(dot + 1) + "' in its context");
+    throw std::invalid_argument("block '" + ref.block + "' keeps no parameter '" + ref.port +
+                                "' in its context");
   if (index >= 0 && value.size() != 1) throw std::invalid_argument(name + " takes one value");
   // Try it on a scratch context, so that a bad size fails here.
   std::unique_ptr<Context> scratch = d.CreateContext();
@@ -74,10 +71,7 @@ DiagramRun& DiagramRun::Set(const std::string& name, const std::vector<double>& 
 }
 
 DiagramRun& DiagramRun::Log(const std::string& signal) {
-  std::string path;
-  int index = -1;
-  SplitSignal(signal, &path, &index);
-  PortRef port = FindPort(*loaded_.diagram, path);
+  PortRef port = FindPort(*loaded_.diagram, Parse(signal));
   if (std::find(log_.begin(), log_.end(), port) == log_.end()) log_.push_back(port);
   return *this;
 }
@@ -93,12 +87,14 @@ void DiagramRun::Run() {
   sim.Run();
 }
 
-std::string DiagramRun::ColumnName(const std::string& name) const {
-  if (name.empty() || name.back() == ']') return name;
-  return name + "[0]";
+std::string DiagramRun::ColumnName(const std::string& name) {
+  SignalRef ref = Parse(name);
+  if (ref.index < 0) ref.index = 0;
+  return ref.ToString();
 }
 
 bool DiagramRun::HasSignal(const std::string& name) const {
+  if (!ParseSignalRef(name)) return false;
   return sink_.FindColumn(ColumnName(name)) >= 0;
 }
 

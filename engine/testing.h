@@ -34,11 +34,16 @@ class DiagramRun {
   const LoadedDiagram& loaded() const { return loaded_; }
   SimulationOptions& options() { return loaded_.options; }
 
+  // Names of parameters and signals are read by ParseSignalRef
+  // (engine/signal_ref.h): "ctrl.k[-1]", "x.y[abc]" or "x.y[1" are refused
+  // with std::invalid_argument saying why.
+
   // Overrides a numeric parameter of a block ("ctrl.k", or "ctrl.k[1]" for
   // one entry) in this run's context. Throws std::invalid_argument.
   DiagramRun& Set(const std::string& name, const std::vector<double>& value);
   // Logs a signal ("plant.accel" or "plant.accel[1]"; the whole port is
-  // logged) in addition to the diagram's log. Throws std::invalid_argument.
+  // logged) in addition to the diagram's log. Throws std::invalid_argument
+  // for an unknown port or an index beyond its width.
   DiagramRun& Log(const std::string& signal);
 
   // Runs from t = 0 to t_end; throws SimulationError (the rows logged up to
@@ -53,8 +58,9 @@ class DiagramRun {
   bool HasSignal(const std::string& name) const;
 
  private:
-  // The column name of a signal ("x.y" -> "x.y[0]").
-  std::string ColumnName(const std::string& name) const;
+  // The column name of a signal ("x.y" -> "x.y[0]"). Throws
+  // std::invalid_argument for a malformed name.
+  static std::string ColumnName(const std::string& name);
 
   std::unique_ptr<BlockRegistry> own_registry_;
   LoadedDiagram loaded_;
