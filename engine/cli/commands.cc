@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/diagram_test.h"
+#include "engine/files.h"
 #include "engine/graph.h"
 #include "engine/log_sink.h"
 #include "engine/metrics.h"
@@ -198,35 +199,38 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
   if (files.empty())
     throw InputError(ErrorKind::kIncludeMissing, SourceLoc{},
                      "no *.test.yaml files found in the given paths");
-  std::vector<DiagramTestResult> results;
-  DiagramTestOptions options;
-  options.update_golden = args.update_golden;
-  bool bad_input = false;
-  int failed_files = 0;
-  size_t expectations = 0, failed = 0;
-  for (const std::string& file : files) {
+  if (!args.junit.empty()) {
+    // Never a report over a test file, its diagram, overlays or goldens:
+    // refused before anything runs, as bad input.
+    std::vector<std::string> inputs;
+    for (const std::string& file : files) {
+      std::vector<std::string> more = DiagramTestInputs(file);
+      inputs.insert(inputs.end(), more.begin(), more.end());
+    }
     try {
-      DiagramTestResult r = RunDiagramTest(file, registry, options);
-      PrintDiagramTestResult(r, os);
-      failed_files += !r.passed();
-      expectations += r.expectations.size();
-      for (const ExpectationResult& e : r.expectations) failed += !e.passed;
-      results.push_back(std::move(r));
-    } catch (const InputError& e) {
-      std::cerr << e.what() << "\n";
-      bad_input = true;
-      DiagramTestResult r;
-      r.file = file;
-      r.name = file;
-      r.failure = e.what();
-      results.push_back(std::move(r));
+      RefuseToOverwriteInput(args.junit, inputs);
+    } catch (const WriteError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
     }
   }
-  os << files.size() << " test files, " << expectations << " expectations, " << failed
-     << " failed" << (bad_input ? ", some files are bad input" : "") << "\n";
-  if (!args.junit.empty()) WriteJUnit(results, args.junit);
-  if (bad_input) return 2;
-  return failed_files > 0 ? 1 : 0;
+  DiagramTestOptions options;
+  options.update_golden = args.update_golden;
+  options.golden_dir = args.golden_dir;
+  const DiagramTestReport report = RunDiagramTests(files, registry, options, os, std::cerr);
+  int code = report.ExitCode();
+  if (!args.junit.empty()) {
+    try {
+      WriteJUnit(report.results, args.junit);
+      os << "wrote " << AbsolutePath(args.junit) << "\n";
+    } catch (const WriteError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      code = std::max(code, 1);
+    }
+  }
+  os.flush();
+  if (report.interrupted) std::cerr << report.InterruptMessage() << "\n";
+  return code;
 }
 
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os) {

@@ -49,9 +49,13 @@ struct TestArgs {
   std::vector<std::string> paths;  // test files or directories
   std::string junit;               // JUnit XML to write
   bool update_golden = false;
+  std::string golden_dir;          // with update_golden: golden files may also go under it
 };
 
-// 0 when every expectation holds, 1 when one fails, 2 on bad input.
+// 0 when every expectation holds, 1 when one fails (or the JUnit report
+// cannot be written), 2 on bad input (a --junit that is one of the inputs
+// among it), 128 + the signal when interrupted (the results and the JUnit
+// report of what ran are still written).
 int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostream& os);
 
 struct TuneArgs {

@@ -5,7 +5,7 @@
 //   blockflow check DIAGRAM.yaml
 //   blockflow graph DIAGRAM.yaml --out FIG.svg|png|dot
 //   blockflow blocks [TYPE]
-//   blockflow test PATH... [--junit FILE.xml] [--update-golden]
+//   blockflow test PATH... [--junit FILE.xml] [--update-golden [--golden-dir DIR]]
 //   blockflow tune FILE.tune.yaml [--threads N] [--out-dir DIR]
 //   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv]
 //   blockflow plot FILE.csv --signal NAME ... [--vs FILE2.csv] --out FIG.png|svg
@@ -77,7 +77,12 @@ int main(int argc, char** argv) {
   CLI::App* test_cmd = app.add_subcommand("test", "Run diagram tests (*.test.yaml files, or directories of them)");
   test_cmd->add_option("paths", test.paths, "test files or directories")->required();
   test_cmd->add_option("--junit", test.junit, "write JUnit XML here");
-  test_cmd->add_flag("--update-golden", test.update_golden, "rewrite golden CSVs from this run");
+  CLI::Option* update_golden =
+      test_cmd->add_flag("--update-golden", test.update_golden,
+                         "rewrite golden CSVs from this run (only under each test file's directory)");
+  test_cmd->add_option("--golden-dir", test.golden_dir,
+                       "with --update-golden: also allow writing golden CSVs under this directory")
+      ->needs(update_golden);
 
   TuneArgs tune;
   CLI::App* tune_cmd = app.add_subcommand("tune", "Tune a diagram's parameters with an artificial bee colony");

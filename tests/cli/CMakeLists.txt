@@ -46,6 +46,42 @@ cli_test(test_broken_expectation_fails 1 "FAIL  final lag\\.y  measured 0\\.9999
 cli_test(test_bad_field_is_bad_input 2 "bad_field\\.test\\.yaml:6:5: error\\[unknown-key\\]"
          -- ${CLI} test ${CMAKE_SOURCE_DIR}/tests/diagram_tests/bad_field.test.yaml)
 cli_test(test_missing_path_is_bad_input 2 "no such file" -- ${CLI} test ${HERE}/nowhere)
+# blockflow test: what cannot be checked is bad input (exit 2), cited at the
+# field, never a pass; a JUnit report that cannot be written is an error
+# (exit 1) and never said to be written; neither the report nor a golden
+# file goes over an input or, for goldens, outside the test file's
+# directory without --golden-dir.
+set(DIAGRAM_TESTS ${CMAKE_SOURCE_DIR}/tests/diagram_tests)
+set(LACKS ${DIAGRAM_TESTS}/cli/lacks.sh)
+cli_test(test_junit_to_a_full_disk_fails 1 "^error: could not write /dev/full: No space left on device$"
+         -- ${LACKS} "wrote" -- ${CLI} test ${DIAGRAM_TESTS}/lag.test.yaml --junit /dev/full)
+cli_test(test_junit_written_says_where 0 "^wrote ${OUT}/lag\\.junit\\.xml$"
+         -- ${CLI} test ${DIAGRAM_TESTS}/lag.test.yaml --junit ${OUT}/lag.junit.xml)
+cli_test(test_junit_over_the_test_file_is_refused 2
+         "^error: could not write ${DIAGRAM_TESTS}/lag\\.test\\.yaml: it is one of the inputs"
+         -- ${LACKS} "PASS" -- ${CLI} test ${DIAGRAM_TESTS}/lag.test.yaml --junit ${DIAGRAM_TESTS}/lag.test.yaml)
+cli_test(test_junit_over_the_diagram_is_refused 2 "it is one of the inputs \\('${DIAGRAM_TESTS}/lag\\.yaml'\\)"
+         -- ${CLI} test ${DIAGRAM_TESTS}/lag.test.yaml --junit ${DIAGRAM_TESTS}/lag.yaml)
+cli_test(test_update_golden_outside_its_directory_is_refused 2
+         "golden_outside\\.yaml:8:13: error\\[out-of-range\\]: golden: --update-golden writes only under"
+         "pass --golden-dir DIR to allow writing golden files under DIR"
+         -- ${CLI} test ${DIAGRAM_TESTS}/cli/golden_outside.yaml --update-golden)
+cli_test(test_golden_dir_elsewhere_does_not_allow_it 2 "or under --golden-dir ${OUT}/goldens,"
+         -- ${CLI} test ${DIAGRAM_TESTS}/cli/golden_outside.yaml --update-golden --golden-dir ${OUT}/goldens)
+cli_test(test_golden_dir_needs_update_golden 2 "--golden-dir requires --update-golden"
+         -- ${CLI} test ${DIAGRAM_TESTS}/cli/golden_outside.yaml --golden-dir ${OUT}/goldens)
+cli_test(test_window_without_a_sample_is_bad_input 2
+         "BAD   bound lag\\.y  .*/empty_window\\.yaml:9:11: no logged sample in \\[0\\.0002, 0\\.0008\\] s"
+         "1 expectations, 0 failed, 1 bad input"
+         -- ${CLI} test ${DIAGRAM_TESTS}/cli/empty_window.yaml)
+cli_test(test_impossible_expectations_are_bad_input 2
+         "impossible\\.yaml:10:10: error\\[out-of-range\\]: final tol: expected a number >= 0, got '-0\\.01'"
+         "impossible\\.yaml:14:17: error\\[out-of-range\\]: rise_time to_percent: expected more than from_percent \\(60 %\\), got '50'"
+         "impossible\\.yaml:17:11: error\\[out-of-range\\]: bound from: expected a time before the end of the run \\(the run ends at t_end = 5 s\\), got '6'"
+         "^3 errors$" -- ${CLI} test ${DIAGRAM_TESTS}/cli/impossible.yaml)
+cli_test(test_bad_index_is_bad_input 2
+         "bad_index\\.yaml:7:12: error\\[bad-value\\]: final: expected a signal such as plant\\.angles\\[0\\]; 'lag\\.y\\[-1\\]': the index must be a whole number >= 0, got '-1'"
+         -- ${CLI} test ${DIAGRAM_TESTS}/cli/bad_index.yaml)
 # blockflow tune and sweep on small studies.
 set(STUDY ${CMAKE_SOURCE_DIR}/tests/data/study)
 cli_test(tune_writes_overlay_history 0 "objective [0-9.e+-]+ at the diagram's values, [0-9.e+-]+ tuned; [0-9]+ evaluations"
