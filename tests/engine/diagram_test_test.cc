@@ -19,7 +19,9 @@
 #include "engine/block.h"
 #include "engine/files.h"
 #include "engine/interrupt.h"
+#include "engine/loader.h"
 #include "engine/log_sink.h"
+#include "engine/simulator.h"
 #include "engine/testing.h"
 
 namespace blockflow {
@@ -452,19 +454,13 @@ TEST_F(DiagramTestTest, GoldenDirAllowsWritingUnderItAndTheGoldenIsWhatCsvSinkWr
   EXPECT_NE(os.str().find("PASS  golden lag.csv  wrote " + AbsolutePath(written) + " (5001 rows)\n"),
             std::string::npos)
       << os.str();
-  // Byte for byte what `blockflow run` would log.
-  DiagramRun run(dir_ + "/lag.yaml");
-  run.Run();
+  // Byte for byte what `blockflow run` logs.
+  LoadedDiagram loaded = LoadDiagram(dir_ + "/lag.yaml", registry_);
   {
     CsvSink sink(dir_ + "/run.csv");
-    const MemorySink& m = run.sink();
-    sink.Begin(m.columns());
-    std::vector<double> row(m.columns().size());
-    for (size_t i = 0; i < m.num_rows(); ++i) {
-      for (size_t c = 0; c < row.size(); ++c) row[c] = m.value(i, c);
-      sink.Record(m.times()[i], row.data(), static_cast<int>(row.size()));
-    }
-    sink.Finish("");
+    Simulator sim(*loaded.diagram, loaded.options);
+    sim.SetLog(loaded.log_signals, &sink);
+    sim.Run();
   }
   EXPECT_EQ(ReadText(written), ReadText(dir_ + "/run.csv"));
   EXPECT_TRUE(RunText(test).passed());
