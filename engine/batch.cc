@@ -8,42 +8,41 @@
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "engine/interrupt.h"
+#include "engine/signal_ref.h"
 
 namespace blockflow {
 
 ParameterRef FindParameterRef(const Diagram& diagram, const std::string& name) {
+  std::string why;
+  const std::optional<SignalRef> parsed = ParseSignalRef(name, &why);
+  if (!parsed) throw std::invalid_argument(why);
   ParameterRef ref;
   ref.name = name;
-  std::string path = name;
-  if (size_t open = name.rfind('['); open != std::string::npos && name.back() == ']') {
-    path = name.substr(0, open);
-    try {
-      ref.index = std::stoi(name.substr(open + 1, name.size() - open - 2));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("'" + name + "': the index must be an integer");
-    }
-  }
-  const size_t dot = path.rfind('.');
-  if (dot == std::string::npos) throw std::invalid_argument("'" + name + "' is not block.param");
-  ref.block = diagram.FindBlock(path.substr(0, dot));
-  if (ref.block < 0) throw std::invalid_argument("no block '" + path.substr(0, dot) + "'");
+  ref.index = parsed->index;
+  ref.block = diagram.FindBlock(parsed->block);
+  if (ref.block < 0) throw std::invalid_argument("no block '" + parsed->block + "'");
   const Block& b = diagram.block(ref.block);
-  ref.param = b.FindParameter(path.substr(dot + 1));
+  ref.param = b.FindParameter(parsed->port);
   if (ref.param < 0) {
     std::string list;
     for (int p = 0; p < b.num_parameters(); ++p) list += (list.empty() ? "" : ", ") + b.parameter(p).name;
-    throw std::invalid_argument("block '" + b.name() + "' keeps no parameter '" +
-                                path.substr(dot + 1) + "' in its context (it has: " + list + ")");
+    throw std::invalid_argument("block '" + b.name() + "' keeps no parameter '" + parsed->port +
+                                "' in its context (it has: " + list + ")");
   }
   const int n = static_cast<int>(b.parameter(ref.param).value.size());
-  if (ref.index >= n || ref.index < -1)
+  if (ref.index >= n)
     throw std::invalid_argument("'" + name + "': " + b.name() + "." + b.parameter(ref.param).name +
                                 " has " + std::to_string(n) + " entries");
   return ref;
+}
+
+const ValueRule& RuleOf(const Diagram& diagram, const ParameterRef& ref) {
+  return diagram.block(ref.block).parameter(ref.param).rule;
 }
 
 void SetParameter(Context& context, const ParameterRef& ref, double value) {

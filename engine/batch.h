@@ -39,11 +39,18 @@ struct ParameterRef {
   int index = -1;  // -1: every entry
 };
 
-// Finds a parameter by name; throws std::invalid_argument saying what is
-// wrong (no block, no such parameter in its context, index out of range).
+// Finds a parameter by name, read by ParseSignalRef ("ctrl.k[-1]",
+// "ctrl.k[abc]" and "ctrl.k[1" are refused); throws std::invalid_argument
+// saying what is wrong (the text, no block, no such parameter in its
+// context, index out of range).
 ParameterRef FindParameterRef(const Diagram& diagram, const std::string& name);
 
-// Sets a parameter in a context (every entry, or the one entry).
+// What values the parameter admits (its descriptor's constraint, and
+// whether it is a whole number).
+const ValueRule& RuleOf(const Diagram& diagram, const ParameterRef& ref);
+
+// Sets a parameter in a context (every entry, or the one entry); throws
+// std::invalid_argument for a value its rule refuses.
 void SetParameter(Context& context, const ParameterRef& ref, double value);
 
 // A run's seed from the batch seed and its index (SplitMix64), in [0, 2^32).
