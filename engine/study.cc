@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -9,11 +11,17 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 
+#include "engine/external.h"
+#include "engine/files.h"
+#include "engine/integers.h"
+#include "engine/interrupt.h"
 #include "engine/loader_values.h"
 #include "engine/random.h"
+#include "engine/signal_ref.h"
 #include "engine/study_file.h"
 
 namespace blockflow {
@@ -44,6 +52,30 @@ double NumberOf(const YAML::Node& node, const Origin& origin, const std::string&
     return NAN;
   }
   return v.data[0];
+}
+
+// A whole number in [lo, hi] from a node, or nothing with a diagnostic
+// (the range is checked before any conversion).
+std::optional<long long> IntegerOf(const YAML::Node& node, const Origin& origin, const std::string& what,
+                                   long long lo, long long hi, DiagnosticList& errors) {
+  const double v = NumberOf(node, origin, what, errors);
+  if (!std::isfinite(v)) return std::nullopt;
+  std::optional<long long> n = ExactInteger(v, lo, hi);
+  if (!n) {
+    std::ostringstream os;
+    os << std::setprecision(17) << what << " must be a whole number in [" << lo << ", " << hi << "], got " << v;
+    errors.Add(ErrorKind::kOutOfRange, LocOf(node, origin), os.str());
+  }
+  return n;
+}
+
+constexpr long long kMaxSeed = 4294967295LL;  // seeds are in [0, 2^32)
+
+// A number as the messages print it.
+std::string Number(double v) {
+  std::ostringstream os;
+  os << std::setprecision(12) << v;
+  return os.str();
 }
 
 // A pair [a, b] of numbers.
@@ -168,29 +200,41 @@ struct LogLayout {
 // "plant.angles" (every channel) or "plant.angles[1]" -> log columns.
 std::vector<int> Resolve(const Diagram& d, const std::string& signal, const SourceLoc& loc,
                          LogLayout& layout, DiagnosticList& errors) {
-  std::string path = signal;
-  int index = -1;
-  if (size_t open = signal.rfind('['); open != std::string::npos && signal.back() == ']') {
-    path = signal.substr(0, open);
-    index = std::atoi(signal.substr(open + 1).c_str());
+  std::string why;
+  const std::optional<SignalRef> ref = ParseSignalRef(signal, &why);
+  if (!ref) {
+    errors.Add(ErrorKind::kBadValue, loc, why);
+    return {};
   }
-  const size_t dot = path.rfind('.');
-  const int b = dot == std::string::npos ? -1 : d.FindBlock(path.substr(0, dot));
-  const int p = b < 0 ? -1 : d.block(b).FindOutput(path.substr(dot + 1));
+  const int b = d.FindBlock(ref->block);
+  const int p = b < 0 ? -1 : d.block(b).FindOutput(ref->port);
   if (p < 0) {
     errors.Add(ErrorKind::kUnknownPort, loc, "'" + signal + "' is not an output of the diagram");
     return {};
   }
   const int width = d.block(b).output(p).width;
-  if (index >= width) {
+  if (ref->index >= width) {
     errors.Add(ErrorKind::kUnknownPort, loc, "'" + signal + "': the port has " + std::to_string(width) + " channels");
     return {};
   }
   const int first = layout.Add(d, {b, p});
   std::vector<int> cols;
   for (int i = 0; i < width; ++i)
-    if (index < 0 || i == index) cols.push_back(first + i);
+    if (ref->index < 0 || i == ref->index) cols.push_back(first + i);
   return cols;
+}
+
+// Mean and (population) standard deviation, by two passes: the
+// deviations are summed once the mean is known, so that a spread small
+// against the mean (1e9 +- 1) keeps its digits, where the mean of the
+// squares minus the squared mean cancels to nothing. NaN for no values.
+std::pair<double, double> MeanAndStd(const std::vector<double>& values) {
+  if (values.empty()) return {NAN, NAN};
+  const double n = static_cast<double>(values.size());
+  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
+  double dev = 0;
+  for (double v : values) dev += (v - mean) * (v - mean);
+  return {mean, std::sqrt(dev / n)};
 }
 
 }  // namespace
@@ -243,21 +287,18 @@ std::vector<double> MeasureSet::Evaluate(const MemorySink& sink) const {
         for (int col : c.control) value += m.w2 * dt * sink.value(r - 1, col) * sink.value(r - 1, col);
       }
     } else {
+      std::vector<double> window;
       for (size_t ch = 0; ch < c.signal.size(); ++ch) {
-        double sum = 0, sq = 0;
-        size_t n = 0;
-        for (size_t r = 0; r < t.size(); ++r) {
-          if (!inside(r)) continue;
-          const double e = error(r, ch);
-          sum += e;
-          sq += e * e;
-          ++n;
-        }
-        if (n == 0) throw std::invalid_argument(m.name + ": no sample in the window");
-        const double mean = sum / n;
+        window.clear();
+        for (size_t r = 0; r < t.size(); ++r)
+          if (inside(r)) window.push_back(error(r, ch));
+        if (window.empty()) throw std::invalid_argument(m.name + ": no sample in the window");
+        const auto [mean, sd] = MeanAndStd(window);
+        double sq = 0;
+        for (double e : window) sq += e * e;
         if (m.kind == Measure::Kind::kAme) value += std::fabs(mean);
-        else if (m.kind == Measure::Kind::kRms) value += std::sqrt(sq / n);
-        else value += std::sqrt(std::max(0.0, sq / n - mean * mean));
+        else if (m.kind == Measure::Kind::kRms) value += std::sqrt(sq / static_cast<double>(window.size()));
+        else value += sd;
       }
     }
     out.push_back(m.weight * value);
@@ -284,6 +325,7 @@ TuneSpec LoadTuneSpec(const std::string& path) {
       for (const RawEntry& p : MapEntries(e.value, origin, "tune", errors)) {
         TuneParameter t;
         t.name = p.key;
+        t.loc = p.loc();
         if (PairOf(p.value, origin, "bounds of " + p.key, &t.lower, &t.upper, errors)) {
           if (!(t.lower < t.upper))
             errors.Add(ErrorKind::kOutOfRange, p.value_loc(), "bounds of " + p.key + ": lower must be < upper");
@@ -321,23 +363,32 @@ TuneSpec LoadTuneSpec(const std::string& path) {
         errors.Add(ErrorKind::kBadValue, e.value_loc(), "abc: is a map {colony_size, limit, max_cycles, seed}");
         return;
       }
+      // Each setting, its range and where it goes.
+      struct Setting {
+        const char* key;
+        long long lo, hi;
+        std::function<void(long long)> set;
+      };
+      const std::vector<Setting> settings = {
+          {"colony_size", 4, 10'000, [&](long long v) { spec.abc.colony_size = static_cast<int>(v); }},
+          {"limit", 0, 1'000'000'000, [&](long long v) { spec.abc.limit = static_cast<int>(v); }},
+          {"max_cycles", 0, 1'000'000'000, [&](long long v) { spec.abc.max_cycles = static_cast<int>(v); }},
+          {"max_evaluations", 0, 1'000'000'000'000,
+           [&](long long v) { spec.abc.max_evaluations = static_cast<long>(v); }},
+          {"seed", 0, kMaxSeed, [&](long long v) { spec.abc.seed = static_cast<std::uint32_t>(v); }},
+      };
       for (const RawEntry& k : MapEntries(e.value, origin, "abc", errors)) {
-        const double v = NumberOf(k.value, origin, "abc " + k.key, errors);
-        if (!std::isfinite(v)) continue;
-        if (v < 0 || v != std::floor(v)) {
-          errors.Add(ErrorKind::kOutOfRange, k.value_loc(), "abc " + k.key + ": expected an integer >= 0");
-          continue;
-        }
-        if (k.key == "colony_size") spec.abc.colony_size = static_cast<int>(v);
-        else if (k.key == "limit") spec.abc.limit = static_cast<int>(v);
-        else if (k.key == "max_cycles") spec.abc.max_cycles = static_cast<int>(v);
-        else if (k.key == "max_evaluations") spec.abc.max_evaluations = static_cast<long>(v);
-        else if (k.key == "seed") spec.abc.seed = static_cast<std::uint32_t>(v);
-        else {
-          const std::vector<std::string> keys = {"colony_size", "limit", "max_cycles", "max_evaluations", "seed"};
+        auto setting = std::find_if(settings.begin(), settings.end(),
+                                    [&](const Setting& known) { return k.key == known.key; });
+        if (setting == settings.end()) {
+          std::vector<std::string> keys;
+          for (const Setting& known : settings) keys.push_back(known.key);
           errors.Add(ErrorKind::kUnknownKey, k.loc(),
                      "unknown ABC setting '" + k.key + "'" + Suggestion(k.key, keys) + "; settings: " + List(keys));
+          continue;
         }
+        if (std::optional<long long> v = IntegerOf(k.value, origin, "abc " + k.key, setting->lo, setting->hi, errors))
+          setting->set(*v);
       }
     }
   });
@@ -364,20 +415,71 @@ struct Evaluator {
   std::unique_ptr<BatchRunner> runner;
 };
 
+// The parameters of a tune file in one loaded diagram; every problem goes
+// to `errors`, citing the parameter's entry.
+std::vector<ParameterRef> TunedParameters(const TuneSpec& spec, const Diagram& d, DiagnosticList& errors) {
+  std::vector<ParameterRef> refs;
+  for (const TuneParameter& p : spec.parameters) {
+    try {
+      refs.push_back(FindParameterRef(d, p.name));
+    } catch (const std::invalid_argument& e) {
+      errors.Add(ErrorKind::kUnknownParameter, p.loc, "cannot tune '" + p.name + "': " + e.what());
+    }
+  }
+  return refs;
+}
+
+// Both bounds admitted by the parameter's rule (its constraint is an
+// interval, so every value between is too), and no whole number.
+void CheckBounds(const TuneSpec& spec, const Diagram& d, const std::vector<ParameterRef>& refs,
+                 DiagnosticList& errors) {
+  for (size_t j = 0; j < refs.size(); ++j) {
+    const TuneParameter& p = spec.parameters[j];
+    const ValueRule& rule = RuleOf(d, refs[j]);
+    if (rule.integer) {
+      errors.Add(ErrorKind::kBadValue, p.loc,
+                 "cannot tune '" + p.name + "': it is a whole number, and the bee colony searches "
+                 "real numbers (sweep it on a grid instead)");
+      continue;
+    }
+    for (const auto& [end, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}})
+      if (std::string problem = rule.Check(value); !problem.empty())
+        errors.Add(ErrorKind::kOutOfRange, p.loc,
+                   "bounds of " + p.name + ": the " + end + " bound " + problem);
+  }
+}
+
+// A warning for each diagram value outside its bounds: the search starts
+// from the nearest bound, and may not find anything as good.
+std::vector<std::string> OutOfBounds(const TuneSpec& spec, const Diagram& d,
+                                     const std::vector<ParameterRef>& refs) {
+  std::vector<std::string> warnings;
+  for (size_t j = 0; j < refs.size(); ++j) {
+    const TuneParameter& p = spec.parameters[j];
+    const std::vector<double>& value = d.block(refs[j].block).parameter(refs[j].param).value;
+    for (size_t i = 0; i < value.size(); ++i) {
+      if (refs[j].index >= 0 && static_cast<int>(i) != refs[j].index) continue;
+      if (value[i] >= p.lower && value[i] <= p.upper) continue;
+      warnings.push_back(p.loc.ToString() + ": " + p.name +
+                         (refs[j].index < 0 && value.size() > 1 ? "[" + std::to_string(i) + "]" : "") + " is " +
+                         Number(value[i]) + " in the diagram, outside its bounds [" + Number(p.lower) + ", " +
+                         Number(p.upper) + "]: the search starts from the nearest bound, and the overlay "
+                         "keeps the diagram's values unless a candidate does better");
+      break;
+    }
+  }
+  return warnings;
+}
+
 std::vector<Evaluator> Prepare(const TuneSpec& spec, const BlockRegistry& registry, int threads) {
   std::vector<Evaluator> out;
   for (const TuneScenario& sc : spec.scenarios) {
     Evaluator ev;
     ev.loaded = LoadDiagram(spec.base.diagram, registry, Merge(spec.base.load, sc.load));
     DiagnosticList errors;
-    for (const TuneParameter& p : spec.parameters) {
-      try {
-        ev.refs.push_back(FindParameterRef(*ev.loaded.diagram, p.name));
-      } catch (const std::invalid_argument& e) {
-        errors.Add(ErrorKind::kUnknownParameter, SourceLoc{spec.base.file},
-                   "cannot tune '" + p.name + "': " + e.what());
-      }
-    }
+    ev.refs = TunedParameters(spec, *ev.loaded.diagram, errors);
+    // The rules are the block types': the same in every scenario.
+    if (out.empty()) CheckBounds(spec, *ev.loaded.diagram, ev.refs, errors);
     errors.ThrowIfAny();
     ev.measures = std::make_unique<MeasureSet>(*ev.loaded.diagram, spec.objective);
     BatchRunner::Options o;
@@ -390,16 +492,24 @@ std::vector<Evaluator> Prepare(const TuneSpec& spec, const BlockRegistry& regist
   return out;
 }
 
+// Thrown by the cost of a batch that a request to stop cut short.
+struct SearchInterrupted {};
+
 }  // namespace
+
+bool TuneOutcome::nothing_found() const {
+  return !std::isfinite(before) && (abc.best.empty() || !std::isfinite(abc.best_cost));
+}
 
 TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int threads, bool progress) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Evaluator> scenarios = Prepare(spec, registry, threads);
   TuneOutcome outcome;
   outcome.threads = scenarios[0].runner->threads();
+  const Diagram& first = *scenarios[0].loaded.diagram;
   for (const ParameterRef& r : scenarios[0].refs)
-    outcome.initial.push_back(scenarios[0].loaded.diagram->block(r.block).parameter(r.param).value.at(
-        std::max(0, r.index)));
+    outcome.initial.push_back(first.block(r.block).parameter(r.param).value.at(std::max(0, r.index)));
+  outcome.warnings = OutOfBounds(spec, first, scenarios[0].refs);
   std::vector<double> lower, upper;
   for (const TuneParameter& p : spec.parameters) {
     lower.push_back(p.lower);
@@ -417,8 +527,12 @@ TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int thr
   BatchRunner::Progress overall =
       progress ? StderrProgress("tune " + fs::path(spec.base.file).stem().string(), [&] { return best_so_far; })
                : nullptr;
+  // What the search has found in the batches that finished: kept here, for
+  // a search cut short by a request to stop.
+  AbcResult finished;
   auto cost = [&](const std::vector<std::vector<double>>& candidates, bool own_values) {
     std::vector<double> total(candidates.size(), 0.0);
+    long failed = 0;
     for (Evaluator& ev : scenarios) {
       auto setup = [&](size_t i, Context& c) {
         if (own_values) return;
@@ -439,53 +553,135 @@ TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int thr
       std::vector<RunOutcome> runs = ev.runner->Run(0, candidates.size(), setup, measure, report);
       runs_done += static_cast<long>(candidates.size());
       for (size_t i = 0; i < runs.size(); ++i) {
+        if (runs[i].interrupted) throw SearchInterrupted{};
         total[i] += runs[i].ok ? runs[i].values[0] : INFINITY;
-        if (!own_values) outcome.failed_runs += !runs[i].ok;
+        failed += !runs[i].ok;
       }
+    }
+    if (!own_values) {
+      outcome.failed_runs += failed;
+      finished.evaluations += static_cast<long>(candidates.size());
+      for (size_t i = 0; i < candidates.size(); ++i)
+        if (finished.best.empty() || total[i] < finished.best_cost) {
+          finished.best = candidates[i];
+          finished.best_cost = total[i];
+        }
     }
     for (double v : total) best_so_far = std::min(best_so_far, v);
     return total;
   };
-  outcome.before = cost({outcome.initial}, /* own_values = */ true)[0];
-  AbcOptions abc = spec.abc;
-  abc.initial = outcome.initial;
-  outcome.abc = MinimizeAbc(
-      lower, upper, [&](const std::vector<std::vector<double>>& c) { return cost(c, false); }, abc);
+  try {
+    outcome.before = NAN;
+    outcome.before = cost({outcome.initial}, /* own_values = */ true)[0];
+    AbcOptions abc = spec.abc;
+    abc.initial = outcome.initial;
+    outcome.abc = MinimizeAbc(
+        lower, upper, [&](const std::vector<std::vector<double>>& c) { return cost(c, false); }, abc,
+        [&](const AbcCycle& row) { finished.history.push_back(row); });
+  } catch (const SearchInterrupted&) {
+    outcome.interrupted = InterruptSignal() != 0 ? InterruptSignal() : SIGINT;
+    outcome.abc = finished;
+  }
+  // Never worse than the diagram's own values.
+  outcome.kept_own_values =
+      std::isfinite(outcome.before) && (outcome.abc.best.empty() || !(outcome.abc.best_cost <= outcome.before));
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (overall) overall({static_cast<size_t>(planned), static_cast<size_t>(planned), outcome.seconds});
   return outcome;
 }
 
-std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcome& outcome,
-                                          const BlockRegistry& registry, const std::string& dir) {
-  fs::create_directories(dir);
+std::vector<std::string> StudyInputs(const StudyBase& base, const std::vector<LoadOptions>& more) {
+  std::vector<std::string> inputs = {base.file, base.diagram};
+  inputs.insert(inputs.end(), base.load.overlay_files.begin(), base.load.overlay_files.end());
+  for (const LoadOptions& load : more)
+    inputs.insert(inputs.end(), load.overlay_files.begin(), load.overlay_files.end());
+  return inputs;
+}
+
+namespace {
+
+// <dir>/<stem>: the tune file's name without .yaml and .tune.
+std::string TuneOutputBase(const TuneSpec& spec, const std::string& dir) {
   std::string stem = fs::path(spec.base.file).filename().string();
   for (const char* suffix : {".yaml", ".tune"})
     if (stem.size() > std::strlen(suffix) && stem.compare(stem.size() - std::strlen(suffix), std::strlen(suffix), suffix) == 0)
       stem.resize(stem.size() - std::strlen(suffix));
-  const std::string base = (fs::path(dir) / stem).string();
+  return (fs::path(dir) / stem).string();
+}
+
+std::vector<LoadOptions> ScenarioLoads(const TuneSpec& spec) {
+  std::vector<LoadOptions> loads;
+  for (const TuneScenario& sc : spec.scenarios) loads.push_back(sc.load);
+  return loads;
+}
+
+}  // namespace
+
+std::vector<std::string> TuneOutputPaths(const TuneSpec& spec, const std::string& dir) {
+  const std::string base = TuneOutputBase(spec, dir);
+  return {base + ".params.yaml", base + ".history.csv", base + ".history.png", base + ".history.gp"};
+}
+
+void RefuseToOverwriteTuneInputs(const TuneSpec& spec, const std::string& dir) {
+  const std::vector<std::string> inputs = StudyInputs(spec.base, ScenarioLoads(spec));
+  for (const std::string& path : TuneOutputPaths(spec, dir)) RefuseToOverwriteInput(path, inputs);
+}
+
+std::string TuneHistoryPlotScript(const std::string& title, const std::string& csv, const std::string& png) {
+  std::ostringstream script;
+  script << "set terminal png size 800,480\n"
+         << "set output " << GnuplotString(png) << "\n"
+         << "set datafile separator ','\nset key autotitle columnhead\n"
+         << "set title " << GnuplotString(title) << " noenhanced\n"
+         << "set xlabel 'cycle'\nset ylabel 'objective'\nset logscale y\nset grid\n"
+         << "plot " << GnuplotString(csv) << " using 1:2 with lines lw 2 title 'best', "
+         << "'' using 1:3 with lines title 'mean of the colony'\n";
+  return script.str();
+}
+
+std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcome& outcome,
+                                          const BlockRegistry& registry, const std::string& dir) {
+  if (outcome.nothing_found())
+    throw std::runtime_error(spec.base.name + ": every evaluation failed" +
+                             (outcome.interrupted ? " or was interrupted" : "") + "; no overlay is written");
+  const std::vector<std::string> paths = TuneOutputPaths(spec, dir);
+  const std::string& overlay = paths[0];
+  const std::string& history = paths[1];
+  const std::string& png = paths[2];
+  const std::string& script = paths[3];
+  RefuseToOverwriteTuneInputs(spec, dir);
   std::vector<std::string> written;
 
-  // The overlay: every tuned parameter's whole value, by block.
-  LoadedDiagram loaded = LoadDiagram(spec.base.diagram, registry,
-                                     Merge(spec.base.load, spec.scenarios[0].load));
+  // The overlay: every tuned parameter's whole value, by block; the
+  // diagram's own values when nothing did better.
+  const LoadOptions first = Merge(spec.base.load, spec.scenarios[0].load);
+  LoadedDiagram loaded = LoadDiagram(spec.base.diagram, registry, first);
   std::map<std::string, std::map<std::string, std::vector<double>>> blocks;
   for (size_t j = 0; j < spec.parameters.size(); ++j) {
     ParameterRef r = FindParameterRef(*loaded.diagram, spec.parameters[j].name);
     const Block& b = loaded.diagram->block(r.block);
     auto& value = blocks[b.name()][b.parameter(r.param).name];
     if (value.empty()) value = b.parameter(r.param).value;
+    if (outcome.kept_own_values) continue;
     if (r.index >= 0) value[r.index] = outcome.abc.best[j];
     else std::fill(value.begin(), value.end(), outcome.abc.best[j]);
   }
+  const long cycles = outcome.abc.history.empty() ? 0 : static_cast<long>(outcome.abc.history.size()) - 1;
   {
-    std::ofstream out(base + ".params.yaml");
+    std::ostringstream out;
     out << std::setprecision(17);
     out << "# Tuned by `blockflow tune " << spec.base.file << "` (ABC: colony " << spec.abc.colony_size
-        << ", " << outcome.abc.history.size() - 1 << " cycles, seed " << spec.abc.seed << ").\n"
-        << "# Objective " << outcome.before << " before, " << outcome.abc.best_cost << " after, "
-        << outcome.abc.evaluations << " evaluations.\n"
-        << "# Use: blockflow run " << spec.base.diagram << " --params " << base << ".params.yaml\n"
+        << ", " << cycles << " cycles, seed " << spec.abc.seed << ").\n";
+    if (outcome.interrupted)
+      out << "# Interrupted by " << SignalName(outcome.interrupted) << " after " << cycles << " of "
+          << spec.abc.max_cycles << " cycles: the best values so far.\n";
+    if (outcome.kept_own_values)
+      out << "# No candidate did better than the diagram's own values (objective " << outcome.before
+          << "; the best candidate " << outcome.abc.best_cost << "): they are kept.\n";
+    else
+      out << "# Objective " << outcome.before << " before, " << outcome.abc.best_cost << " after, "
+          << outcome.abc.evaluations << " evaluations.\n";
+    out << "# Use: blockflow run " << spec.base.diagram << " --params " << overlay << "\n"
         << "blocks:\n";
     for (const auto& [block, params] : blocks) {
       out << "  " << block << ":\n";
@@ -495,41 +691,45 @@ std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcom
         out << "]\n";
       }
     }
-    out << "# History of the search (also in " << stem << ".history.csv):\n"
+    out << "# History of the search (also in " << fs::path(history).filename().string() << "):\n"
         << "#   cycle, best, mean, evaluations\n";
     for (const AbcCycle& c : outcome.abc.history)
       out << "#   " << c.cycle << ", " << c.best << ", " << c.mean << ", " << c.evaluations << "\n";
-    written.push_back(base + ".params.yaml");
+    WriteFileAtomically(overlay, out.str());
+    written.push_back(overlay);
+  }
+  // The overlay is accepted by the loader, like any --params file.
+  LoadOptions with_overlay = first;
+  with_overlay.overlay_files.push_back(overlay);
+  try {
+    LoadDiagram(spec.base.diagram, registry, with_overlay);
+  } catch (const InputError& e) {
+    throw std::runtime_error("the tuned overlay " + overlay + " is refused by the loader:\n" + e.what());
   }
   {
-    std::ofstream out(base + ".history.csv");
+    std::ostringstream out;
     out << std::setprecision(17) << "cycle,best,mean,evaluations\n";
     for (const AbcCycle& c : outcome.abc.history)
       out << c.cycle << ',' << c.best << ',' << c.mean << ',' << c.evaluations << '\n';
-    written.push_back(base + ".history.csv");
+    WriteFileAtomically(history, out.str());
+    written.push_back(history);
   }
-  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
-    const std::string png = base + ".history.png";
-    std::string title = spec.base.name;
-    title.erase(std::remove_if(title.begin(), title.end(), [](char c) { return c == '"' || c == '\\'; }),
-                title.end());
-    std::ofstream script(base + ".history.gp");
-    script << "set terminal png size 800,480\nset output '" << png << "'\n"
-           << "set datafile separator ','\nset key autotitle columnhead\n"
-           << "set title \"ABC convergence: " << title << "\"\n"
-           << "set xlabel 'cycle'\nset ylabel 'objective'\nset logscale y\nset grid\n"
-           << "plot '" << base << ".history.csv' using 1:2 with lines lw 2 title 'best', "
-           << "'' using 1:3 with lines title 'mean of the colony'\n";
-    script.close();
-    if (std::system(("gnuplot '" + base + ".history.gp' 2>/dev/null").c_str()) == 0 &&
-        fs::exists(png) && fs::file_size(png) > 0)
-      written.push_back(png);
-    else
-      written.push_back("(no plot: gnuplot failed)");
-    fs::remove(base + ".history.gp");
-  } else {
+  if (!HaveProgram("gnuplot")) {
     written.push_back("(no plot: gnuplot is not installed)");
+    return written;
   }
+  // gnuplot reads the script we write; the spec's name reaches it only as
+  // a string literal.
+  WriteFileAtomically(script, TuneHistoryPlotScript("ABC convergence: " + spec.base.name, history, png));
+  std::error_code ec;
+  fs::remove(png, ec);
+  const ProgramResult plotted = RunProgram({"gnuplot", script});
+  fs::remove(script, ec);
+  if (plotted.ok() && fs::exists(png, ec) && fs::file_size(png, ec) > 0)
+    written.push_back(png);
+  else
+    written.push_back("(no plot: gnuplot failed" +
+                      (plotted.error.empty() ? "" : ": " + plotted.error.substr(0, plotted.error.find('\n'))) + ")");
   return written;
 }
 
@@ -554,18 +754,19 @@ SweepSpec LoadSweepSpec(const std::string& path) {
       for (const RawEntry& a : MapEntries(e.value, origin, "grid", errors)) {
         SweepAxis axis;
         axis.name = a.key;
+        axis.loc = a.loc();
         if (a.value.IsSequence()) {
           for (const YAML::Node& v : a.value) axis.values.push_back(NumberOf(v, origin, a.key, errors));
         } else if (a.value.IsMap() && a.value["from"] && a.value["to"] && a.value["count"]) {
           const double from = NumberOf(a.value["from"], origin, a.key + " from", errors);
           const double to = NumberOf(a.value["to"], origin, a.key + " to", errors);
-          const double count = NumberOf(a.value["count"], origin, a.key + " count", errors);
-          if (!(count >= 1) || count != std::floor(count) || count > 1e6) {
-            errors.Add(ErrorKind::kOutOfRange, a.value_loc(), a.key + ": count must be an integer >= 1");
-            continue;
-          }
-          for (int i = 0; i < count; ++i)
-            axis.values.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+          const std::optional<long long> count =
+              IntegerOf(a.value["count"], origin, a.key + " count", 1, kMaxAxisValues, errors);
+          if (!count) continue;
+          for (long long i = 0; i < *count; ++i)
+            axis.values.push_back(*count == 1 ? from
+                                              : from + (to - from) * static_cast<double>(i) /
+                                                           static_cast<double>(*count - 1));
         } else {
           errors.Add(ErrorKind::kBadValue, a.value_loc(),
                      a.key + ": expected a list of values or {from, to, count}");
@@ -582,14 +783,11 @@ SweepSpec LoadSweepSpec(const std::string& path) {
       }
       for (const RawEntry& k : MapEntries(e.value, origin, "monte_carlo", errors)) {
         if (k.key == "runs") {
-          const double runs = NumberOf(k.value, origin, "runs", errors);
-          if (!(runs >= 1) || runs != std::floor(runs) || runs > 1e9)
-            errors.Add(ErrorKind::kOutOfRange, k.value_loc(), "runs must be an integer >= 1");
-          else spec.runs = static_cast<size_t>(runs);
+          if (std::optional<long long> runs = IntegerOf(k.value, origin, "runs", 1, kMaxSweepRuns, errors))
+            spec.runs = static_cast<size_t>(*runs);
         } else if (k.key == "seed") {
-          const double seed = NumberOf(k.value, origin, "seed", errors);
-          if (seed >= 0 && seed < 4294967296.0) spec.seed = static_cast<std::uint32_t>(seed);
-          else errors.Add(ErrorKind::kOutOfRange, k.value_loc(), "seed must be in [0, 2^32)");
+          if (std::optional<long long> seed = IntegerOf(k.value, origin, "seed", 0, kMaxSeed, errors))
+            spec.seed = static_cast<std::uint32_t>(*seed);
         } else if (k.key == "parameters") {
           if (!k.value.IsMap()) {
             errors.Add(ErrorKind::kBadValue, k.value_loc(), "parameters: is a map of block.param: distribution");
@@ -598,6 +796,7 @@ SweepSpec LoadSweepSpec(const std::string& path) {
           for (const RawEntry& p : MapEntries(k.value, origin, "parameters", errors)) {
             SweepDraw d;
             d.name = p.key;
+            d.loc = p.loc();
             YAML::Node dist = p.value;
             bool scale = false;
             if (dist.IsMap() && dist.size() == 1 && dist["scale"]) {
@@ -607,9 +806,19 @@ SweepSpec LoadSweepSpec(const std::string& path) {
             if (dist.IsMap() && dist.size() == 1 && dist["uniform"]) {
               d.kind = scale ? SweepDraw::Kind::kScaleUniform : SweepDraw::Kind::kUniform;
               if (!PairOf(dist["uniform"], origin, p.key + " uniform", &d.a, &d.b, errors)) continue;
+              if (!(d.a <= d.b)) {
+                errors.Add(ErrorKind::kOutOfRange, LocOf(dist["uniform"], origin),
+                           p.key + " uniform: [a, b] needs a <= b, got [" + Number(d.a) + ", " + Number(d.b) + "]");
+                continue;
+              }
             } else if (dist.IsMap() && dist.size() == 1 && dist["normal"]) {
               d.kind = scale ? SweepDraw::Kind::kScaleNormal : SweepDraw::Kind::kNormal;
               if (!PairOf(dist["normal"], origin, p.key + " normal", &d.a, &d.b, errors)) continue;
+              if (!(d.b >= 0)) {
+                errors.Add(ErrorKind::kOutOfRange, LocOf(dist["normal"], origin),
+                           p.key + " normal: [mean, std] needs std >= 0, got " + Number(d.b));
+                continue;
+              }
             } else {
               errors.Add(ErrorKind::kBadValue, p.value_loc(),
                          p.key + ": expected {uniform: [a, b]}, {normal: [mean, std]} or "
@@ -633,8 +842,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     } else if (e.key == "save_runs") {
       spec.save_runs = e.value.IsScalar() && e.value.Scalar() == "true";
     } else if (e.key == "seed") {
-      const double seed = NumberOf(e.value, origin, "seed", errors);
-      if (seed >= 0 && seed < 4294967296.0) spec.seed = static_cast<std::uint32_t>(seed);
+      if (std::optional<long long> seed = IntegerOf(e.value, origin, "seed", 0, kMaxSeed, errors))
+        spec.seed = static_cast<std::uint32_t>(*seed);
     }
   });
   const SourceLoc top = LocOf(root, origin);
@@ -642,33 +851,134 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     errors.Add(ErrorKind::kMissingKey, top, "a sweep has either grid: or monte_carlo:");
   if (have_mc && spec.runs == 0) errors.Add(ErrorKind::kMissingKey, top, "monte_carlo needs runs:");
   if (have_grid) {
+    // The product of the axes, refused before it overflows.
     spec.runs = 1;
-    for (const SweepAxis& a : spec.grid) spec.runs *= a.values.size();
+    std::string sizes;
+    bool too_many = false;
+    for (const SweepAxis& a : spec.grid) {
+      sizes += (sizes.empty() ? "" : " x ") + std::to_string(a.values.size());
+      too_many = too_many || a.values.size() > kMaxSweepRuns / std::max<size_t>(spec.runs, 1);
+      if (!too_many) spec.runs *= a.values.size();
+    }
+    if (too_many)
+      errors.Add(ErrorKind::kOutOfRange, top,
+                 "the grid has " + sizes + " runs, more than the " + std::to_string(kMaxSweepRuns) +
+                     " a sweep may hold");
   }
   if (spec.metrics.empty()) errors.Add(ErrorKind::kMissingKey, top, "missing 'metrics:'");
   errors.ThrowIfAny();
   return spec;
 }
 
+std::pair<size_t, size_t> ParseRunRange(const std::string& text, size_t runs) {
+  const SourceLoc where{"--runs"};
+  const std::string expected = "expected A:B, run indices with 0 <= A < B <= " + std::to_string(runs) +
+                               " (A: from A to the end), got '" + text + "'";
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw InputError(ErrorKind::kBadValue, where, expected);
+  const long long limit = static_cast<long long>(runs);
+  const std::optional<long long> begin = ParseInteger(std::string_view(text).substr(0, colon), 0, limit);
+  const std::string_view rest = std::string_view(text).substr(colon + 1);
+  const std::optional<long long> end = rest.empty() ? std::optional<long long>(limit) : ParseInteger(rest, 0, limit);
+  if (!begin || !end) {
+    // Digits that only fall out of range are a range problem, not a typo.
+    const bool digits = ParseInteger(std::string_view(text).substr(0, colon), 0, LLONG_MAX) &&
+                        (rest.empty() || ParseInteger(rest, 0, LLONG_MAX));
+    if (digits)
+      throw InputError(ErrorKind::kOutOfRange, where,
+                       "the sweep has runs 0 to " + std::to_string(runs - 1) + ", got '" + text + "'");
+    throw InputError(ErrorKind::kBadValue, where, expected);
+  }
+  if (*begin >= *end)
+    throw InputError(ErrorKind::kOutOfRange, where, "the range '" + text + "' is empty; " + expected);
+  return {static_cast<size_t>(*begin), static_cast<size_t>(*end)};
+}
+
+size_t SweepOutcome::failed() const {
+  size_t n = 0;
+  for (const SweepRun& r : runs) n += !r.outcome.ok;
+  return n;
+}
+
+namespace {
+
+// The sweep's parameters in the loaded diagram, each cited by its entry.
+ParameterRef SweptParameter(const Diagram& d, const std::string& name, const SourceLoc& loc,
+                            DiagnosticList& errors) {
+  try {
+    return FindParameterRef(d, name);
+  } catch (const std::invalid_argument& e) {
+    errors.Add(ErrorKind::kUnknownParameter, loc, "cannot sweep '" + name + "': " + e.what());
+    return ParameterRef{};
+  }
+}
+
+// Every value a run of the sweep gets, checked against the parameters'
+// rules before the first run: the grid's values, each run's draws (the
+// first refusal of each column, with how many runs it hits) and each run's
+// noise seeds.
+class SweepValueCheck {
+ public:
+  explicit SweepValueCheck(DiagnosticList& errors) : errors_(errors) {}
+
+  void Grid(const Diagram& d, const SweepAxis& axis, const ParameterRef& ref) {
+    for (double v : axis.values)
+      if (std::string problem = RuleOf(d, ref).Check(v); !problem.empty()) {
+        errors_.Add(ErrorKind::kOutOfRange, axis.loc, "grid " + axis.name + ": " + problem);
+        return;
+      }
+  }
+
+  // One column of values (a draw, or a block's noise seed) over the runs.
+  void Column(const ValueRule& rule, const std::string& column, const std::string& what,
+              const SourceLoc& loc, const std::vector<SweepRun>& runs, const std::function<double(const SweepRun&)>& value) {
+    size_t refused = 0;
+    const SweepRun* first = nullptr;
+    std::string problem;
+    for (const SweepRun& r : runs) {
+      std::string p = rule.Check(value(r));
+      if (p.empty()) continue;
+      if (refused++ == 0) {
+        first = &r;
+        problem = p;
+      }
+    }
+    if (refused == 0) return;
+    errors_.Add(ErrorKind::kOutOfRange, loc,
+                "run " + std::to_string(first->index) + ": " + what + " " + column + " " + problem +
+                    (refused > 1 ? " (and " + std::to_string(refused - 1) + " more of the " +
+                                       std::to_string(runs.size()) + " runs)"
+                                 : ""));
+  }
+
+ private:
+  DiagnosticList& errors_;
+};
+
+}  // namespace
+
 SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads, size_t begin,
                       size_t end, bool progress, const std::string& runs_dir) {
   const auto start = std::chrono::steady_clock::now();
   end = std::min(end, spec.runs);
   if (begin > end) throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--runs"}, "the range is empty");
+  if (end - begin > kMaxRunsPerInvocation)
+    throw InputError(ErrorKind::kOutOfRange, SourceLoc{spec.base.file},
+                     "runs " + std::to_string(begin) + " to " + std::to_string(end - 1) + " are " +
+                         std::to_string(end - begin) + " runs; one invocation runs at most " +
+                         std::to_string(kMaxRunsPerInvocation) + " (split the sweep with --runs A:B)");
   LoadedDiagram loaded = LoadDiagram(spec.base.diagram, registry, spec.base.load);
   const Diagram& d = *loaded.diagram;
   DiagnosticList errors;
-  auto ref_of = [&](const std::string& name) {
-    try {
-      return FindParameterRef(d, name);
-    } catch (const std::invalid_argument& e) {
-      errors.Add(ErrorKind::kUnknownParameter, SourceLoc{spec.base.file}, "cannot sweep '" + name + "': " + e.what());
-      return ParameterRef{};
-    }
-  };
   std::vector<ParameterRef> axes, draws;
-  for (const SweepAxis& a : spec.grid) axes.push_back(ref_of(a.name));
-  for (const SweepDraw& dr : spec.draws) draws.push_back(ref_of(dr.name));
+  for (const SweepAxis& a : spec.grid) axes.push_back(SweptParameter(d, a.name, a.loc, errors));
+  for (const SweepDraw& dr : spec.draws) draws.push_back(SweptParameter(d, dr.name, dr.loc, errors));
+  errors.ThrowIfAny();
+  for (size_t k = 0; k < draws.size(); ++k)
+    if (RuleOf(d, draws[k]).integer)
+      errors.Add(ErrorKind::kBadValue, spec.draws[k].loc,
+                 "cannot draw '" + spec.draws[k].name + "' from a distribution: it is a whole number "
+                 "(sweep it on a grid instead)");
   errors.ThrowIfAny();
   MeasureSet measures(d, spec.metrics);
   std::vector<PortRef> log = measures.log();
@@ -726,6 +1036,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
     return v;
   };
   const size_t n = end - begin;
+  outcome.planned = n;
   outcome.runs.resize(n);
   for (size_t i = 0; i < n; ++i) {
     SweepRun& run = outcome.runs[i];
@@ -733,6 +1044,23 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
     run.seed = SeedForRun(spec.seed, run.index);
     run.values = values_of(run.index, run.seed);
   }
+  // Every value checked before the first run.
+  SweepValueCheck check(errors);
+  for (size_t k = 0; k < axes.size(); ++k) check.Grid(d, spec.grid[k], axes[k]);
+  for (size_t c = 0; c < draw_columns.size(); ++c) {
+    const size_t column = spec.grid.size() + c;
+    check.Column(RuleOf(d, draws[draw_columns[c].draw]), outcome.parameter_columns[column], "the draw of",
+                 spec.draws[draw_columns[c].draw].loc, outcome.runs,
+                 [&](const SweepRun& r) { return r.values[column]; });
+  }
+  if (spec.noise_per_run)
+    for (int b : seeded) {
+      const ParameterDecl& seed = d.block(b).parameter(d.block(b).FindParameter("seed"));
+      check.Column(seed.rule, d.block(b).name() + ".seed", "the noise seed", SourceLoc{spec.base.file}, outcome.runs,
+                   [&](const SweepRun& r) { return static_cast<double>(SeedForRun(r.seed, b)); });
+    }
+  errors.ThrowIfAny();
+
   auto setup = [&](size_t index, Context& c) {
     const SweepRun& run = outcome.runs[index - begin];
     size_t k = 0;
@@ -746,9 +1074,13 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
       for (int b : seeded)
         c.SetParameterElement(b, d.block(b).FindParameter("seed"), 0, SeedForRun(run.seed, b));
   };
-  auto measure = [&](size_t index, const MemorySink& sink) {
-    if (!runs_dir.empty()) {
-      CsvSink csv((fs::path(runs_dir) / ("run_" + std::to_string(index) + ".csv")).string());
+  // A run's CSV that cannot be written does not lose its metrics: the
+  // failure is kept for the command to report.
+  std::mutex save_mutex;
+  auto save = [&](size_t index, const MemorySink& sink) {
+    const std::string path = (fs::path(runs_dir) / ("run_" + std::to_string(index) + ".csv")).string();
+    try {
+      CsvSink csv(path);
       csv.Begin(sink.columns());
       std::vector<double> row(sink.columns().size());
       for (size_t r = 0; r < sink.num_rows(); ++r) {
@@ -756,10 +1088,21 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
         csv.Record(sink.times()[r], row.data(), static_cast<int>(row.size()));
       }
       csv.Finish("");
+    } catch (const WriteError& e) {
+      std::lock_guard<std::mutex> lock(save_mutex);
+      if (outcome.save_failures++ == 0) outcome.save_failure = e.what();
     }
-    return measures.Evaluate(sink);
   };
-  if (!runs_dir.empty()) fs::create_directories(runs_dir);
+  auto measure = [&](size_t index, const MemorySink& sink) {
+    std::vector<double> values = measures.Evaluate(sink);
+    if (!runs_dir.empty()) save(index, sink);
+    return values;
+  };
+  if (!runs_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(runs_dir, ec);
+    if (ec) throw WriteError(runs_dir, "cannot create the directory: " + ec.message());
+  }
   BatchRunner::Options o;
   o.threads = threads;
   o.simulation = loaded.options;
@@ -769,14 +1112,20 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
       runner.Run(begin, end, setup, measure,
                  progress ? StderrProgress("sweep " + fs::path(spec.base.file).stem().string()) : nullptr);
   for (size_t i = 0; i < n; ++i) outcome.runs[i].outcome = std::move(results[i]);
+  // Interrupted runs are neither results nor failures: only the finished
+  // ones are kept.
+  const auto unfinished = std::remove_if(outcome.runs.begin(), outcome.runs.end(),
+                                         [](const SweepRun& r) { return r.outcome.interrupted; });
+  if (unfinished != outcome.runs.end()) {
+    outcome.runs.erase(unfinished, outcome.runs.end());
+    outcome.interrupted = InterruptSignal() != 0 ? InterruptSignal() : SIGINT;
+  }
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }
 
 void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path) {
-  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-  std::ofstream out(path);
-  if (!out) throw InputError(ErrorKind::kBadValue, SourceLoc{path}, "cannot write the summary");
+  std::ostringstream out;
   out << std::setprecision(17) << "run,seed";
   for (const std::string& c : outcome.parameter_columns) out << ',' << c;
   for (const std::string& m : outcome.metric_names) out << ',' << m;
@@ -791,35 +1140,37 @@ void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path) {
     std::replace(status.begin(), status.end(), '\n', ' ');
     out << ",\"" << status << "\"\n";
   }
+  if (outcome.interrupted)
+    out << "# stopped: interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()
+        << " of " << outcome.planned << " runs\n";
+  WriteFileAtomically(path, out.str());
 }
 
 void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os) {
-  size_t failed = 0;
-  for (const SweepRun& r : outcome.runs) failed += !r.outcome.ok;
-  os << outcome.runs.size() << " runs, " << failed << " failed, " << std::setprecision(3)
+  os << outcome.runs.size() << " runs, " << outcome.failed() << " failed, " << std::setprecision(3)
      << outcome.seconds << " s\n";
   os << std::left << std::setw(24) << "metric" << std::right << std::setw(14) << "mean" << std::setw(14)
      << "std" << std::setw(14) << "min" << std::setw(14) << "max" << std::setw(12) << "worst run" << "\n";
+  std::vector<double> values;
   for (size_t m = 0; m < outcome.metric_names.size(); ++m) {
-    double sum = 0, sq = 0, lo = INFINITY, hi = -INFINITY;
-    size_t n = 0, worst = 0;
+    double lo = INFINITY, hi = -INFINITY;
+    size_t worst = 0;
+    values.clear();
     for (const SweepRun& r : outcome.runs) {
       if (!r.outcome.ok) continue;
       const double v = r.outcome.values[m];
-      sum += v;
-      sq += v * v;
+      values.push_back(v);
       lo = std::min(lo, v);
       if (v > hi) {
         hi = v;
         worst = r.index;
       }
-      ++n;
     }
-    const double mean = n ? sum / n : NAN;
-    const double sd = n ? std::sqrt(std::max(0.0, sq / n - mean * mean)) : NAN;
+    const auto [mean, sd] = MeanAndStd(values);
+    if (values.empty()) lo = hi = NAN;
     os << std::left << std::setw(24) << outcome.metric_names[m] << std::right << std::setprecision(6)
        << std::setw(14) << mean << std::setw(14) << sd << std::setw(14) << lo << std::setw(14) << hi
-       << std::setw(12) << (n ? std::to_string(worst) : "-") << "\n";
+       << std::setw(12) << (values.empty() ? "-" : std::to_string(worst)) << "\n";
   }
 }
 

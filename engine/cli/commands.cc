@@ -5,9 +5,12 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "engine/diagram_test.h"
+#include "engine/files.h"
 #include "engine/graph.h"
+#include "engine/interrupt.h"
 #include "engine/log_sink.h"
 #include "engine/metrics.h"
 #include "engine/units.h"
@@ -231,46 +234,78 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
 
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os) {
   TuneSpec spec = LoadTuneSpec(args.file);
+  RefuseToOverwriteTuneInputs(spec, args.out_dir);  // before the search, not after it
   TuneOutcome outcome = RunTune(spec, registry, args.threads, !args.quiet);
+  for (const std::string& w : outcome.warnings) std::cerr << "warning: " << w << "\n";
+  if (outcome.nothing_found()) {
+    if (outcome.interrupted) {
+      std::cerr << "tune interrupted by " << SignalName(outcome.interrupted)
+                << " before any evaluation finished; nothing written\n";
+      return InterruptExitCode(outcome.interrupted);
+    }
+    std::cerr << "error: " << spec.base.name << ": every evaluation failed (" << outcome.failed_runs
+              << " failed runs, and the diagram's own values); no overlay written\n";
+    return 1;
+  }
   os << std::setprecision(8) << spec.base.name << ": objective " << outcome.before << " at the diagram's values, "
-     << outcome.abc.best_cost << " tuned; " << outcome.abc.evaluations << " evaluations ("
+     << outcome.best_cost() << " tuned; " << outcome.abc.evaluations << " evaluations ("
      << outcome.failed_runs << " failed runs), "
      << std::setprecision(3) << outcome.seconds << " s on " << outcome.threads << " threads\n";
   os << std::setprecision(8);
-  for (size_t j = 0; j < spec.parameters.size(); ++j)
-    os << "  " << spec.parameters[j].name << ": " << outcome.initial[j] << " -> " << outcome.abc.best[j]
-       << "   (bounds [" << spec.parameters[j].lower << ", " << spec.parameters[j].upper << "])\n";
+  if (outcome.kept_own_values) {
+    os << "  no candidate did better than the diagram's own values";
+    if (!outcome.abc.best.empty()) os << " (the best: " << outcome.abc.best_cost << ")";
+    os << ": the overlay keeps them\n";
+  }
+  for (size_t j = 0; j < spec.parameters.size(); ++j) {
+    os << "  " << spec.parameters[j].name << ": " << outcome.initial[j];
+    if (!outcome.kept_own_values) os << " -> " << outcome.abc.best[j];
+    os << "   (bounds [" << spec.parameters[j].lower << ", " << spec.parameters[j].upper << "])\n";
+  }
   for (const std::string& path : WriteTuneOutputs(spec, outcome, registry, args.out_dir))
-    os << "wrote " << path << "\n";
+    os << (path.starts_with("(") ? "" : "wrote ") << path << "\n";
+  if (outcome.interrupted) {
+    std::cerr << "tune interrupted by " << SignalName(outcome.interrupted) << " after "
+              << (outcome.abc.history.empty() ? 0 : outcome.abc.history.size() - 1) << " of "
+              << spec.abc.max_cycles << " cycles; the best values so far are in "
+              << TuneOutputPaths(spec, args.out_dir)[0] << "\n";
+    return InterruptExitCode(outcome.interrupted);
+  }
   return 0;
 }
 
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os) {
   SweepSpec spec = LoadSweepSpec(args.file);
   size_t begin = 0, end = spec.runs;
-  if (!args.runs.empty()) {
-    const size_t colon = args.runs.find(':');
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      begin = std::stoul(args.runs.substr(0, colon));
-      end = colon + 1 < args.runs.size() ? std::stoul(args.runs.substr(colon + 1)) : spec.runs;
-    } catch (const std::exception&) {
-      throw InputError(ErrorKind::kBadValue, SourceLoc{"--runs"}, "expected A:B, a range of run indices");
-    }
-    if (begin >= end || end > spec.runs)
-      throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--runs"},
-                       "the sweep has runs 0 to " + std::to_string(spec.runs - 1));
-  }
+  if (!args.runs.empty()) std::tie(begin, end) = ParseRunRange(args.runs, spec.runs);
   std::string out = args.out;
   if (out.empty()) {
     std::string stem = fs::path(args.file).filename().string();
     stem = stem.substr(0, stem.find('.'));
     out = "out/" + stem + ".summary.csv";
   }
+  // Refused before the runs, not after them.
+  RefuseToOverwriteInput(out, StudyInputs(spec.base));
   SweepOutcome outcome = RunSweep(spec, registry, args.threads, begin, end, !args.quiet, args.save_runs);
-  WriteSweepSummary(outcome, out);
   PrintSweepAggregate(outcome, os);
+  WriteSweepSummary(outcome, out);
   os << "wrote " << out << "\n";
+  if (outcome.interrupted) {
+    std::cerr << "sweep interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()
+              << " of " << outcome.planned << " runs; the finished ones are in " << out << "\n";
+    return InterruptExitCode(outcome.interrupted);
+  }
+  if (!outcome.save_failure.empty()) {
+    std::cerr << "error: " << outcome.save_failure
+              << (outcome.save_failures > 1 ? " (and " + std::to_string(outcome.save_failures - 1) + " more run files)" : "")
+              << "\n";
+    return 1;
+  }
+  if (!outcome.runs.empty() && outcome.failed() == outcome.runs.size()) {
+    std::cerr << "error: every run of the sweep failed (run " << outcome.runs[0].index << ": "
+              << outcome.runs[0].outcome.failure << ")\n";
+    return 1;
+  }
   return 0;
 }
 

@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a grid or Monte Carlo sweep of a diagram");
   sweep_cmd->add_option("file", sweep.file, "a sweep file (YAML)")->required();
   sweep_cmd->add_option("--threads", sweep.threads, "worker threads (default: all cores)");
-  sweep_cmd->add_option("--runs", sweep.runs, "a range of run indices A:B (default: all)");
+  sweep_cmd->add_option("--runs", sweep.runs,
+                        "run indices [A, B) as A:B, or A: to the end; digits only (default: all)");
   sweep_cmd->add_option("--out", sweep.out, "the summary CSV (default out/<sweep>.summary.csv)");
   sweep_cmd->add_option("--save-runs", sweep.save_runs, "write each run's CSV into this directory");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");

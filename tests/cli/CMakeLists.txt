@@ -56,6 +56,55 @@ cli_test(sweep_prints_aggregate 0 "^12 runs, 0 failed" "^itae +[0-9.e+-]+ " "wro
 cli_test(sweep_range 0 "^3 runs, 0 failed" -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 4:7 --out ${OUT}/mc.csv -q)
 cli_test(sweep_bad_range 2 "the sweep has runs 0 to 23" -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 20:30 -q)
 cli_test(tune_bad_file 2 "error\\[unknown-key\\]" -- ${CLI} tune ${STUDY}/grid.sweep.yaml -q)
+# Studies that refuse, fail or cannot write: values and integers checked
+# before the first run (exit 2, citing the entry), every failure and failed
+# write reported (exit 1, and no "wrote" for what was not written), no input
+# overwritten, and nothing from a spec run by gnuplot.
+set(NEVER ${STUDY}/never.sh)
+cli_test(sweep_value_refused_before_the_runs 2
+         "bad_value\\.sweep\\.yaml:4:3: error\\[out-of-range\\]: grid noise\\.power: must be >= 0, got -1"
+         -- ${CLI} sweep ${STUDY}/bad_value.sweep.yaml --out ${OUT}/bad_value.csv -q)
+cli_test(tune_max_cycles_beyond_an_int 2
+         "huge_cycles\\.tune\\.yaml:7:[0-9]+: error\\[out-of-range\\]: abc max_cycles must be a whole number in \\[0, 1000000000\\], got 4294967297"
+         -- ${CLI} tune ${STUDY}/huge_cycles.tune.yaml --out-dir ${OUT}/huge_cycles -q)
+cli_test(tune_negative_index 2
+         "negative_index\\.tune\\.yaml:4:3: error\\[unknown-parameter\\]: cannot tune 'p\\.k\\[-1\\]': .*the index must be a whole number >= 0, got '-1'"
+         -- ${CLI} tune ${STUDY}/negative_index.tune.yaml --out-dir ${OUT}/negative_index -q)
+cli_test(sweep_runs_in_exponent_form 2 "error\\[bad-value\\]: expected A:B, run indices with 0 <= A < B <= 24 \\(A: from A to the end\\), got '1e3:2e3'"
+         -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 1e3:2e3 --out ${OUT}/runs_bad.csv -q)
+cli_test(sweep_runs_with_junk 2 "error\\[bad-value\\]: expected A:B.*got '2x:5junk'"
+         -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 2x:5junk --out ${OUT}/runs_bad.csv -q)
+cli_test(sweep_runs_negative 2 "error\\[bad-value\\]: expected A:B.*got '-1:3'"
+         -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs=-1:3 --out ${OUT}/runs_bad.csv -q)
+cli_test(sweep_runs_to_the_end 0 "^19 runs, 0 failed"
+         -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --runs 5: --out ${OUT}/runs_end.csv -q)
+cli_test(sweep_every_run_failed 1 "^2 runs, 2 failed" "^wrote ${OUT}/all_fail\\.csv$"
+         "^error: every run of the sweep failed \\(run 0: simulation failed"
+         -- ${CLI} sweep ${STUDY}/all_fail.sweep.yaml --out ${OUT}/all_fail.csv -q)
+cli_test(tune_every_evaluation_failed 1 "^error: every run overflows, the diagram's own values too: every evaluation failed"
+         -- ${NEVER} "wrote" -- ${CLI} tune ${STUDY}/all_fail.tune.yaml --out-dir ${OUT}/all_fail -q)
+cli_test(tune_keeps_the_diagrams_own_values 0
+         "^warning: .*own_values\\.tune\\.yaml:5:3: c\\.value is 0 in the diagram, outside its bounds \\[-5, -3\\]"
+         "objective 2 at the diagram's values, 2 tuned"
+         "no candidate did better than the diagram's own values \\(the best: 5\\): the overlay keeps them"
+         "^wrote ${OUT}/own_values/own_values\\.params\\.yaml$"
+         -- ${CLI} tune ${STUDY}/own_values.tune.yaml --out-dir ${OUT}/own_values -q)
+cli_test(sweep_out_dev_full 1 "^error: could not write /dev/full: No space left on device$"
+         -- ${NEVER} "^wrote" -- ${CLI} sweep ${STUDY}/grid.sweep.yaml --runs 0:2 --out /dev/full -q)
+cli_test(sweep_save_runs_dev_full 1 "^error: could not write ${OUT}/full_runs/run_0\\.csv: No space left on device"
+         -- sh -c "rm -rf ${OUT}/full_runs && mkdir -p ${OUT}/full_runs && ln -s /dev/full ${OUT}/full_runs/run_0.csv && exec ${CLI} sweep ${STUDY}/grid.sweep.yaml --runs 0:2 --out ${OUT}/full_runs.csv --save-runs ${OUT}/full_runs -q")
+cli_test(tune_out_dir_dev_full 1 "^error: could not write ${OUT}/tune_full/pd\\.params\\.yaml: No space left on device$"
+         -- ${NEVER} "wrote" -- sh -c "rm -rf ${OUT}/tune_full && mkdir -p ${OUT}/tune_full && ln -s /dev/full ${OUT}/tune_full/pd.params.yaml && exec ${CLI} tune ${STUDY}/pd.tune.yaml --out-dir ${OUT}/tune_full --threads 2 -q")
+cli_test(sweep_refuses_to_overwrite_its_diagram 0 "could not write ${OUT}/refuse/pd_loop\\.yaml: it is one of the inputs" "^exit 1$" "^same$"
+         -- sh -c "rm -rf ${OUT}/refuse && mkdir -p ${OUT}/refuse && cp ${STUDY}/grid.sweep.yaml ${STUDY}/pd_loop.yaml ${OUT}/refuse/ && (${CLI} sweep ${OUT}/refuse/grid.sweep.yaml --out ${OUT}/refuse/pd_loop.yaml -q || echo exit $?) && cmp -s ${STUDY}/pd_loop.yaml ${OUT}/refuse/pd_loop.yaml && echo same")
+cli_test(tune_refuses_to_overwrite_its_overlay 0 "could not write ${OUT}/retune/retune\\.params\\.yaml: it is one of the inputs" "^exit 1$" "^same$"
+         -- sh -c "rm -rf ${OUT}/retune && mkdir -p ${OUT}/retune && cp ${STUDY}/retune.tune.yaml ${STUDY}/retune.params.yaml ${STUDY}/pd_loop.yaml ${OUT}/retune/ && (${CLI} tune ${OUT}/retune/retune.tune.yaml --out-dir ${OUT}/retune -q || echo exit $?) && cmp -s ${STUDY}/retune.params.yaml ${OUT}/retune/retune.params.yaml && echo same")
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)
+  set(RAN /tmp/blockflow-study-ran)
+  cli_test(tune_name_runs_nothing_in_gnuplot 0 "^wrote ${OUT}/shell_name/shell_name\\.history\\.png$" "^ran nothing$"
+           -- sh -c "rm -f ${RAN}-1 ${RAN}-2 ${RAN}-3 && ${CLI} tune ${STUDY}/shell_name.tune.yaml --out-dir ${OUT}/shell_name -q && test ! -e ${RAN}-1 && test ! -e ${RAN}-2 && test ! -e ${RAN}-3 && echo ran nothing")
+endif()
 # blockflow plot through gnuplot (when it is installed).
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)

@@ -1,24 +1,134 @@
 // Tuning and sweeps: results do not depend on the number of threads, a
 // failing run is recorded and the search goes on, a grid is the product of
-// its axes, and draws follow their distributions.
+// its axes, and draws follow their distributions. Every value a run gets
+// is checked before the first run; statistics keep their digits; failures,
+// failed writes and interruptions are reported, never hidden; text from a
+// spec reaches gnuplot only as a string.
 #include "engine/study.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "blocks/register.h"
+#include "engine/descriptor.h"
+#include "engine/external.h"
+#include "engine/files.h"
+#include "engine/interrupt.h"
 #include "engine/random.h"
 
 namespace blockflow {
 namespace {
 
+namespace fs = std::filesystem;
+
 const std::string kDir = std::string(BLOCKFLOW_TEST_DATA) + "/study/";
+
+// test_interrupt: no ports; asks the program to stop (RequestInterrupt, as
+// the SIGINT handler does) in the update at t = 0 of the run that makes
+// g_runs_before_stop reach 0. It counts runs across the whole process, so
+// the tests that use it run their batches on one thread.
+std::atomic<int> g_runs_before_stop{0};
+std::atomic<int> g_stop_signal{SIGINT};
+
+class TestInterrupt final : public Block {
+ public:
+  TestInterrupt(std::string name, SampleTime sample_time) : Block(std::move(name), "test_interrupt") {
+    DeclareOutputPort("y", 1, /* feedthrough = */ {});
+    DeclareDiscreteState(1);
+    DeclareSampleTime(sample_time);
+  }
+  static BlockDescriptor Describe() {
+    BlockDescriptor d;
+    d.type = "test_interrupt";
+    d.summary = "requests a stop at the start of one run (test only)";
+    d.width_rule = WidthRule::kNone;
+    ParamSpec st = SampleTimeParam("");
+    st.required = true;
+    d.params = {st};
+    d.outputs = {{"y", "1", false, ""}};
+    return d;
+  }
+  static std::unique_ptr<Block> Make(const BlockArgs& args) {
+    return std::make_unique<TestInterrupt>(args.id(), args.sample_time());
+  }
+  void CalcOutput(const BlockContext&, int, double* y) const override { y[0] = 0.0; }
+  void CalcDiscreteUpdate(const BlockContext& c, double* xd_next, AbstractState*) const override {
+    xd_next[0] = 0.0;
+    if (c.time() == 0.0 && --g_runs_before_stop == 0) RequestInterrupt(g_stop_signal);
+  }
+};
+
+// The whole text of a file.
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A spec's text (after its head) and how it must be refused: the error's
+// kind, the line it cites and a piece of its message.
+struct Refusal {
+  std::string body;
+  int line;
+  ErrorKind kind;
+  std::string text;
+};
 
 class StudyTest : public ::testing::Test {
  protected:
-  BlockRegistry registry_ = BuiltinBlockRegistry();
+  void TearDown() override { ClearInterrupt(); }
+
+  // A directory of this test's own.
+  std::string Dir() {
+    const std::string dir = ::testing::TempDir() + "study_test_" +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
+    fs::create_directories(dir);
+    return dir;
+  }
+  // Writes a study file into Dir(); `diagram: NAME` names one of kDir.
+  std::string Study(const std::string& name, const std::string& text) {
+    const std::string path = Dir() + name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  // The InputError that `f` throws, or a failure.
+  template <class F>
+  InputError ErrorOf(F&& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no InputError";
+    return InputError(ErrorKind::kBadValue, SourceLoc{}, "none");
+  }
+  void ExpectRefusal(const InputError& e, const Refusal& r) {
+    ASSERT_FALSE(e.diagnostics().empty()) << r.body;
+    EXPECT_TRUE(e.Has(r.kind)) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].loc.line, r.line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(r.text), std::string::npos) << e.what();
+  }
+
+  BlockRegistry registry_ = [] {
+    BlockRegistry r = BuiltinBlockRegistry();
+    r.Register(TestInterrupt::Describe(), &TestInterrupt::Make);
+    return r;
+  }();
 };
 
 TEST_F(StudyTest, TuningGivesBitIdenticalHistoriesWithOneAndTwoThreads) {
@@ -147,6 +257,328 @@ TEST_F(StudyTest, StudyFilesAreCheckedLikeDiagrams) {
     EXPECT_TRUE(e.Has(ErrorKind::kUnknownKey)) << e.what();
     EXPECT_TRUE(e.Has(ErrorKind::kMissingKey)) << e.what();
   }
+}
+
+// Every value a run gets goes through the parameter's rule (its
+// descriptor's constraint, a whole number) before the first run, citing
+// the entry of the spec (and the run of a draw).
+TEST_F(StudyTest, EveryGridValueDrawAndBoundIsCheckedBeforeTheFirstRun) {
+  const std::string head = "file_format: 1\ndiagram: " + kDir + "pd_loop.yaml\n";
+  const std::string metrics = "metrics: [{name: itae, itae: x.y, reference: ref.y}]\n";
+  const std::vector<Refusal> sweeps = {
+      {"grid:\n  p.k: [1, 2]\n  noise.power: [0.01, -1]\n", 5, ErrorKind::kOutOfRange,
+       "grid noise.power: must be >= 0, got -1"},
+      {"grid:\n  noise.seed: [1, 2.5]\n", 4, ErrorKind::kOutOfRange, "grid noise.seed: must be a whole number, got 2.5"},
+      {"monte_carlo:\n  runs: 24\n  parameters:\n    noise.power: {normal: [0, 1]}\n", 6, ErrorKind::kOutOfRange,
+       "the draw of noise.power must be >= 0, got -"},
+      {"monte_carlo:\n  runs: 4\n  parameters:\n    noise.seed: {uniform: [1, 5]}\n", 6, ErrorKind::kBadValue,
+       "cannot draw 'noise.seed' from a distribution: it is a whole number"},
+  };
+  for (const Refusal& r : sweeps) {
+    const SweepSpec spec = LoadSweepSpec(Study("s.sweep.yaml", head + r.body + metrics));
+    ExpectRefusal(ErrorOf([&] { RunSweep(spec, registry_, 1, 0, SIZE_MAX, false); }), r);
+  }
+  // A draw names its first refused run and how many more there are.
+  const SweepSpec normal = LoadSweepSpec(Study("s.sweep.yaml", head + sweeps[2].body + metrics));
+  const std::string what = ErrorOf([&] { RunSweep(normal, registry_, 1, 0, SIZE_MAX, false); }).what();
+  EXPECT_NE(what.find("run "), std::string::npos) << what;
+  EXPECT_NE(what.find("more of the 24 runs)"), std::string::npos) << what;
+
+  const std::string objective = "objective: [{itae: x.y, reference: ref.y}]\nabc: {colony_size: 4, max_cycles: 1}\n";
+  const std::vector<Refusal> tunes = {
+      {"tune:\n  noise.power: [-1, 1]\n", 4, ErrorKind::kOutOfRange,
+       "bounds of noise.power: the lower bound must be >= 0, got -1"},
+      {"tune:\n  p.k: [0.1, 3]\n  noise.seed: [1, 5]\n", 5, ErrorKind::kBadValue,
+       "cannot tune 'noise.seed': it is a whole number"},
+  };
+  for (const Refusal& r : tunes) {
+    const TuneSpec spec = LoadTuneSpec(Study("t.tune.yaml", head + r.body + objective));
+    ExpectRefusal(ErrorOf([&] { RunTune(spec, registry_, 1, false); }), r);
+  }
+}
+
+// Bounds that are reversed or empty, and integers that are not whole or
+// lie outside their stated range, are refused where they are written.
+TEST_F(StudyTest, ReversedBoundsAndIntegersOutOfRangeAreRefusedWhereTheyAreWritten) {
+  const std::string head = "file_format: 1\ndiagram: " + kDir + "pd_loop.yaml\n";
+  const std::string metrics = "metrics: [{name: itae, itae: x.y, reference: ref.y}]\n";
+  const ErrorKind range = ErrorKind::kOutOfRange;
+  const std::vector<Refusal> sweeps = {
+      {"monte_carlo:\n  runs: 4\n  parameters:\n    p.k: {uniform: [2, 1]}\n", 6, range, "needs a <= b, got [2, 1]"},
+      {"monte_carlo:\n  runs: 4\n  parameters:\n    p.k: {normal: [1, -0.1]}\n", 6, range, "needs std >= 0, got -0.1"},
+      {"monte_carlo:\n  runs: 2.5\n  parameters:\n    p.k: {uniform: [1, 2]}\n", 4, range,
+       "runs must be a whole number in [1, 1000000000], got 2.5"},
+      {"monte_carlo:\n  runs: 1e10\n  parameters:\n    p.k: {uniform: [1, 2]}\n", 4, range,
+       "runs must be a whole number in [1, 1000000000], got 10000000000"},
+      {"monte_carlo:\n  runs: 4\n  seed: -1\n  parameters:\n    p.k: {uniform: [1, 2]}\n", 5, range,
+       "seed must be a whole number in [0, 4294967295], got -1"},
+      {"seed: 4294967296\ngrid:\n  p.k: [1, 2]\n", 3, range, "seed must be a whole number in [0, 4294967295], got 4294967296"},
+      {"seed: 2.5\ngrid:\n  p.k: [1, 2]\n", 3, range, "seed must be a whole number in [0, 4294967295], got 2.5"},
+      {"grid:\n  p.k: {from: 1, to: 2, count: 2.5}\n", 4, range, "count must be a whole number in [1, 1000000], got 2.5"},
+      {"grid:\n  p.k: {from: 1, to: 2, count: 1e7}\n", 4, range, "count must be a whole number in [1, 1000000], got 10000000"},
+      // 10^12 runs: more than a spec may hold (and, with more axes, more
+      // than a size_t counts).
+      {"grid:\n  p.k: {from: 1, to: 2, count: 1000000}\n  d.k: {from: 1, to: 2, count: 1000000}\n", 1, range,
+       "the grid has 1000000 x 1000000 runs, more than the 1000000000 a sweep may hold"},
+  };
+  for (const Refusal& r : sweeps)
+    ExpectRefusal(ErrorOf([&] { LoadSweepSpec(Study("s.sweep.yaml", head + r.body + metrics)); }), r);
+  const std::string tune = "tune:\n  p.k: [0.1, 3]\nobjective: [{itae: x.y, reference: ref.y}]\n";
+  const std::vector<Refusal> tunes = {
+      {"tune:\n  p.k: [3, 1]\nobjective: [{itae: x.y, reference: ref.y}]\n", 4, range, "lower must be < upper"},
+      {tune + "abc: {max_cycles: 4294967297}\n", 6, range, "abc max_cycles must be a whole number in [0, 1000000000], got 4294967297"},
+      {tune + "abc: {colony_size: 1e10}\n", 6, range, "abc colony_size must be a whole number in [4, 10000], got 10000000000"},
+      {tune + "abc: {seed: -1}\n", 6, range, "abc seed must be a whole number in [0, 4294967295], got -1"},
+      {tune + "abc: {limit: 0.5}\n", 6, range, "abc limit must be a whole number in [0, 1000000000], got 0.5"},
+      {tune + "abc: {max_evaluations: 1e300}\n", 6, range, "abc max_evaluations must be a whole number in [0, 1000000000000]"},
+  };
+  for (const Refusal& r : tunes) ExpectRefusal(ErrorOf([&] { LoadTuneSpec(Study("t.tune.yaml", head + r.body)); }), r);
+}
+
+// "p.k[-1]" is not "every entry", and "[abc]" is not entry 0.
+TEST_F(StudyTest, IndicesThatAreNotWholeNumbersAreRefusedWhereTheyAreWritten) {
+  const std::string head = "file_format: 1\ndiagram: " + kDir + "pd_loop.yaml\n";
+  const std::string abc = "abc: {colony_size: 4, max_cycles: 1}\n";
+  for (const char* name : {"p.k[-1]", "p.k[abc]", "p.k[0", "p.k[]"}) {
+    const TuneSpec spec = LoadTuneSpec(
+        Study("t.tune.yaml", head + "tune:\n  " + name + ": [0.1, 3]\nobjective: [{itae: x.y, reference: ref.y}]\n" + abc));
+    const InputError e = ErrorOf([&] { RunTune(spec, registry_, 1, false); });
+    ASSERT_FALSE(e.diagnostics().empty()) << name;
+    EXPECT_EQ(e.diagnostics()[0].loc.line, 4) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::string("cannot tune '") + name), std::string::npos) << e.what();
+  }
+  const SweepSpec sweep = LoadSweepSpec(
+      Study("s.sweep.yaml", head + "grid:\n  p.k[-1]: [1, 2]\nmetrics: [{name: m, final: x.y}]\n"));
+  const InputError e = ErrorOf([&] { RunSweep(sweep, registry_, 1, 0, SIZE_MAX, false); });
+  EXPECT_NE(std::string(e.what()).find("the index must be a whole number >= 0, got '-1'"), std::string::npos)
+      << e.what();
+  // A measure's signal, in a sweep and in a tune.
+  LoadedDiagram d = LoadDiagram(kDir + "pd_loop.yaml", registry_);
+  for (const char* signal : {"x.y[-1]", "x.y[abc]", "x.y[0"}) {
+    Measure m;
+    m.kind = Measure::Kind::kRms;
+    m.signal = signal;
+    m.loc = SourceLoc{"spec.yaml", 7, 5};
+    const InputError bad = ErrorOf([&] { MeasureSet resolved(*d.diagram, {m}); });
+    ASSERT_FALSE(bad.diagnostics().empty()) << signal;
+    EXPECT_TRUE(bad.Has(ErrorKind::kBadValue)) << bad.what();
+    EXPECT_EQ(bad.diagnostics()[0].loc.line, 7) << bad.what();
+  }
+}
+
+// 1e9 - 1, 1e9 + 1, ...: the mean is 1e9 and the standard deviation exactly
+// 1. The mean of the squares minus the squared mean has nothing left of it
+// (the squares are 1e18 apart from 2e9, and doubles near 1e18 are 128 apart).
+TEST_F(StudyTest, StandardDeviationsKeepTheirDigitsAroundALargeMean) {
+  SweepOutcome outcome;
+  outcome.metric_names = {"big"};
+  for (size_t i = 0; i < 4; ++i) {
+    SweepRun r;
+    r.index = i;
+    r.outcome.ok = true;
+    r.outcome.values = {i % 2 ? 1e9 + 1 : 1e9 - 1};
+    outcome.runs.push_back(r);
+  }
+  std::ostringstream os;
+  PrintSweepAggregate(outcome, os);
+  std::istringstream table(Lines(os.str()).at(2));
+  std::string name;
+  double mean = 0, sd = 0;
+  table >> name >> mean >> sd;
+  EXPECT_EQ(name, "big");
+  EXPECT_EQ(mean, 1e9);
+  EXPECT_EQ(sd, 1.0) << os.str();
+
+  // The std measure of a run's log.
+  LoadedDiagram d = LoadDiagram(kDir + "pd_loop.yaml", registry_);
+  Measure m;
+  m.kind = Measure::Kind::kStd;
+  m.signal = "x.y";
+  MeasureSet measures(*d.diagram, {m});
+  MemorySink sink;
+  sink.Begin({"x.y[0]"});
+  for (int r = 0; r < 10; ++r) {
+    const double v = r % 2 ? 1e9 + 1 : 1e9 - 1;
+    sink.Record(0.1 * r, &v, 1);
+  }
+  EXPECT_EQ(measures.Evaluate(sink).at(0), 1.0);
+}
+
+// A tune in which every evaluation failed (the diagram's own values too)
+// writes nothing.
+TEST_F(StudyTest, ATuneInWhichEveryEvaluationFailedWritesNoOverlay) {
+  const TuneSpec spec = LoadTuneSpec(kDir + "all_fail.tune.yaml");
+  const TuneOutcome outcome = RunTune(spec, registry_, 2, false);
+  EXPECT_GT(outcome.failed_runs, 0);
+  const std::string dir = Dir() + "out";
+  try {
+    WriteTuneOutputs(spec, outcome, registry_, dir);
+    ADD_FAILURE() << "wrote the outputs";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("every evaluation failed"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir + "/all_fail.params.yaml"));
+}
+
+// The diagram's c = 0 costs |0 - 2| = 2; every candidate in [-5, -3] costs
+// more: the overlay keeps c = 0, and says why.
+TEST_F(StudyTest, AnOverlayIsNeverWorseThanTheDiagramsOwnValues) {
+  const TuneSpec spec = LoadTuneSpec(kDir + "own_values.tune.yaml");
+  const TuneOutcome outcome = RunTune(spec, registry_, 2, false);
+  EXPECT_EQ(outcome.before, 2.0);
+  EXPECT_GE(outcome.abc.best_cost, 5.0);  // the search itself can do no better
+  const std::string dir = Dir();
+  WriteTuneOutputs(spec, outcome, registry_, dir);
+  const std::string overlay = Slurp(dir + "own_values.params.yaml");
+  EXPECT_NE(overlay.find("    value: [0]\n"), std::string::npos) << overlay;
+  EXPECT_NE(overlay.find("No candidate did better than the diagram's own values"), std::string::npos) << overlay;
+  LoadOptions load;
+  load.overlay_files = {dir + "own_values.params.yaml"};
+  LoadedDiagram tuned = LoadDiagram(spec.base.diagram, registry_, load);
+  const int c = tuned.diagram->FindBlock("c");
+  EXPECT_EQ(tuned.diagram->block(c).parameter(tuned.diagram->block(c).FindParameter("value")).value,
+            (std::vector<double>{0.0}));
+}
+
+// A write that fails says so ("could not write FILE: reason"), for the
+// summary and for the tune's outputs.
+TEST_F(StudyTest, AWriteThatFailsIsReportedWithTheFileAndTheReason) {
+  SweepSpec sweep = LoadSweepSpec(kDir + "grid.sweep.yaml");
+  const SweepOutcome s = RunSweep(sweep, registry_, 2, 0, 2, false);
+  try {
+    WriteSweepSummary(s, "/dev/full");
+    ADD_FAILURE() << "wrote /dev/full";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(std::string(e.what()), "could not write /dev/full: No space left on device");
+  }
+  TuneSpec tune = LoadTuneSpec(kDir + "pd.tune.yaml");
+  tune.abc.max_cycles = 0;
+  const TuneOutcome t = RunTune(tune, registry_, 2, false);
+  const std::string dir = Dir();
+  fs::remove(dir + "pd.params.yaml");
+  fs::create_symlink("/dev/full", dir + "pd.params.yaml");
+  try {
+    WriteTuneOutputs(tune, t, registry_, dir);
+    ADD_FAILURE() << "wrote " << dir << "pd.params.yaml";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(std::string(e.what()), "could not write " + dir + "pd.params.yaml: No space left on device");
+  }
+}
+
+// A tune whose overlay would replace one of its own inputs (a --params file
+// it starts from) is refused, and the input is left as it was.
+TEST_F(StudyTest, ATuneNeverOverwritesItsInputs) {
+  const std::string dir = Dir();
+  const std::string previous = "blocks:\n  p:\n    k: [2]\n";
+  std::ofstream(dir + "retune.params.yaml") << previous;
+  const std::string path = Study("retune.tune.yaml", "file_format: 1\ndiagram: " + kDir +
+                                                         "pd_loop.yaml\nparams: [retune.params.yaml]\n"
+                                                         "tune:\n  p.k: [0.1, 30]\n"
+                                                         "objective: [{itae: x.y, reference: ref.y}]\n"
+                                                         "abc: {colony_size: 4, max_cycles: 0}\n");
+  const TuneSpec spec = LoadTuneSpec(path);
+  const TuneOutcome outcome = RunTune(spec, registry_, 1, false);
+  try {
+    WriteTuneOutputs(spec, outcome, registry_, dir);
+    ADD_FAILURE() << "overwrote the overlay it read";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("it is one of the inputs"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Slurp(dir + "retune.params.yaml"), previous);
+}
+
+// A stop requested in run 2 of 6 (one thread): runs 0 and 1 are in the
+// summary, run 2 (stopped) and 3-5 (never started) are not, and the last
+// line says why.
+TEST_F(StudyTest, AnInterruptedSweepKeepsTheSummaryOfEveryFinishedRun) {
+  const std::string path = Study("stop.sweep.yaml", "file_format: 1\ndiagram: " + kDir +
+                                                        "interruptible.yaml\ngrid:\n  k.k: [1, 2, 3, 4, 5, 6]\n"
+                                                        "metrics: [{name: itae, itae: x.y, reference: one.y}]\n");
+  const SweepSpec spec = LoadSweepSpec(path);
+  g_stop_signal = SIGINT;
+  g_runs_before_stop = 3;
+  const SweepOutcome outcome = RunSweep(spec, registry_, 1, 0, SIZE_MAX, false);
+  ClearInterrupt();
+  WriteSweepSummary(outcome, Dir() + "stop.summary.csv");
+  const std::vector<std::string> lines = Lines(Slurp(Dir() + "stop.summary.csv"));
+  ASSERT_EQ(lines.size(), 4u) << Slurp(Dir() + "stop.summary.csv");
+  EXPECT_EQ(lines[0], "run,seed,k.k,itae,status");
+  EXPECT_EQ(lines[1].substr(0, 2), "0,");
+  EXPECT_EQ(lines[2].substr(0, 2), "1,");
+  EXPECT_NE(lines[1].find(",\"ok\""), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[3], "# stopped: interrupted by SIGINT after 2 of 6 runs");
+}
+
+// A stop requested during the search: the history of the finished cycles,
+// and the best values so far, never worse than the diagram's own.
+TEST_F(StudyTest, AnInterruptedTuneKeepsItsFinishedCyclesAndTheBestSoFar) {
+  const std::string path = Study("stop.tune.yaml", "file_format: 1\ndiagram: " + kDir +
+                                                       "interruptible.yaml\ntune:\n  k.k: [0.5, 10]\n"
+                                                       "objective: [{itae: x.y, reference: one.y}]\n"
+                                                       "abc: {colony_size: 10, max_cycles: 8, seed: 3}\n");
+  const TuneSpec spec = LoadTuneSpec(path);
+  // The diagram's own values, the 5 first sources and two cycles of 10
+  // candidates: the stop comes in the third cycle (or the second, if a
+  // scout went out).
+  g_stop_signal = SIGTERM;
+  g_runs_before_stop = 1 + 5 + 10 + 10 + 3;
+  const TuneOutcome outcome = RunTune(spec, registry_, 1, false);
+  ClearInterrupt();
+  const std::string dir = Dir();
+  WriteTuneOutputs(spec, outcome, registry_, dir);
+  const std::vector<std::string> history = Lines(Slurp(dir + "stop.history.csv"));
+  ASSERT_GE(history.size(), 3u);   // the header and cycles 0, 1 at least
+  ASSERT_LE(history.size(), 4u);   // cycle 3 did not finish
+  const std::string cycles = std::to_string(history.size() - 2);
+  const std::string overlay = Slurp(dir + "stop.params.yaml");
+  EXPECT_NE(overlay.find("# Interrupted by SIGTERM after " + cycles + " of 8 cycles: the best values so far.\n"),
+            std::string::npos)
+      << overlay;
+  // "# Objective B before, A after": A <= B.
+  const size_t at = overlay.find("# Objective ");
+  ASSERT_NE(at, std::string::npos) << overlay;
+  double before = 0, after = 0;
+  ASSERT_EQ(std::sscanf(overlay.c_str() + at, "# Objective %lf before, %lf after", &before, &after), 2) << overlay;
+  EXPECT_LE(after, before);
+}
+
+// The spec's name reaches gnuplot's script only as a string literal: the
+// backquotes, the $( ), the quotes, the newline and the system("...") in it
+// run nothing, and the plot is drawn.
+TEST_F(StudyTest, TheTuneNameReachesGnuplotOnlyAsAString) {
+  if (!HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string dir = Dir();
+  const std::string m1 = dir + "ran_backquote", m2 = dir + "ran_dollar", m3 = dir + "ran_system";
+  for (const std::string& m : {m1, m2, m3}) fs::remove(m);
+  const std::string name = "PD `touch " + m1 + "` $(touch " + m2 + ") it's \\\"quoted\\\"\\n" +
+                           "system(\\\"touch " + m3 + "\\\") @name";
+  const std::string path = Study("shell.tune.yaml", "file_format: 1\nname: \"" + name + "\"\ndiagram: " + kDir +
+                                                        "pd_loop.yaml\ntune:\n  p.k: [0.1, 30]\n"
+                                                        "objective: [{itae: x.y, reference: ref.y}]\n"
+                                                        "abc: {colony_size: 4, max_cycles: 2}\n");
+  const TuneSpec spec = LoadTuneSpec(path);
+  ASSERT_NE(spec.base.name.find('\n'), std::string::npos);
+  const TuneOutcome outcome = RunTune(spec, registry_, 1, false);
+  const std::vector<std::string> written = WriteTuneOutputs(spec, outcome, registry_, dir + "out");
+  EXPECT_NE(std::find(written.begin(), written.end(), dir + "out/shell.history.png"), written.end())
+      << written.back();
+  EXPECT_GT(fs::file_size(dir + "out/shell.history.png"), 0u);
+  for (const std::string& m : {m1, m2, m3}) EXPECT_FALSE(fs::exists(m)) << m;
+}
+
+TEST_F(StudyTest, TheHistoryPlotScriptQuotesEveryText) {
+  const std::string script =
+      TuneHistoryPlotScript("ABC convergence: it's `touch x` $(y) @m\nsystem(\"z\")", "/d/a'b.csv", "/d/`p`.png");
+  const std::vector<std::string> lines = Lines(script);
+  auto line = [&](const std::string& start) {
+    for (const std::string& l : lines)
+      if (l.rfind(start, 0) == 0) return l;
+    return std::string("(no line '" + start + "')");
+  };
+  EXPECT_EQ(line("set title "), "set title 'ABC convergence: it''s `touch x` $(y) @m system(\"z\")' noenhanced");
+  EXPECT_EQ(line("set output "), "set output '/d/`p`.png'");
+  EXPECT_EQ(line("plot ").substr(0, 25), "plot '/d/a''b.csv' using ");
+  EXPECT_EQ(line("system"), "(no line 'system')");
 }
 
 }  // namespace
