@@ -91,14 +91,16 @@ struct Refusal {
 
 class StudyTest : public ::testing::Test {
  protected:
+  void SetUp() override {
+    dir_ = ::testing::TempDir() + "study_test_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
+    fs::remove_all(dir_);  // nothing left from an earlier run
+  }
   void TearDown() override { ClearInterrupt(); }
 
-  // A directory of this test's own.
+  // A directory of this test's own, empty when the test starts.
   std::string Dir() {
-    const std::string dir = ::testing::TempDir() + "study_test_" +
-                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
-    fs::create_directories(dir);
-    return dir;
+    fs::create_directories(dir_);
+    return dir_;
   }
   // Writes a study file into Dir(); `diagram: NAME` names one of kDir.
   std::string Study(const std::string& name, const std::string& text) {
@@ -124,6 +126,7 @@ class StudyTest : public ::testing::Test {
     EXPECT_NE(std::string(e.what()).find(r.text), std::string::npos) << e.what();
   }
 
+  std::string dir_;
   BlockRegistry registry_ = [] {
     BlockRegistry r = BuiltinBlockRegistry();
     r.Register(TestInterrupt::Describe(), &TestInterrupt::Make);
