@@ -833,6 +833,7 @@ SweepSpec LoadSweepSpec(const std::string& path) {
         }
       }
     } else if (e.key == "noise") {
+      spec.noise_loc = e.loc();
       const std::string v = e.value.IsScalar() ? e.value.Scalar() : "";
       if (v == "per_run") spec.noise_per_run = true;
       else if (v == "fixed") spec.noise_per_run = false;
@@ -840,13 +841,16 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     } else if (e.key == "metrics") {
       spec.metrics = ParseMeasures(e, true, errors);
     } else if (e.key == "save_runs") {
-      spec.save_runs = e.value.IsScalar() && e.value.Scalar() == "true";
+      const std::string v = e.value.IsScalar() ? e.value.Scalar() : "";
+      if (v == "true" || v == "false") spec.save_runs = v == "true";
+      else errors.Add(ErrorKind::kBadValue, e.value_loc(), "save_runs: is true or false");
     } else if (e.key == "seed") {
       if (std::optional<long long> seed = IntegerOf(e.value, origin, "seed", 0, kMaxSeed, errors))
         spec.seed = static_cast<std::uint32_t>(*seed);
     }
   });
   const SourceLoc top = LocOf(root, origin);
+  if (!spec.noise_loc.known()) spec.noise_loc = top;
   if (have_grid == have_mc)
     errors.Add(ErrorKind::kMissingKey, top, "a sweep has either grid: or monte_carlo:");
   if (have_mc && spec.runs == 0) errors.Add(ErrorKind::kMissingKey, top, "monte_carlo needs runs:");
@@ -1056,7 +1060,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
   if (spec.noise_per_run)
     for (int b : seeded) {
       const ParameterDecl& seed = d.block(b).parameter(d.block(b).FindParameter("seed"));
-      check.Column(seed.rule, d.block(b).name() + ".seed", "the noise seed", SourceLoc{spec.base.file}, outcome.runs,
+      check.Column(seed.rule, d.block(b).name() + ".seed", "the noise seed", spec.noise_loc, outcome.runs,
                    [&](const SweepRun& r) { return static_cast<double>(SeedForRun(r.seed, b)); });
     }
   errors.ThrowIfAny();

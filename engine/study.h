@@ -196,7 +196,7 @@ std::vector<std::string> StudyInputs(const StudyBase& base,
 //   noise: per_run                  # each run's noise seeds from the seed and the index; or fixed
 //   metrics:
 //     - {name: rms_roll, rms: plant.angles[0], minus: ref.y[0], from: 2}
-//   save_runs: false                # true: one CSV per run next to the summary
+//   save_runs: false                # true: one CSV per run, in <summary without .csv>.runs/
 //
 // Every value a run gets is checked before the first run against the
 // parameter's rule (its descriptor's constraint, a whole number): every grid
@@ -236,8 +236,9 @@ struct SweepSpec {
   size_t runs = 0;  // grid: the product of the axes
   std::uint32_t seed = 1;
   bool noise_per_run = true;
+  SourceLoc noise_loc;  // the noise: entry, or the file
   std::vector<Measure> metrics;
-  bool save_runs = false;
+  bool save_runs = false;  // `blockflow sweep` saves them in <summary>.runs/
 };
 
 struct SweepRun {

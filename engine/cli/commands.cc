@@ -286,7 +286,10 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   }
   // Refused before the runs, not after them.
   RefuseToOverwriteInput(out, StudyInputs(spec.base));
-  SweepOutcome outcome = RunSweep(spec, registry, args.threads, begin, end, !args.quiet, args.save_runs);
+  std::string runs_dir = args.save_runs;
+  if (runs_dir.empty() && spec.save_runs)
+    runs_dir = (fs::path(out).parent_path() / fs::path(out).stem()).string() + ".runs";
+  SweepOutcome outcome = RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir);
   PrintSweepAggregate(outcome, os);
   WriteSweepSummary(outcome, out);
   os << "wrote " << out << "\n";

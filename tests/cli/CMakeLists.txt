@@ -99,6 +99,8 @@ cli_test(sweep_refuses_to_overwrite_its_diagram 0 "could not write ${OUT}/refuse
          -- sh -c "rm -rf ${OUT}/refuse && mkdir -p ${OUT}/refuse && cp ${STUDY}/grid.sweep.yaml ${STUDY}/pd_loop.yaml ${OUT}/refuse/ && (${CLI} sweep ${OUT}/refuse/grid.sweep.yaml --out ${OUT}/refuse/pd_loop.yaml -q || echo exit $?) && cmp -s ${STUDY}/pd_loop.yaml ${OUT}/refuse/pd_loop.yaml && echo same")
 cli_test(tune_refuses_to_overwrite_its_overlay 0 "could not write ${OUT}/retune/retune\\.params\\.yaml: it is one of the inputs" "^exit 1$" "^same$"
          -- sh -c "rm -rf ${OUT}/retune && mkdir -p ${OUT}/retune && cp ${STUDY}/retune.tune.yaml ${STUDY}/retune.params.yaml ${STUDY}/pd_loop.yaml ${OUT}/retune/ && (${CLI} tune ${OUT}/retune/retune.tune.yaml --out-dir ${OUT}/retune -q || echo exit $?) && cmp -s ${STUDY}/retune.params.yaml ${OUT}/retune/retune.params.yaml && echo same")
+cli_test(sweep_save_runs_in_the_file 0 "^wrote ${OUT}/saved\\.csv$" "^saved$"
+         -- sh -c "rm -rf ${OUT}/saved.runs && ${CLI} sweep ${STUDY}/saved.sweep.yaml --out ${OUT}/saved.csv -q && test -f ${OUT}/saved.runs/run_1.csv && echo saved")
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
   set(RAN /tmp/blockflow-study-ran)

@@ -30,17 +30,21 @@ namespace fs = std::filesystem;
 
 const std::string kDir = std::string(BLOCKFLOW_TEST_DATA) + "/study/";
 
-// test_interrupt: no ports; asks the program to stop (RequestInterrupt, as
-// the SIGINT handler does) in the update at t = 0 of the run that makes
-// g_runs_before_stop reach 0. It counts runs across the whole process, so
-// the tests that use it run their batches on one thread.
+// test_interrupt: one output, y = 0; asks the program to stop
+// (RequestInterrupt, as the SIGINT handler does) in the update at t = 0 of
+// the run that makes g_runs_before_stop reach 0. It counts runs across the
+// whole process, so the tests that use it run their batches on one thread.
+// Its `seed`, a whole number in [0, 9], admits no seed that a sweep with
+// `noise: per_run` derives for a run (almost surely).
 std::atomic<int> g_runs_before_stop{0};
 std::atomic<int> g_stop_signal{SIGINT};
 
 class TestInterrupt final : public Block {
  public:
-  TestInterrupt(std::string name, SampleTime sample_time) : Block(std::move(name), "test_interrupt") {
+  TestInterrupt(std::string name, double seed, SampleTime sample_time)
+      : Block(std::move(name), "test_interrupt") {
     DeclareOutputPort("y", 1, /* feedthrough = */ {});
+    DeclareParameter("seed", {seed});
     DeclareDiscreteState(1);
     DeclareSampleTime(sample_time);
   }
@@ -51,12 +55,12 @@ class TestInterrupt final : public Block {
     d.width_rule = WidthRule::kNone;
     ParamSpec st = SampleTimeParam("");
     st.required = true;
-    d.params = {st};
+    d.params = {{"seed", ParamType::kInt, "", "0", false, Constraint::Range(0, 9), {}, "a seed it ignores"}, st};
     d.outputs = {{"y", "1", false, ""}};
     return d;
   }
   static std::unique_ptr<Block> Make(const BlockArgs& args) {
-    return std::make_unique<TestInterrupt>(args.id(), args.sample_time());
+    return std::make_unique<TestInterrupt>(args.id(), args.Real("seed"), args.sample_time());
   }
   void CalcOutput(const BlockContext&, int, double* y) const override { y[0] = 0.0; }
   void CalcDiscreteUpdate(const BlockContext& c, double* xd_next, AbstractState*) const override {
@@ -300,6 +304,36 @@ TEST_F(StudyTest, EveryGridValueDrawAndBoundIsCheckedBeforeTheFirstRun) {
   }
 }
 
+// The seeds a sweep gives each run's noise sources are checked too: here
+// the source admits [0, 9] only.
+TEST_F(StudyTest, EachRunsNoiseSeedsAreCheckedBeforeTheFirstRun) {
+  const std::string path = Study("seeds.sweep.yaml", "file_format: 1\ndiagram: " + kDir +
+                                                         "interruptible.yaml\nnoise: per_run\n"
+                                                         "grid:\n  k.k: [1, 2]\nmetrics: [{name: m, final: x.y}]\n");
+  const SweepSpec spec = LoadSweepSpec(path);
+  g_runs_before_stop = 0;  // never reaches 0 again: no stop
+  const InputError e = ErrorOf([&] { RunSweep(spec, registry_, 1, 0, SIZE_MAX, false); });
+  ExpectRefusal(e, {"", 3, ErrorKind::kOutOfRange, "run 0: the noise seed stop.seed must be in [0, 9], got "});
+  EXPECT_NE(std::string(e.what()).find("(and 1 more of the 2 runs)"), std::string::npos) << e.what();
+}
+
+// One invocation keeps every run's row in memory: at most 10^6 runs, and
+// the error says how to split the sweep.
+TEST_F(StudyTest, MoreRunsThanOneInvocationHoldsAreRefusedWithTheNumbers) {
+  const SweepSpec spec = LoadSweepSpec(Study("many.sweep.yaml", "file_format: 1\ndiagram: " + kDir +
+                                                                     "pd_loop.yaml\nmonte_carlo:\n  runs: 1000001\n"
+                                                                     "  parameters: {p.k: {uniform: [1, 2]}}\n"
+                                                                     "metrics: [{name: m, final: x.y}]\n"));
+  const std::string what = ErrorOf([&] { RunSweep(spec, registry_, 1, 0, SIZE_MAX, false); }).what();
+  EXPECT_NE(what.find("runs 0 to 1000000 are 1000001 runs; one invocation runs at most 1000000 (split the sweep "
+                      "with --runs A:B)"),
+            std::string::npos)
+      << what;
+  // A range of them is run.
+  const SweepOutcome part = RunSweep(spec, registry_, 1, 999999, SIZE_MAX, false);
+  EXPECT_EQ(part.runs.size(), 2u);
+}
+
 // Bounds that are reversed or empty, and integers that are not whole or
 // lie outside their stated range, are refused where they are written.
 TEST_F(StudyTest, ReversedBoundsAndIntegersOutOfRangeAreRefusedWhereTheyAreWritten) {
@@ -495,7 +529,7 @@ TEST_F(StudyTest, ATuneNeverOverwritesItsInputs) {
 // line says why.
 TEST_F(StudyTest, AnInterruptedSweepKeepsTheSummaryOfEveryFinishedRun) {
   const std::string path = Study("stop.sweep.yaml", "file_format: 1\ndiagram: " + kDir +
-                                                        "interruptible.yaml\ngrid:\n  k.k: [1, 2, 3, 4, 5, 6]\n"
+                                                        "interruptible.yaml\nnoise: fixed\ngrid:\n  k.k: [1, 2, 3, 4, 5, 6]\n"
                                                         "metrics: [{name: itae, itae: x.y, reference: one.y}]\n");
   const SweepSpec spec = LoadSweepSpec(path);
   g_stop_signal = SIGINT;
