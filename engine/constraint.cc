@@ -27,6 +27,8 @@ std::string Constraint::ToString() const {
 }
 
 std::string ValueRule::Check(double v) const {
+  // Most values are admitted: no text is made for them.
+  if (std::isfinite(v) && (!integer || v == std::floor(v)) && constraint.Admits(v)) return {};
   std::ostringstream os;
   os.precision(12);
   if (!std::isfinite(v)) {

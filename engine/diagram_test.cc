@@ -692,6 +692,8 @@ DiagramTestResult RunDiagramTest(const std::string& path, const BlockRegistry& r
                                  const DiagramTestOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   TestFile file = ParseTestFile(path);
+  file.load.allow_plugins = options.load.allow_plugins;
+  file.load.before_plugin = options.load.before_plugin;
   DiagramRun run(file.diagram, file.load, &registry);
   CheckExpectations(file, run, options);
 

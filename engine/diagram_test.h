@@ -66,6 +66,7 @@
 #include <vector>
 
 #include "engine/diagnostics.h"
+#include "engine/loader.h"
 #include "engine/registry.h"
 
 namespace blockflow {
@@ -100,6 +101,9 @@ struct DiagramTestOptions {
   // With update_golden: golden files may also be written under this
   // directory (by default only under the test file's own).
   std::string golden_dir;
+  // What every diagram of a test is loaded with besides the test file's own
+  // overrides: the consent to load plugins, and how they are announced.
+  LoadOptions load;
 };
 
 // Loads and runs one test file. Throws InputError for a malformed test

@@ -22,6 +22,13 @@ namespace blockflow {
 
 namespace fs = std::filesystem;
 
+void GivePluginConsent(LoadOptions& load, bool allow) {
+  load.allow_plugins = allow;
+  load.before_plugin = [](const std::string& path, const SourceLoc& named_at) {
+    std::cerr << "loading plugin " << path << " (named at " << named_at.ToString() << ")\n";
+  };
+}
+
 std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load) {
   std::vector<std::string> inputs = {loaded.file};
   inputs.insert(inputs.end(), load.overlay_files.begin(), load.overlay_files.end());
@@ -257,6 +264,7 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
   DiagramTestOptions options;
   options.update_golden = args.update_golden;
   options.golden_dir = args.golden_dir;
+  GivePluginConsent(options.load, args.allow_plugins);
   const DiagramTestReport report = RunDiagramTests(files, registry, options, os, std::cerr);
   int code = report.ExitCode();
   if (!args.junit.empty()) {
@@ -275,6 +283,7 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
 
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os) {
   TuneSpec spec = LoadTuneSpec(args.file);
+  GivePluginConsent(spec.base.load, args.allow_plugins);
   RefuseToOverwriteTuneInputs(spec, args.out_dir);  // before the search, not after it
   TuneOutcome outcome = RunTune(spec, registry, args.threads, !args.quiet);
   for (const std::string& w : outcome.warnings) std::cerr << "warning: " << w << "\n";
@@ -317,6 +326,7 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
 
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os) {
   SweepSpec spec = LoadSweepSpec(args.file);
+  GivePluginConsent(spec.base.load, args.allow_plugins);
   size_t begin = 0, end = spec.runs;
   if (!args.runs.empty()) std::tie(begin, end) = ParseRunRange(args.runs, spec.runs);
   std::string out = args.out;

@@ -21,6 +21,11 @@ struct RunArgs {
   bool quiet = false;
 };
 
+// The user's word on plugins, as the command line gives it: `allow` is
+// --allow-plugins; each plugin a diagram names is announced on stderr
+// before it is loaded.
+void GivePluginConsent(LoadOptions& load, bool allow);
+
 // The files a loaded diagram was read from (the diagram, its overlays, its
 // subsystems): what an output must never replace.
 std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load);
@@ -58,6 +63,7 @@ struct TestArgs {
   std::string junit;               // JUnit XML to write
   bool update_golden = false;
   std::string golden_dir;          // with update_golden: golden files may also go under it
+  bool allow_plugins = false;      // load the plugins the diagrams name (--allow-plugins)
 };
 
 // 0 when every expectation holds, 1 when one fails (or the JUnit report
@@ -71,6 +77,7 @@ struct TuneArgs {
   int threads = 0;
   std::string out_dir = "out/tune";
   bool quiet = false;
+  bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
 };
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os);
 
@@ -81,6 +88,7 @@ struct SweepArgs {
   std::string out;   // the summary CSV (default out/<sweep>.summary.csv)
   std::string save_runs;  // a directory for one CSV per run
   bool quiet = false;
+  bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
 };
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os);
 

@@ -143,14 +143,8 @@ int main(int argc, char** argv) {
   }
 
   InstallInterruptHandlers();
-  // Each plugin is named on stderr before its code is loaded.
-  auto announce = [](const std::string& path, const SourceLoc& named_at) {
-    std::cerr << "loading plugin " << path << " (named at " << named_at.ToString() << ")\n";
-  };
-  for (LoadOptions* load : {&run.load, &check_load, &graph.load}) {
-    load->allow_plugins = allow_plugins;
-    load->before_plugin = announce;
-  }
+  for (LoadOptions* load : {&run.load, &check_load, &graph.load}) GivePluginConsent(*load, allow_plugins);
+  test.allow_plugins = tune.allow_plugins = sweep.allow_plugins = allow_plugins;
   BlockRegistry registry = BuiltinBlockRegistry();
   int code = 0;
   try {

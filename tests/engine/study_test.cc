@@ -612,9 +612,9 @@ TEST_F(StudyTest, TheHistoryPlotScriptQuotesEveryText) {
       if (l.rfind(start, 0) == 0) return l;
     return std::string("(no line '" + start + "')");
   };
-  EXPECT_EQ(line("set title "), "set title 'ABC convergence: it''s `touch x` $(y) @m system(\"z\")' noenhanced");
-  EXPECT_EQ(line("set output "), "set output '/d/`p`.png'");
-  EXPECT_EQ(line("plot ").substr(0, 25), "plot '/d/a''b.csv' using ");
+  EXPECT_EQ(line("set title "), R"x(set title "ABC convergence: it's \140touch x\140 $(y) @m system(\"z\")" noenhanced)x");
+  EXPECT_EQ(line("set output "), R"(set output "/d/\140p\140.png")");
+  EXPECT_EQ(line("plot ").substr(0, 23), R"(plot "/d/a'b.csv" using)");
   EXPECT_EQ(line("system"), "(no line 'system')");
 }
 
