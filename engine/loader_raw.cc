@@ -403,7 +403,12 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
   std::string path = text.substr(0, eq);
   YAML::Node value;
   try {
-    value = YAML::Load(text.substr(eq + 1));
+    std::vector<YAML::Node> documents = YAML::LoadAll(text.substr(eq + 1));
+    if (documents.size() > 1) {
+      errors.Add(ErrorKind::kBadOverride, loc, "the value holds more than one YAML document ('---')");
+      return;
+    }
+    if (!documents.empty()) value = documents[0];
   } catch (const YAML::Exception& e) {
     errors.Add(ErrorKind::kBadOverride, loc, "the value is not YAML: " + e.msg);
     return;

@@ -12,9 +12,12 @@
 //   blockflow stats FILE.csv --signal NAME [--from T0] [--to T1] [--minus X] [--unit U]
 //
 // run, check, graph, blocks, test, tune and sweep take --plugin LIB.so
-// (repeatable): a shared library of block types (engine/plugin.h).
+// (repeatable): a shared library of block types (engine/plugin.h); all but
+// blocks take --allow-plugins, the consent to load the plugins a diagram
+// names (README, "Trust and safety").
 //
-// Exit codes: 0 success, 1 a simulation failure, 2 bad input.
+// Exit codes: 0 success, 1 a simulation failure or a write that failed, 2
+// bad input, 128 + the signal after SIGINT (130) or SIGTERM (143).
 #include <CLI/CLI.hpp>
 
 #include <cerrno>

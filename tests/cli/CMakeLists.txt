@@ -228,3 +228,25 @@ if(DOT)
   add_test(NAME cli.graph_runs_nothing_a_diagram_names COMMAND bash -c
            "cd ${OUT} && rm -f MARK* && ${CLI} graph hostile_name.yaml --out hostile_name.svg && ! ls MARK* 2>/dev/null && grep -q 'quote' hostile_name.svg")
 endif()
+# The same for sweeps, tunes and diagram tests, with real signals.
+set(SIGNAL_STUDY ${CMAKE_CURRENT_SOURCE_DIR}/signal_study.sh)
+add_test(NAME cli.sweep_interrupted_keeps_the_finished_runs
+         COMMAND ${SIGNAL_STUDY} INT 130 3 "^sweep interrupted by SIGINT after [1-9][0-9]* of 40 runs; the finished ones are in "
+                 ${OUT}/slow.summary.csv "^# stopped: interrupted by SIGINT after [1-9][0-9]* of 40 runs$"
+                 -- ${CLI} sweep ${HERE}/slow.sweep.yaml --threads 1 --out ${OUT}/slow.summary.csv -q)
+add_test(NAME cli.tune_interrupted_keeps_the_best_so_far
+         COMMAND ${SIGNAL_STUDY} TERM 143 3 "^tune interrupted by SIGTERM after [0-9]+ of 50 cycles; the best values so far are in "
+                 ${OUT}/slow_tune/slow.params.yaml "^# Interrupted by SIGTERM after [0-9]+ of 50"
+                 -- ${CLI} tune ${HERE}/slow.tune.yaml --threads 1 --out-dir ${OUT}/slow_tune -q)
+add_test(NAME cli.test_interrupted_writes_what_ran
+         COMMAND ${SIGNAL_STUDY} INT 130 2 "^interrupted by SIGINT"
+                 ${OUT}/slow.junit.xml "<testsuites"
+                 -- ${CLI} test ${HERE}/slow_test --junit ${OUT}/slow.junit.xml)
+set_tests_properties(cli.sweep_interrupted_keeps_the_finished_runs cli.tune_interrupted_keeps_the_best_so_far
+                     cli.test_interrupted_writes_what_ran PROPERTIES TIMEOUT 60)
+# A disk that fills in the middle of a run (a file size limit, as ulimit -f
+# sets): exit 1 with "could not write", and the log ends on a whole row.
+add_test(NAME cli.run_on_a_small_disk_keeps_whole_rows COMMAND bash -c
+         "trap '' XFSZ; ulimit -f 200; rm -f ${OUT}/small_disk.csv; ${EXPECT} 1 '^error: could not write ${OUT}/small_disk\\.csv: File too large$' -- ${CLI} run ${HERE}/long_run.yaml --t-end 100 --out ${OUT}/small_disk.csv --quiet || exit 1; [ \"$(tail -c 1 ${OUT}/small_disk.csv | od -An -c | tr -d ' ')\" = '\\n' ] || { echo 'the log ends inside a row'; tail -c 100 ${OUT}/small_disk.csv; exit 1; }; ! awk -F, 'NR > 1 && NF != 3' ${OUT}/small_disk.csv | grep -q .")
+add_test(NAME cli.sweep_on_a_small_disk_fails COMMAND bash -c
+         "trap '' XFSZ; ulimit -f 1; ${EXPECT} 1 'could not write ${OUT}/small_disk\\.summary\\.csv: File too large' -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --out ${OUT}/small_disk.summary.csv -q")
