@@ -52,10 +52,17 @@ endif()
 # and the dynamic loader satisfies that with the copy the program already
 # has loaded (same soname). Calls inside the library stay direct
 # (-fno-semantic-interposition), as in a static build.
+# The rooms (docs/layout.md): engine/ the core, engine/load/ the YAML
+# loader, engine/study/ studies and diagram tests, engine/tools/ pictures
+# and plots; solvers/; blocks/ by family.
 file(GLOB BLOCKFLOW_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/engine/*.cc
+     ${CMAKE_SOURCE_DIR}/engine/load/*.cc
+     ${CMAKE_SOURCE_DIR}/engine/study/*.cc
+     ${CMAKE_SOURCE_DIR}/engine/tools/*.cc
      ${CMAKE_SOURCE_DIR}/solvers/*.cc
-     ${CMAKE_SOURCE_DIR}/blocks/*.cc)
+     ${CMAKE_SOURCE_DIR}/blocks/*.cc
+     ${CMAKE_SOURCE_DIR}/blocks/*/*.cc)
 add_library(blockflow_engine SHARED ${BLOCKFLOW_ENGINE_SOURCES})
 add_library(blockflow::engine ALIAS blockflow_engine)
 set_target_properties(blockflow_engine PROPERTIES
@@ -63,9 +70,18 @@ set_target_properties(blockflow_engine PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_options(blockflow_engine PRIVATE -fno-semantic-interposition)
+# Every header is included under the project's prefix,
+# #include "blockflow/engine/block.h", in this tree as once installed, so
+# that a consumer's own engine/ cannot shadow ours. In the build tree,
+# include/blockflow is a link to the source tree.
+set(BLOCKFLOW_BUILD_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${BLOCKFLOW_BUILD_INCLUDE_DIR})
+if(NOT EXISTS ${BLOCKFLOW_BUILD_INCLUDE_DIR}/blockflow)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${BLOCKFLOW_BUILD_INCLUDE_DIR}/blockflow SYMBOLIC)
+endif()
 target_include_directories(blockflow_engine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/blockflow>)
+  $<BUILD_INTERFACE:${BLOCKFLOW_BUILD_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(blockflow_engine
   PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
@@ -75,14 +91,16 @@ target_link_libraries(blockflow_engine
 # The command-line program: build/bin/blockflow.
 file(GLOB BLOCKFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/cli/*.cc)
 add_executable(blockflow ${BLOCKFLOW_CLI_SOURCES})
+add_executable(blockflow::blockflow ALIAS blockflow)
 target_link_libraries(blockflow PRIVATE blockflow_engine CLI11::CLI11)
 
 # Installing: `cmake --install build --prefix P` installs the program, the
-# engine library and its headers (P/include/blockflow, so that
-# #include "engine/block.h" works with blockflow::engine), the shipped
+# engine library and its headers (P/include/blockflow, included as
+# #include <blockflow/engine/block.h> with blockflow::engine), the shipped
 # diagrams (P/share/blockflow/diagrams) and a CMake package, so that
 # another project builds diagrams, blocks and plugins with
-# find_package(blockflow) and blockflow::engine.
+# find_package(blockflow) and blockflow::engine, and registers its diagram
+# tests with blockflow_add_diagram_test.
 set_target_properties(blockflow PROPERTIES EXPORT_NAME blockflow)
 install(TARGETS blockflow blockflow_engine EXPORT blockflowTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -91,8 +109,8 @@ install(TARGETS blockflow blockflow_engine EXPORT blockflowTargets
 install(DIRECTORY engine blocks solvers DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/blockflow
         FILES_MATCHING PATTERN "*.h"
         PATTERN "cli" EXCLUDE
-        PATTERN "loader_raw.h" EXCLUDE
-        PATTERN "loader_values.h" EXCLUDE
+        PATTERN "raw.h" EXCLUDE
+        PATTERN "values.h" EXCLUDE
         PATTERN "study_file.h" EXCLUDE)
 set(BLOCKFLOW_DIAGRAMS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/blockflow/diagrams)
 # The diagrams' own tests cite files of the source tree (golden CSVs).
@@ -109,6 +127,7 @@ configure_package_config_file(cmake/blockflowConfig.cmake.in
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/blockflowConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/blockflowConfig.cmake ${CMAKE_BINARY_DIR}/blockflowConfigVersion.cmake
+              cmake/blockflowDiagramTest.cmake
         DESTINATION ${BLOCKFLOW_CMAKE_INSTALL_DIR})
 
 # The Figure 3 loop written by hand, without the engine (bench/hand_written_fig3.h):
@@ -116,18 +135,14 @@ install(FILES ${CMAKE_BINARY_DIR}/blockflowConfig.cmake ${CMAKE_BINARY_DIR}/bloc
 # Benchmark; from blockflow it uses only the portable random stream
 # (engine/random.h).
 add_library(blockflow_hand_written bench/hand_written_fig3.cc)
-target_include_directories(blockflow_hand_written PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blockflow_hand_written
   PUBLIC blockflow_engine
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense)
 
-# Registers a diagram test file (*.test.yaml) in ctest: it runs
-# `blockflow test FILE`, which fails when an expectation does not hold.
-function(blockflow_add_diagram_test NAME FILE)
-  add_test(NAME ${NAME} COMMAND blockflow test ${FILE})
-  set_tests_properties(${NAME} PROPERTIES LABELS diagram)
-endfunction()
+# blockflow_add_diagram_test(NAME FILE [ARGS...]), as the installed package
+# gives it to other projects.
+include(cmake/blockflowDiagramTest.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

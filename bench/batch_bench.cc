@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_util.h"
-#include "blocks/register.h"
-#include "engine/batch.h"
-#include "engine/loader.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/study/batch.h"
+#include "blockflow/engine/load/loader.h"
 
 namespace blockflow {
 namespace {

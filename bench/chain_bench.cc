@@ -20,8 +20,8 @@
 
 #include "bench/bench_util.h"
 #include "bench/chain_diagram.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow::bench {
 namespace {

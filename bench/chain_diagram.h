@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "blocks/step.h"
-#include "blocks/transfer_function.h"
-#include "blocks/zoh.h"
-#include "engine/diagram_builder.h"
+#include "blockflow/blocks/sources/step.h"
+#include "blockflow/blocks/continuous/transfer_function.h"
+#include "blockflow/blocks/discrete/zoh.h"
+#include "blockflow/engine/diagram_builder.h"
 
 namespace blockflow::bench {
 

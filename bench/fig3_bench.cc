@@ -12,10 +12,10 @@
 
 #include "bench/bench_util.h"
 #include "bench/hand_written_fig3.h"
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow::bench {
 namespace {

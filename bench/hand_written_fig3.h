@@ -27,7 +27,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/random.h"
+#include "blockflow/engine/random.h"
 
 namespace blockflow::bench {
 

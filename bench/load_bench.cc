@@ -9,8 +9,8 @@
 
 #include "bench/bench_util.h"
 #include "bench/chain_diagram.h"
-#include "blocks/register.h"
-#include "engine/loader.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
 
 namespace blockflow::bench {
 namespace {

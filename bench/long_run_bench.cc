@@ -15,10 +15,10 @@
 #include <unistd.h>
 
 #include "bench/bench_util.h"
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow::bench {
 namespace {

@@ -1,7 +1,7 @@
 // The built-in block types.
 #pragma once
 
-#include "engine/registry.h"
+#include "blockflow/engine/registry.h"
 
 namespace blockflow {
 

@@ -1,6 +1,6 @@
-#include "engine/block.h"
+#include "blockflow/engine/block.h"
 
-#include "engine/descriptor.h"
+#include "blockflow/engine/descriptor.h"
 
 #include <algorithm>
 #include <sstream>

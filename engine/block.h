@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/constraint.h"
-#include "engine/sample_time.h"
+#include "blockflow/engine/constraint.h"
+#include "blockflow/engine/sample_time.h"
 
 namespace blockflow {
 

@@ -1,8 +1,8 @@
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 #include <stdexcept>
 
-#include "engine/diagram_builder.h"
+#include "blockflow/engine/diagram_builder.h"
 
 namespace blockflow {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/block.h"
-#include "engine/context.h"
-#include "engine/diagram.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/context.h"
+#include "blockflow/engine/diagram.h"
 
 namespace blockflow {
 

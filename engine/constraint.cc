@@ -1,4 +1,4 @@
-#include "engine/constraint.h"
+#include "blockflow/engine/constraint.h"
 
 #include <cmath>
 #include <sstream>

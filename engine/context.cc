@@ -1,4 +1,4 @@
-#include "engine/context.h"
+#include "blockflow/engine/context.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/block.h"
-#include "engine/diagram.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/diagram.h"
 
 namespace blockflow {
 

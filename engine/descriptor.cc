@@ -1,4 +1,4 @@
-#include "engine/descriptor.h"
+#include "blockflow/engine/descriptor.h"
 
 #include <cmath>
 #include <sstream>

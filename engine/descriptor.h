@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/block.h"
-#include "engine/constraint.h"
-#include "engine/diagnostics.h"
-#include "engine/sample_time.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/constraint.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/sample_time.h"
 
 namespace blockflow {
 

@@ -1,4 +1,4 @@
-#include "engine/diagnostics.h"
+#include "blockflow/engine/diagnostics.h"
 
 #include <algorithm>
 #include <cctype>
@@ -185,6 +185,18 @@ std::string ClosestName(std::string_view name,
     }
   }
   return best_d <= limit ? best : std::string();
+}
+
+std::string DidYouMean(std::string_view name, const std::vector<std::string>& known) {
+  const std::string close = ClosestName(name, known);
+  return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  if (names.empty()) return "none";
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 }  // namespace blockflow

@@ -118,4 +118,11 @@ constexpr size_t kMaxSuggestedNameLength = 64;
 std::string ClosestName(std::string_view name,
                         const std::vector<std::string>& known);
 
+// " (did you mean 'gain'?)" for the closest known name, or "" when none is
+// close: the one way every message suggests a name.
+std::string DidYouMean(std::string_view name, const std::vector<std::string>& known);
+
+// "a, b, c" (or "none" for no names): the one way messages list names.
+std::string JoinNames(const std::vector<std::string>& names);
+
 }  // namespace blockflow

@@ -11,9 +11,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "engine/block.h"
-#include "engine/diagnostics.h"
-#include "engine/sample_time.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/sample_time.h"
 
 namespace blockflow {
 

@@ -1,11 +1,11 @@
-#include "engine/diagram_builder.h"
+#include "blockflow/engine/diagram_builder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <queue>
 #include <unordered_map>
 
-#include "engine/context.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 

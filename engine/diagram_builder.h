@@ -18,9 +18,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "engine/block.h"
-#include "engine/diagnostics.h"
-#include "engine/diagram.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/diagram.h"
 
 namespace blockflow {
 

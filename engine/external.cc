@@ -1,4 +1,4 @@
-#include "engine/external.h"
+#include "blockflow/engine/external.h"
 
 #include <fcntl.h>
 #include <spawn.h>

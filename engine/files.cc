@@ -1,4 +1,4 @@
-#include "engine/files.h"
+#include "blockflow/engine/files.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-#include "engine/integers.h"
+#include "blockflow/engine/integers.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "engine/interrupt.h"
+#include "blockflow/engine/interrupt.h"
 
 #include <atomic>
 #include <csignal>

@@ -1,4 +1,4 @@
-#include "engine/log_sink.h"
+#include "blockflow/engine/log_sink.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/files.h"
+#include "blockflow/engine/files.h"
 
 namespace blockflow {
 

@@ -1,4 +1,4 @@
-#include "engine/plugin.h"
+#include "blockflow/engine/plugin.h"
 
 #include <dlfcn.h>
 

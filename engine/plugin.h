@@ -4,7 +4,7 @@
 // blockflow::engine) that registers its block types through one entry
 // point, written with the BLOCKFLOW_PLUGIN macro:
 //
-//   #include "engine/plugin.h"
+//   #include "blockflow/engine/plugin.h"
 //
 //   BLOCKFLOW_PLUGIN(registry) {
 //     registry.Register(SuperTwisting::Describe(), &SuperTwisting::Make);
@@ -32,8 +32,8 @@
 
 #include <string>
 
-#include "engine/diagnostics.h"
-#include "engine/registry.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/registry.h"
 
 // The version of what a plugin and the engine share: the layout of Block,
 // BlockContext, BlockDescriptor, BlockArgs and BlockRegistry, and the entry

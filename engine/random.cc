@@ -1,4 +1,4 @@
-#include "engine/random.h"
+#include "blockflow/engine/random.h"
 
 #include <cmath>
 #include <numbers>

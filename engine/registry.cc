@@ -1,10 +1,10 @@
-#include "engine/registry.h"
+#include "blockflow/engine/registry.h"
 
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
 
-#include "engine/units.h"
+#include "blockflow/engine/units.h"
 
 
 namespace blockflow {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/descriptor.h"
+#include "blockflow/engine/descriptor.h"
 
 namespace blockflow {
 

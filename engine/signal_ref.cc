@@ -1,4 +1,4 @@
-#include "engine/signal_ref.h"
+#include "blockflow/engine/signal_ref.h"
 
 #include <cctype>
 

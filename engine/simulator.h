@@ -36,47 +36,14 @@
 #include <string>
 #include <vector>
 
-#include "engine/context.h"
-#include "engine/diagram.h"
-#include "engine/log_sink.h"
-#include "solvers/ode_system.h"
-#include "solvers/solver_config.h"
+#include "blockflow/engine/context.h"
+#include "blockflow/engine/diagram.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulation_options.h"
+#include "blockflow/solvers/ode_system.h"
+#include "blockflow/solvers/solver_config.h"
 
 namespace blockflow {
-
-struct SimulationOptions {
-  double t_end = 10.0;
-  double log_dt = 0.0;  // 0: log at every major step
-  SolverConfig solver;
-
-  void Validate() const;  // throws std::invalid_argument
-};
-
-// The most major steps a run may make (every rate's hits, and the logging
-// times, counted to t_end): a period or a log_dt that would make more is
-// refused before the run, with the number it would make.
-constexpr double kMaxMajorSteps = 1e9;
-// A period (or log_dt) must be at least this fraction of max(1 s, t_end)
-// (a hundred times the tolerance, 1e-12 of it, within which two hits are
-// one step).
-constexpr double kMinPeriodFraction = 1e-10;
-// The most memory CVODE's dense Newton matrix may take (N^2 doubles).
-constexpr double kMaxDenseMatrixBytes = double{1 << 30};
-
-// A reason a diagram cannot be run with some options, found before the
-// run: at block `block` (its rate), or in the options (block -1).
-struct SimulationProblem {
-  enum class Setting { kRate, kLogDt, kSolver };  // what is to blame
-  Setting setting = Setting::kRate;
-  int block = -1;  // kRate: a block of that rate
-  std::string message;
-};
-
-// Every such problem: a period or log_dt below kMinPeriodFraction, more
-// than kMaxMajorSteps major steps, a CVODE Newton matrix larger than
-// kMaxDenseMatrixBytes. The loader reports them as bad input; the
-// Simulator refuses to run with any.
-std::vector<SimulationProblem> CheckSimulation(const Diagram& diagram, const SimulationOptions& options);
 
 // A run that failed: at simulated time `time()`, in block `block()` ("" when
 // no block can be blamed).

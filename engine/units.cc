@@ -1,4 +1,4 @@
-#include "engine/units.h"
+#include "blockflow/engine/units.h"
 
 #include <charconv>
 #include <cmath>

@@ -6,14 +6,14 @@
 #include <iostream>
 #include <memory>
 
-#include "blocks/gain.h"
-#include "blocks/integrator.h"
-#include "blocks/step.h"
-#include "blocks/sum.h"
-#include "blocks/zoh.h"
-#include "engine/diagram_builder.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/math/gain.h"
+#include "blockflow/blocks/continuous/integrator.h"
+#include "blockflow/blocks/sources/step.h"
+#include "blockflow/blocks/math/sum.h"
+#include "blockflow/blocks/discrete/zoh.h"
+#include "blockflow/engine/diagram_builder.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 int main() {
   using namespace blockflow;

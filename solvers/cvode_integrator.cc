@@ -1,4 +1,4 @@
-#include "solvers/cvode_integrator.h"
+#include "blockflow/solvers/cvode_integrator.h"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>

@@ -22,7 +22,7 @@
 #include <memory>
 #include <string>
 
-#include "solvers/solver_config.h"
+#include "blockflow/solvers/solver_config.h"
 
 struct _generic_N_Vector;
 struct _generic_SUNMatrix;

@@ -1,4 +1,4 @@
-#include "solvers/rk4_integrator.h"
+#include "blockflow/solvers/rk4_integrator.h"
 
 #include <algorithm>
 #include <cmath>

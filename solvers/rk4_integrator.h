@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "solvers/solver_config.h"
+#include "blockflow/solvers/solver_config.h"
 
 namespace blockflow {
 

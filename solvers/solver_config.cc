@@ -1,10 +1,10 @@
-#include "solvers/solver_config.h"
+#include "blockflow/solvers/solver_config.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "solvers/cvode_integrator.h"
-#include "solvers/rk4_integrator.h"
+#include "blockflow/solvers/cvode_integrator.h"
+#include "blockflow/solvers/rk4_integrator.h"
 
 namespace blockflow {
 

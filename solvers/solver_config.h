@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "solvers/ode_system.h"
+#include "blockflow/solvers/ode_system.h"
 
 namespace blockflow {
 

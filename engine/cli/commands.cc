@@ -1,4 +1,4 @@
-#include "engine/cli/commands.h"
+#include "blockflow/engine/cli/commands.h"
 
 #include <chrono>
 #include <filesystem>
@@ -7,16 +7,17 @@
 #include <sstream>
 #include <tuple>
 
-#include "engine/diagram_test.h"
-#include "engine/files.h"
-#include "engine/graph.h"
-#include "engine/interrupt.h"
-#include "engine/log_sink.h"
-#include "engine/metrics.h"
-#include "engine/plot.h"
-#include "engine/units.h"
-#include "engine/simulator.h"
-#include "engine/study.h"
+#include "blockflow/engine/study/test_runner.h"
+#include "blockflow/engine/files.h"
+#include "blockflow/engine/tools/graph.h"
+#include "blockflow/engine/interrupt.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/study/metrics.h"
+#include "blockflow/engine/tools/plot.h"
+#include "blockflow/engine/units.h"
+#include "blockflow/engine/simulator.h"
+#include "blockflow/engine/study/sweep.h"
+#include "blockflow/engine/study/tune.h"
 
 namespace blockflow {
 

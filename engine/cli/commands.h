@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/loader.h"
-#include "engine/plot.h"
-#include "engine/registry.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/tools/plot.h"
+#include "blockflow/engine/registry.h"
 
 namespace blockflow {
 

@@ -27,13 +27,13 @@
 #include <filesystem>
 #include <iostream>
 
-#include "blocks/register.h"
-#include "engine/cli/commands.h"
-#include "engine/diagnostics.h"
-#include "engine/files.h"
-#include "engine/interrupt.h"
-#include "engine/plot.h"
-#include "engine/plugin.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/cli/commands.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/files.h"
+#include "blockflow/engine/interrupt.h"
+#include "blockflow/engine/tools/plot.h"
+#include "blockflow/engine/plugin.h"
 
 int main(int argc, char** argv) {
   using namespace blockflow;

@@ -24,14 +24,15 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "blocks/register.h"
-#include "engine/diagnostics.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/metrics.h"
-#include "engine/plot.h"
-#include "engine/simulator.h"
-#include "engine/study.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/study/metrics.h"
+#include "blockflow/engine/tools/plot.h"
+#include "blockflow/engine/simulator.h"
+#include "blockflow/engine/study/sweep.h"
+#include "blockflow/engine/study/tune.h"
 
 namespace blockflow::paper {
 namespace {

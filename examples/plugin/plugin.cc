@@ -1,7 +1,7 @@
 // The plugin's entry point: blockflow calls it when it loads the library
 // (a diagram's `plugins:` entry, or `blockflow run --plugin`), before it
 // resolves the diagram's blocks.
-#include "engine/plugin.h"
+#include "blockflow/engine/plugin.h"
 #include "super_twisting.h"
 
 BLOCKFLOW_PLUGIN(registry) {

@@ -25,8 +25,8 @@
 #include <memory>
 #include <vector>
 
-#include "blocks/attitude_law.h"
-#include "engine/descriptor.h"
+#include "blockflow/blocks/quadrotor/attitude_law.h"
+#include "blockflow/engine/descriptor.h"
 
 namespace blockflow_examples {
 

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/simulator.h"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -11,10 +11,10 @@
 #include <string>
 
 #include "bench/hand_written_fig3.h"
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {

@@ -1,16 +1,16 @@
 // What the three control laws share (blocks/attitude_law.h): the same four
 // inputs, so that a diagram swaps one law for another by changing only the
 // block's type and parameters; a discrete sample time; a nonzero b.
-#include "blocks/attitude_law.h"
+#include "blockflow/blocks/quadrotor/attitude_law.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "blocks/ladrc.h"
-#include "blocks/smc.h"
-#include "blocks/smc_neso.h"
+#include "blockflow/blocks/quadrotor/ladrc.h"
+#include "blockflow/blocks/quadrotor/smc.h"
+#include "blockflow/blocks/quadrotor/smc_neso.h"
 #include "block_test_util.h"
 
 namespace blockflow {

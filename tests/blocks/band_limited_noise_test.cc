@@ -1,13 +1,13 @@
-#include "blocks/band_limited_noise.h"
+#include "blockflow/blocks/sources/band_limited_noise.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/random.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/random.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {

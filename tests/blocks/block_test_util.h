@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow::testing {
 

@@ -1,10 +1,10 @@
-#include "blocks/constant.h"
+#include "blockflow/blocks/sources/constant.h"
 
 #include <gtest/gtest.h>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
-#include "engine/context.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 namespace {

@@ -1,10 +1,10 @@
-#include "blocks/demux.h"
+#include "blockflow/blocks/math/demux.h"
 
 #include <gtest/gtest.h>
 
 #include "block_test_util.h"
-#include "blocks/mux.h"
-#include "engine/block_harness.h"
+#include "blockflow/blocks/math/mux.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

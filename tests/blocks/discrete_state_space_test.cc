@@ -1,4 +1,4 @@
-#include "blocks/discrete_state_space.h"
+#include "blockflow/blocks/discrete/discrete_state_space.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,8 +1,8 @@
-#include "blocks/gain.h"
+#include "blockflow/blocks/math/gain.h"
 
 #include <gtest/gtest.h>
 
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

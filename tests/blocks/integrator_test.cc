@@ -1,4 +1,4 @@
-#include "blocks/integrator.h"
+#include "blockflow/blocks/continuous/integrator.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,10 +1,10 @@
-#include "blocks/itae.h"
+#include "blockflow/blocks/quadrotor/itae.h"
 
 #include <gtest/gtest.h>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {

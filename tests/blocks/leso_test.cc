@@ -1,4 +1,4 @@
-#include "blocks/leso.h"
+#include "blockflow/blocks/quadrotor/leso.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

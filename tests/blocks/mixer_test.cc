@@ -1,4 +1,4 @@
-#include "blocks/mixer.h"
+#include "blockflow/blocks/quadrotor/mixer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "blocks/rotors.h"
-#include "engine/block_harness.h"
-#include "engine/random.h"
+#include "blockflow/blocks/quadrotor/rotors.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/random.h"
 
 namespace blockflow {
 namespace {

@@ -1,4 +1,4 @@
-#include "blocks/neso.h"
+#include "blockflow/blocks/quadrotor/neso.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "blocks/leso.h"
-#include "engine/block_harness.h"
+#include "blockflow/blocks/quadrotor/leso.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,12 +1,12 @@
-#include "blocks/piecewise.h"
+#include "blockflow/blocks/sources/piecewise.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "blocks/register.h"
-#include "engine/block_harness.h"
-#include "engine/loader.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/load/loader.h"
 
 namespace blockflow {
 namespace {

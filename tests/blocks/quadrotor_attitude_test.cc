@@ -1,4 +1,4 @@
-#include "blocks/quadrotor_attitude.h"
+#include "blockflow/blocks/quadrotor/quadrotor_attitude.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
-#include "engine/context.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 namespace {

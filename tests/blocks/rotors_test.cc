@@ -1,4 +1,4 @@
-#include "blocks/rotors.h"
+#include "blockflow/blocks/quadrotor/rotors.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,12 +1,12 @@
-#include "blocks/saturation.h"
+#include "blockflow/blocks/nonlinear/saturation.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
-#include "engine/context.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 namespace {

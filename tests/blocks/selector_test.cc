@@ -1,9 +1,9 @@
-#include "blocks/selector.h"
+#include "blockflow/blocks/math/selector.h"
 
 #include <gtest/gtest.h>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

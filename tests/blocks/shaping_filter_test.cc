@@ -1,13 +1,13 @@
-#include "blocks/shaping_filter.h"
+#include "blockflow/blocks/quadrotor/shaping_filter.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "blocks/register.h"
-#include "engine/block_harness.h"
-#include "engine/loader.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {

@@ -1,4 +1,4 @@
-#include "blocks/sine.h"
+#include "blockflow/blocks/sources/sine.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
-#include "engine/context.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 namespace {

@@ -1,4 +1,4 @@
-#include "blocks/smc_neso.h"
+#include "blockflow/blocks/quadrotor/smc_neso.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "attitude_law_test_util.h"
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,4 +1,4 @@
-#include "blocks/smc.h"
+#include "blockflow/blocks/quadrotor/smc.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "attitude_law_test_util.h"
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

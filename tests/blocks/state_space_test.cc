@@ -1,4 +1,4 @@
-#include "blocks/state_space.h"
+#include "blockflow/blocks/continuous/state_space.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
-#include "engine/context.h"
+#include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 namespace {

@@ -1,4 +1,4 @@
-#include "blocks/step.h"
+#include "blockflow/blocks/sources/step.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,11 +1,11 @@
-#include "blocks/sum.h"
+#include "blockflow/blocks/math/sum.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

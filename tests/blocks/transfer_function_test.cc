@@ -1,4 +1,4 @@
-#include "blocks/transfer_function.h"
+#include "blockflow/blocks/continuous/transfer_function.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <complex>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

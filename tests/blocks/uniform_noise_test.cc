@@ -1,12 +1,12 @@
-#include "blocks/uniform_noise.h"
+#include "blockflow/blocks/sources/uniform_noise.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
-#include "engine/random.h"
-#include "engine/testing.h"
+#include "blockflow/engine/random.h"
+#include "blockflow/blocks/testing.h"
 
 namespace blockflow {
 namespace {
@@ -19,7 +19,7 @@ std::string Diagram(const std::string& noise, double t_end) {
 }
 
 TEST(UniformNoiseTest, EachHitDrawsChannelsInOrderFromThePortableStream) {
-  DiagramRun run(Diagram("{type: uniform_noise, width: 2, seed: 1, amplitude: [0.3, 3]}", 1.0));
+  DiagramRun run = BuiltinDiagramRun(Diagram("{type: uniform_noise, width: 2, seed: 1, amplitude: [0.3, 3]}", 1.0));
   run.Run();
   std::vector<double> a = run.Signal("noise.y[0]"), b = run.Signal("noise.y[1]");
   ASSERT_EQ(a.size(), 51u);
@@ -36,7 +36,7 @@ TEST(UniformNoiseTest, DrawsLieInTheBandWithTheUniformMoments) {
   // 20001 draws of U[-dM, dM]: mean 0 and variance dM^2 / 3, within 4
   // standard errors (sqrt(dM^2 / 3 / N) and dM^2 sqrt(4 / 45 / N)).
   const double dm = 3.0;
-  DiagramRun run(Diagram("{type: uniform_noise, seed: 8, amplitude: 3}", 400.0));
+  DiagramRun run = BuiltinDiagramRun(Diagram("{type: uniform_noise, seed: 8, amplitude: 3}", 400.0));
   run.Run();
   std::vector<double> y = run.Signal("noise.y");
   double sum = 0, sq = 0;

@@ -1,11 +1,11 @@
-#include "blocks/unit_delay.h"
+#include "blockflow/blocks/discrete/unit_delay.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

@@ -1,11 +1,11 @@
-#include "blocks/zoh.h"
+#include "blockflow/blocks/discrete/zoh.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "block_test_util.h"
-#include "engine/block_harness.h"
+#include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
 namespace {

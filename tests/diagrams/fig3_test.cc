@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/testing.h"
+#include "blockflow/blocks/testing.h"
 
 namespace blockflow {
 namespace {
@@ -21,7 +21,7 @@ const double kB[3] = {1 / 0.094, 1 / 0.094, 1 / 0.086};
 // Runs a diagram; `extra` names more signals to log after the diagram's own.
 DiagramRun RunDiagram(const std::string& file, const LoadOptions& options = {},
                       const std::vector<std::string>& extra = {}) {
-  DiagramRun r(file, options);
+  DiagramRun r = BuiltinDiagramRun(file, options);
   for (const std::string& name : extra) r.Log(name);
   r.Run();
   return r;

@@ -15,8 +15,9 @@
 #include <thread>
 #include <vector>
 
-#include "blocks/register.h"
-#include "engine/study.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/study/sweep.h"
+#include "blockflow/engine/study/tune.h"
 
 namespace blockflow {
 namespace {

@@ -1,5 +1,5 @@
 // The artificial bee colony on functions whose minimum is known.
-#include "engine/abc.h"
+#include "blockflow/engine/study/abc.h"
 
 #include <gtest/gtest.h>
 

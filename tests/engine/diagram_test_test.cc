@@ -4,7 +4,7 @@
 // JUnit report counts the failures. No expectation passes vacuously, golden
 // files are written only where allowed and whole, the JUnit report is
 // escaped and checked when written, and an interrupt stops the tests.
-#include "engine/diagram_test.h"
+#include "blockflow/engine/study/test_runner.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -15,14 +15,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "blocks/register.h"
-#include "engine/block.h"
-#include "engine/files.h"
-#include "engine/interrupt.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
-#include "engine/testing.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/files.h"
+#include "blockflow/engine/interrupt.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
+#include "blockflow/blocks/testing.h"
 
 namespace blockflow {
 namespace {
@@ -244,7 +244,7 @@ TEST_F(DiagramTestTest, DirectoriesAreSearchedForTestFilesInOrder) {
 }
 
 TEST_F(DiagramTestTest, DiagramRunRefusesMalformedNamesAndIndicesBeyondThePort) {
-  DiagramRun run(dir_ + "/lag.yaml");
+  DiagramRun run = BuiltinDiagramRun(dir_ + "/lag.yaml");
   auto message = [&](const std::function<void()>& f) -> std::string {
     try {
       f();
@@ -268,7 +268,7 @@ TEST_F(DiagramTestTest, DiagramRunRefusesMalformedNamesAndIndicesBeyondThePort) 
 
   std::ofstream(dir_ + "/gain.yaml") << "file_format: 1\nt_end: 1\nblocks:\n  u: {type: step, time: 0, final: [1, 1]}\n"
                                         "  k: {type: gain, k: [1, 2]}\nconnections: [u.y -> k.u]\n";
-  DiagramRun gains(dir_ + "/gain.yaml");
+  DiagramRun gains = BuiltinDiagramRun(dir_ + "/gain.yaml");
   EXPECT_EQ(message([&] { gains.Set("k.k[-1]", {3.0}); }),
             "'k.k[-1]': the index must be a whole number >= 0, got '-1'");
   EXPECT_EQ(message([&] { gains.Set("k.k[x]", {3.0}); }),

@@ -2,7 +2,7 @@
 // without a shell, and the small parsers every input goes through
 // (engine/files.h, engine/external.h, engine/integers.h,
 // engine/signal_ref.h).
-#include "engine/files.h"
+#include "blockflow/engine/files.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -16,10 +16,10 @@
 #include <sstream>
 #include <string>
 
-#include "engine/external.h"
-#include "engine/integers.h"
-#include "engine/log_sink.h"
-#include "engine/signal_ref.h"
+#include "blockflow/engine/external.h"
+#include "blockflow/engine/integers.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/signal_ref.h"
 
 namespace blockflow {
 namespace {

@@ -1,11 +1,11 @@
-#include "engine/graph.h"
+#include "blockflow/engine/tools/graph.h"
 
 #include <gtest/gtest.h>
 
 #include <regex>
 #include <string>
 
-#include "blocks/register.h"
+#include "blockflow/blocks/register.h"
 
 namespace blockflow {
 namespace {

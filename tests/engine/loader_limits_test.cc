@@ -2,7 +2,7 @@
 // expanding exponentially, files that are not files or not diagrams,
 // second documents, overlays that say more than an overlay may, and
 // plugins named without consent.
-#include "engine/loader.h"
+#include "blockflow/engine/load/loader.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -12,9 +12,9 @@
 #include <fstream>
 #include <string>
 
-#include "blocks/register.h"
-#include "engine/diagnostics.h"
-#include "engine/files.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/files.h"
 
 namespace blockflow {
 namespace {

@@ -1,14 +1,14 @@
 // The YAML loader and the builder's checks: every error kind, cited at its
 // file:line:column, and the conventions of FORMAT.md that must load.
-#include "engine/loader.h"
+#include "blockflow/engine/load/loader.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "blocks/register.h"
-#include "engine/context.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/context.h"
 
 namespace blockflow {
 namespace {

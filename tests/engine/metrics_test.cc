@@ -1,4 +1,4 @@
-#include "engine/metrics.h"
+#include "blockflow/engine/study/metrics.h"
 
 #include <gtest/gtest.h>
 

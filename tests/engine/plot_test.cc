@@ -1,4 +1,4 @@
-#include "engine/plot.h"
+#include "blockflow/engine/tools/plot.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/diagnostics.h"
+#include "blockflow/engine/diagnostics.h"
 
 namespace blockflow {
 namespace {

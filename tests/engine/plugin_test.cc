@@ -1,4 +1,4 @@
-#include "engine/plugin.h"
+#include "blockflow/engine/plugin.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
 
 namespace blockflow {
 namespace {

@@ -1,5 +1,5 @@
 // The portable stream against the test vectors of the issue, bit for bit.
-#include "engine/random.h"
+#include "blockflow/engine/random.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-#include "engine/registry.h"
+#include "blockflow/engine/registry.h"
 
 #include <gtest/gtest.h>
 
-#include "blocks/constant.h"
-#include "blocks/register.h"
+#include "blockflow/blocks/sources/constant.h"
+#include "blockflow/blocks/register.h"
 
 namespace blockflow {
 namespace {

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "blocks/register.h"
-#include "engine/batch.h"
-#include "engine/diagnostics.h"
-#include "engine/interrupt.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/study/batch.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/interrupt.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {

@@ -2,7 +2,7 @@
 // LoadDiagramFromString, run by the Simulator into a MemorySink, compared
 // with closed forms and with independent computations (hit times from
 // integers, the exact ZOH discretisation by the matrix exponential).
-#include "engine/simulator.h"
+#include "blockflow/engine/simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -15,12 +15,12 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "blocks/register.h"
-#include "engine/descriptor.h"
-#include "engine/diagnostics.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/registry.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/descriptor.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/registry.h"
 
 namespace blockflow {
 namespace {

@@ -4,7 +4,8 @@
 // is checked before the first run; statistics keep their digits; failures,
 // failed writes and interruptions are reported, never hidden; text from a
 // spec reaches gnuplot only as a string.
-#include "engine/study.h"
+#include "blockflow/engine/study/sweep.h"
+#include "blockflow/engine/study/tune.h"
 
 #include <gtest/gtest.h>
 
@@ -16,12 +17,12 @@
 #include <set>
 #include <sstream>
 
-#include "blocks/register.h"
-#include "engine/descriptor.h"
-#include "engine/external.h"
-#include "engine/files.h"
-#include "engine/interrupt.h"
-#include "engine/random.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/descriptor.h"
+#include "blockflow/engine/external.h"
+#include "blockflow/engine/files.h"
+#include "blockflow/engine/interrupt.h"
+#include "blockflow/engine/random.h"
 
 namespace blockflow {
 namespace {

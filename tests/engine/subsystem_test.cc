@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "blocks/register.h"
-#include "engine/loader.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "engine/diagnostics.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow::fuzz {
 

@@ -13,7 +13,7 @@
 
 #include <string>
 
-#include "engine/registry.h"
+#include "blockflow/engine/registry.h"
 
 namespace blockflow::fuzz {
 

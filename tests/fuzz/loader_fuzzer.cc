@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "blocks/register.h"
+#include "blockflow/blocks/register.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "blocks/register.h"
-#include "engine/diagnostics.h"
-#include "engine/loader.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/load/loader.h"
 #include "tests/fuzz/fuzz_input.h"
 
 namespace blockflow::fuzz {

@@ -3,7 +3,8 @@
 # The steps of the install tests (tests/install/CMakeLists.txt), which share
 # one installed copy in WORK_DIR/prefix:
 #   install   cmake --install BUILD_DIR into it, afresh, and check what it holds
-#   consumer  build tests/install/consumer against it, and run it
+#   consumer  build tests/install/consumer against it, run it, and run the
+#             diagram test it registers with blockflow_add_diagram_test
 #   plugin    build examples/plugin against it, and run its diagram's test
 #             with the installed program (the diagram names the plugin
 #             under plugins:, relative to itself)
@@ -30,13 +31,15 @@ case "$step" in
     rm -rf "$prefix"
     cmake --install "$build" --prefix "$prefix" > "$work/install.log"
     for f in bin/blockflow lib/libblockflow_engine.so include/blockflow/engine/block.h \
-             include/blockflow/engine/plugin.h include/blockflow/blocks/smc.h \
+             include/blockflow/engine/plugin.h include/blockflow/blocks/quadrotor/smc.h \
              include/blockflow/solvers/solver_config.h share/blockflow/diagrams/fig3_smc_leso.yaml \
              share/blockflow/diagrams/channel.yaml lib/cmake/blockflow/blockflowConfig.cmake \
-             lib/cmake/blockflow/blockflowConfigVersion.cmake lib/cmake/blockflow/blockflowTargets.cmake; do
+             lib/cmake/blockflow/blockflowConfigVersion.cmake lib/cmake/blockflow/blockflowTargets.cmake \
+             lib/cmake/blockflow/blockflowDiagramTest.cmake; do
       [ -e "$prefix/$f" ] || { echo "not installed: $f"; exit 1; }
     done
-    for f in include/blockflow/engine/loader_raw.h include/blockflow/engine/cli; do
+    for f in include/blockflow/engine/load/raw.h include/blockflow/engine/load/values.h \
+             include/blockflow/engine/study/study_file.h include/blockflow/engine/cli; do
       [ ! -e "$prefix/$f" ] || { echo "installed, but internal: $f"; exit 1; }
     done
     # The installed program runs from anywhere, with the installed library.
@@ -47,6 +50,8 @@ case "$step" in
   consumer)
     build_against_prefix "$source/tests/install/consumer" "$work/consumer"
     "$work/consumer/consumer"
+    # Its diagram test, registered by the installed blockflow_add_diagram_test.
+    (cd "$work/consumer" && ctest --output-on-failure)
     ;;
   plugin)
     # A copy of the example next to its build directory, as a user has it.

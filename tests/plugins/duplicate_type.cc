@@ -1,7 +1,7 @@
 // A plugin that registers `gain`, a built-in type: loading it must fail and
 // add nothing, not even its other, new type.
-#include "blocks/gain.h"
-#include "engine/plugin.h"
+#include "blockflow/blocks/math/gain.h"
+#include "blockflow/engine/plugin.h"
 
 BLOCKFLOW_PLUGIN(registry) {
   blockflow::BlockDescriptor fresh = blockflow::Gain::Describe();

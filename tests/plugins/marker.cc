@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "engine/plugin.h"
+#include "blockflow/engine/plugin.h"
 
 namespace {
 

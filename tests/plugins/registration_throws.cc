@@ -2,8 +2,8 @@
 // must fail and add nothing.
 #include <stdexcept>
 
-#include "blocks/gain.h"
-#include "engine/plugin.h"
+#include "blockflow/blocks/math/gain.h"
+#include "blockflow/engine/plugin.h"
 
 BLOCKFLOW_PLUGIN(registry) {
   blockflow::BlockDescriptor d = blockflow::Gain::Describe();

@@ -3,9 +3,9 @@
 //   test_throwing  its factory throws std::runtime_error, as a buggy plugin's might
 #include <stdexcept>
 
-#include "engine/block.h"
-#include "engine/descriptor.h"
-#include "engine/plugin.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/descriptor.h"
+#include "blockflow/engine/plugin.h"
 
 namespace {
 

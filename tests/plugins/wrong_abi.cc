@@ -2,7 +2,7 @@
 // calling its registration, which would crash the program.
 #include <cstdlib>
 
-#include "engine/plugin.h"
+#include "blockflow/engine/plugin.h"
 
 BLOCKFLOW_PLUGIN_EXPORT int blockflow_plugin_abi_version() { return BLOCKFLOW_PLUGIN_ABI_VERSION + 1; }
 

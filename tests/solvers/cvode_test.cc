@@ -1,7 +1,7 @@
 // CVODE through the ContinuousSolver interface, against the analytic
 // solution of a linear ODE x' = A x, x(t) = e^{A t} x0 (Eigen's matrix
 // exponential, an independent computation).
-#include "solvers/cvode_integrator.h"
+#include "blockflow/solvers/cvode_integrator.h"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "solvers/ode_system.h"
-#include "solvers/solver_config.h"
+#include "blockflow/solvers/ode_system.h"
+#include "blockflow/solvers/solver_config.h"
 
 namespace blockflow {
 namespace {

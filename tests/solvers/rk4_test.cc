@@ -2,7 +2,7 @@
 // interface: against e^{A t} x0, its fourth order (halving h divides the
 // error by about 2^4 = 16), polynomial exactness, and how it splits an
 // interval.
-#include "solvers/rk4_integrator.h"
+#include "blockflow/solvers/rk4_integrator.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "solvers/ode_system.h"
-#include "solvers/solver_config.h"
+#include "blockflow/solvers/ode_system.h"
+#include "blockflow/solvers/solver_config.h"
 
 namespace blockflow {
 namespace {

@@ -23,8 +23,8 @@
 #include <cmath>
 #include <memory>
 
-#include "solvers/ode_system.h"
-#include "solvers/solver_config.h"
+#include "blockflow/solvers/ode_system.h"
+#include "blockflow/solvers/solver_config.h"
 
 namespace blockflow {
 namespace {

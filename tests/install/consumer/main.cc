@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <memory>
 
-#include "blocks/register.h"
-#include "blocks/step.h"
-#include "engine/block.h"
-#include "engine/diagram_builder.h"
-#include "engine/loader.h"
-#include "engine/log_sink.h"
-#include "engine/simulator.h"
+#include "blockflow/blocks/register.h"
+#include "blockflow/blocks/sources/step.h"
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/diagram_builder.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace {
 

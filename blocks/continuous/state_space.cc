@@ -1,0 +1,117 @@
+#include "blockflow/blocks/continuous/state_space.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace blockflow {
+
+namespace state_space {
+
+namespace {
+std::string Size(const Eigen::MatrixXd& m) {
+  return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
+}
+}  // namespace
+
+Matrices Checked(Eigen::MatrixXd a, Eigen::MatrixXd b, Eigen::MatrixXd c, Eigen::MatrixXd d,
+                 std::vector<double> initial, const OnError& on_error) {
+  auto fail = [&](const char* param, const std::string& message) {
+    if (on_error) on_error(param, message);
+    throw std::invalid_argument(std::string(param) + ": " + message);
+  };
+  const Eigen::Index n = a.rows();
+  if (n < 1 || a.cols() != n) fail("A", "must be square with at least one row, got " + Size(a));
+  if (b.rows() != n)
+    fail("B", "is " + Size(b) + ": it needs one row per state (" + std::to_string(n) +
+                  ", the size of A); write a column as [[b1], [b2], ...]");
+  if (c.cols() != n)
+    fail("C", "is " + Size(c) + ": it needs one column per state (" + std::to_string(n) +
+                  ", the size of A)");
+  if (d.size() == 0) d = Eigen::MatrixXd::Zero(c.rows(), b.cols());
+  if (d.rows() != c.rows() || d.cols() != b.cols())
+    fail("D", "is " + Size(d) + ", expected " + std::to_string(c.rows()) + " x " +
+                  std::to_string(b.cols()) + " (rows of C x columns of B)");
+  if (initial.empty()) initial.assign(n, 0.0);
+  if (initial.size() == 1) initial.assign(n, initial[0]);
+  if (initial.size() != static_cast<size_t>(n))
+    fail("initial", "has " + std::to_string(initial.size()) + " values, expected 1 or " +
+                        std::to_string(n) + " (one per state)");
+  return {std::move(a), std::move(b), std::move(c), std::move(d), std::move(initial)};
+}
+
+Matrices FromArgs(const BlockArgs& args) {
+  Eigen::MatrixXd d = args.Has("D") ? args.Matrix("D") : Eigen::MatrixXd();
+  return Checked(args.Matrix("A"), args.Matrix("B"), args.Matrix("C"), std::move(d),
+                 args.Vector("initial"), [&](const char* param, const std::string& message) {
+                   args.Fail(param, ErrorKind::kWidthMismatch, message);
+                 });
+}
+
+std::vector<double> RowMajor(const Eigen::MatrixXd& m) {
+  std::vector<double> out;
+  out.reserve(m.size());
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) out.push_back(m(r, c));
+  return out;
+}
+
+std::vector<ParamSpec> Params() {
+  return {
+      {"A", ParamType::kMatrix, "", "", true, {}, {}, "n x n state matrix (a list of rows)"},
+      {"B", ParamType::kMatrix, "", "", true, {}, {}, "n x m input matrix"},
+      {"C", ParamType::kMatrix, "", "", true, {}, {}, "p x n output matrix"},
+      {"D", ParamType::kMatrix, "", "", false, {}, {}, "p x m feedthrough (zero when absent)"},
+      {"initial", ParamType::kVector, "any", "0", false, {}, {}, "initial state (n values or 1)"},
+  };
+}
+
+}  // namespace state_space
+
+StateSpace::StateSpace(std::string name, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                       const Eigen::MatrixXd& c, const Eigen::MatrixXd& d,
+                       std::vector<double> initial)
+    : Block(std::move(name), "state_space") {
+  state_space::Matrices s = state_space::Checked(a, b, c, d, std::move(initial));
+  n_ = static_cast<int>(s.a.rows());
+  m_ = static_cast<int>(s.b.cols());
+  p_ = static_cast<int>(s.c.rows());
+  a_ = DeclareParameter("A", state_space::RowMajor(s.a));
+  b_ = DeclareParameter("B", state_space::RowMajor(s.b));
+  c_ = DeclareParameter("C", state_space::RowMajor(s.c));
+  const bool feedthrough = !s.d.isZero(0.0);
+  if (feedthrough) d_ = DeclareParameter("D", state_space::RowMajor(s.d));
+  initial_ = DeclareParameter("initial", std::move(s.initial));
+  const int u = DeclareInputPort("u", m_);
+  DeclareOutputPort("y", p_, feedthrough ? std::vector<int>{u} : std::vector<int>{});
+  DeclareContinuousState(n_, initial_);
+  DeclareSampleTime(SampleTime::Continuous());
+}
+
+BlockDescriptor StateSpace::Describe() {
+  BlockDescriptor d;
+  d.type = "state_space";
+  d.summary = "Continuous linear system x' = A x + B u, y = C x + D u";
+  d.equations = "x' = A x + B u,  y = C x + D u,  x(0) = initial";
+  d.width_rule = WidthRule::kNone;
+  d.params = state_space::Params();
+  d.inputs = {{"u", "columns of B", false, ""}};
+  d.outputs = {{"y", "rows of C", false, "feeds through from u only when D is nonzero"}};
+  return d;
+}
+
+std::unique_ptr<Block> StateSpace::Make(const BlockArgs& args) {
+  state_space::Matrices s = state_space::FromArgs(args);
+  return std::make_unique<StateSpace>(args.id(), s.a, s.b, s.c, s.d, std::move(s.initial));
+}
+
+void StateSpace::CalcOutput(const BlockContext& c, int, double* y) const {
+  state_space::MultiplyRowMajor(c.parameter(c_), p_, n_, c.continuous_state(), y, false);
+  if (d_ >= 0) state_space::MultiplyRowMajor(c.parameter(d_), p_, m_, c.input(0), y, true);
+}
+
+void StateSpace::CalcDerivatives(const BlockContext& c, double* xdot) const {
+  state_space::MultiplyRowMajor(c.parameter(a_), n_, n_, c.continuous_state(), xdot, false);
+  state_space::MultiplyRowMajor(c.parameter(b_), n_, m_, c.input(0), xdot, true);
+}
+
+}  // namespace blockflow

@@ -1,0 +1,95 @@
+#include "blockflow/blocks/continuous/transfer_function.h"
+
+#include <stdexcept>
+
+namespace blockflow {
+
+TransferFunction::TransferFunction(std::string name, std::vector<double> num,
+                                   std::vector<double> den, int width)
+    : Block(std::move(name), "transfer_function"), width_(width) {
+  if (den.empty() || den[0] == 0.0)
+    throw std::invalid_argument("den[0] (the highest power) must be nonzero");
+  while (num.size() > 1 && num[0] == 0.0) num.erase(num.begin());
+  if (num.empty()) num = {0.0};
+  if (num.size() > den.size())
+    throw std::invalid_argument("improper: the numerator's degree (" +
+                                std::to_string(num.size() - 1) + ") exceeds the denominator's (" +
+                                std::to_string(den.size() - 1) + ")");
+  order_ = static_cast<int>(den.size()) - 1;
+  num_offset_ = static_cast<int>(den.size() - num.size());
+  num_ = DeclareParameter("num", std::move(num));
+  den_ = DeclareParameter("den", std::move(den));
+  const int u = DeclareInputPort("u", width);
+  DeclareOutputPort("y", width, num_offset_ == 0 ? std::vector<int>{u} : std::vector<int>{});
+  DeclareContinuousState(order_ * width);
+  DeclareSampleTime(SampleTime::Continuous());
+}
+
+BlockDescriptor TransferFunction::Describe() {
+  BlockDescriptor d;
+  d.type = "transfer_function";
+  d.summary = "Continuous transfer function num(s)/den(s), one copy per channel";
+  d.equations =
+      "Y(s)/U(s) = (num[0] s^m + ... + num[m]) / (den[0] s^n + ... + den[n]),  m <= n";
+  d.width_rule = WidthRule::kFromInput;
+  d.params = {
+      {"num", ParamType::kVector, "", "1", false, {}, {}, "numerator, highest power first"},
+      {"den", ParamType::kVector, "", "", true, {}, {},
+       "denominator, highest power first; den[0] != 0"},
+  };
+  d.inputs = {{"u", "width", false, ""}};
+  d.outputs = {{"y", "width", false, "feeds through from u only when deg num = deg den"}};
+  return d;
+}
+
+std::unique_ptr<Block> TransferFunction::Make(const BlockArgs& args) {
+  std::vector<double> num = args.Vector("num");
+  std::vector<double> den = args.Vector("den");
+  if (den[0] == 0.0)
+    args.Fail("den", ErrorKind::kOutOfRange, "den[0] (the highest power) must be nonzero");
+  size_t leading = 0;
+  while (leading + 1 < num.size() && num[leading] == 0.0) ++leading;
+  if (num.size() - leading > den.size())
+    args.Fail("num", ErrorKind::kOutOfRange,
+              "the transfer function is improper: num has degree " +
+                  std::to_string(num.size() - leading - 1) + ", above den's " +
+                  std::to_string(den.size() - 1) + "; only proper ones can be realised");
+  return std::make_unique<TransferFunction>(args.id(), std::move(num), std::move(den),
+                                            args.width());
+}
+
+double TransferFunction::NumeratorTerm(const double* num, double inv_den0, int k) const {
+  return k >= num_offset_ ? num[k - num_offset_] * inv_den0 : 0.0;
+}
+
+void TransferFunction::CalcOutput(const BlockContext& c, int, double* y) const {
+  const double* num = c.parameter(num_);
+  const double* den = c.parameter(den_);
+  const double inv = 1.0 / den[0];
+  const double b0 = NumeratorTerm(num, inv, 0);
+  const double* u = c.input(0);
+  for (int ch = 0; ch < width_; ++ch) {
+    const double* x = c.continuous_state() + ch * order_;
+    double acc = num_offset_ == 0 ? b0 * u[ch] : 0.0;
+    for (int k = 1; k <= order_; ++k)
+      acc += (NumeratorTerm(num, inv, k) - b0 * den[k] * inv) * x[order_ - k];
+    y[ch] = acc;
+  }
+}
+
+void TransferFunction::CalcDerivatives(const BlockContext& c, double* xdot) const {
+  if (order_ == 0) return;
+  const double* den = c.parameter(den_);
+  const double inv = 1.0 / den[0];
+  const double* u = c.input(0);
+  for (int ch = 0; ch < width_; ++ch) {
+    const double* x = c.continuous_state() + ch * order_;
+    double* dx = xdot + ch * order_;
+    for (int i = 0; i + 1 < order_; ++i) dx[i] = x[i + 1];
+    double top = u[ch];
+    for (int k = 1; k <= order_; ++k) top -= den[k] * inv * x[order_ - k];
+    dx[order_ - 1] = top;
+  }
+}
+
+}  // namespace blockflow

@@ -1,0 +1,57 @@
+#include "blockflow/blocks/math/gain.h"
+
+namespace blockflow {
+
+Gain::Gain(std::string name, std::vector<double> k, int width)
+    : Block(std::move(name), "gain"), matrix_(false), rows_(width), cols_(width) {
+  if (k.size() == 1) k.assign(width, k[0]);
+  k_ = DeclareParameter("k", std::move(k));
+  int u = DeclareInputPort("u", width);
+  DeclareOutputPort("y", width, {u});
+}
+
+Gain::Gain(std::string name, const Eigen::MatrixXd& k)
+    : Block(std::move(name), "gain"), matrix_(true),
+      rows_(static_cast<int>(k.rows())), cols_(static_cast<int>(k.cols())) {
+  std::vector<double> row_major;
+  for (int r = 0; r < rows_; ++r)
+    for (int c = 0; c < cols_; ++c) row_major.push_back(k(r, c));
+  k_ = DeclareParameter("k", std::move(row_major));
+  int u = DeclareInputPort("u", cols_);
+  DeclareOutputPort("y", rows_, {u});
+}
+
+BlockDescriptor Gain::Describe() {
+  BlockDescriptor d;
+  d.type = "gain";
+  d.summary = "Multiply by a scalar, per-channel or matrix gain";
+  d.equations = "y = k u   (elementwise; or the matrix product when k is a list of rows)";
+  d.width_rule = WidthRule::kFromInput;
+  d.params = {{"k", ParamType::kMatrix, "any", "1", false, {}, {}, "the gain"}};
+  d.inputs = {{"u", "width (columns of k)", false, ""}};
+  d.outputs = {{"y", "width (rows of k)", false, ""}};
+  return d;
+}
+
+std::unique_ptr<Block> Gain::Make(const BlockArgs& args) {
+  const ParamValue& k = args.Get("k");
+  if (k.shape == ParamValue::Shape::kMatrix)
+    return std::make_unique<Gain>(args.id(), args.Matrix("k"));
+  return std::make_unique<Gain>(args.id(), args.Channels("k"), args.width());
+}
+
+void Gain::CalcOutput(const BlockContext& c, int, double* y) const {
+  const double* k = c.parameter(k_);
+  const double* u = c.input(0);
+  if (!matrix_) {
+    for (int i = 0; i < rows_; ++i) y[i] = k[i] * u[i];
+    return;
+  }
+  for (int r = 0; r < rows_; ++r) {
+    double acc = 0.0;
+    for (int j = 0; j < cols_; ++j) acc += k[r * cols_ + j] * u[j];
+    y[r] = acc;
+  }
+}
+
+}  // namespace blockflow

@@ -1,0 +1,60 @@
+#include "blockflow/blocks/math/selector.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace blockflow {
+
+Selector::Selector(std::string name, std::vector<int> indices, int input_width)
+    : Block(std::move(name), "selector"), indices_(std::move(indices)) {
+  if (indices_.empty()) throw std::invalid_argument("a selector needs at least one index");
+  for (int i : indices_)
+    if (i < 0 || i >= input_width)
+      throw std::invalid_argument("index " + std::to_string(i) + " is outside [0, " +
+                                  std::to_string(input_width) + ")");
+  const int u = DeclareInputPort("u", input_width);
+  DeclareOutputPort("y", static_cast<int>(indices_.size()), {u});
+}
+
+BlockDescriptor Selector::Describe() {
+  BlockDescriptor d;
+  d.type = "selector";
+  d.summary = "Pick entries of a vector by 0-based index";
+  d.equations = "y[j] = u[indices[j]]";
+  d.width_rule = WidthRule::kFromInput;
+  d.params = {
+      {"width", ParamType::kInt, "", "", false, Constraint::Range(1, kMaxPortWidth), {},
+       "the width of the input u (else the width of the signal that drives it)"},
+      {"indices", ParamType::kVector, "", "", true, Constraint::NonNegative(), {},
+       "0-based indices into u, e.g. [2, 0]"},
+  };
+  d.inputs = {{"u", "width", false, "the vector to pick from"}};
+  d.outputs = {{"y", "size of indices", false, ""}};
+  return d;
+}
+
+std::unique_ptr<Block> Selector::Make(const BlockArgs& args) {
+  std::vector<int> indices;
+  for (double i : args.Vector("indices")) {
+    if (i != std::floor(i))
+      args.Fail("indices", ErrorKind::kBadValue, "every index must be an integer");
+    if (i < 0 || i >= args.width()) {
+      std::ostringstream index;  // i may be beyond any integer type
+      index.precision(12);
+      index << i;
+      args.Fail("indices", ErrorKind::kOutOfRange,
+                "index " + index.str() + " is out of range for an input of width " +
+                    std::to_string(args.width()) + " (indices are 0-based)");
+    }
+    indices.push_back(static_cast<int>(i));
+  }
+  return std::make_unique<Selector>(args.id(), std::move(indices), args.width());
+}
+
+void Selector::CalcOutput(const BlockContext& c, int, double* y) const {
+  const double* u = c.input(0);
+  for (size_t j = 0; j < indices_.size(); ++j) y[j] = u[indices_[j]];
+}
+
+}  // namespace blockflow

@@ -1,0 +1,31 @@
+// sum: y = s0 u0 + s1 u1 + ..., with the signs written as text ("+-").
+//
+//   u0, u1, ... (width each, one per sign)  ->  y (width)
+//
+// Direct feedthrough from every input; inherits its sample time. A '|' in
+// the signs is ignored (as in Simulink's "|+-").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/descriptor.h"
+
+namespace blockflow {
+
+class Sum final : public Block {
+ public:
+  Sum(std::string name, const std::string& signs, int width);
+
+  static BlockDescriptor Describe();
+  static std::unique_ptr<Block> Make(const BlockArgs& args);
+
+  void CalcOutput(const BlockContext& c, int port, double* y) const override;
+
+ private:
+  std::vector<double> signs_;
+  int width_;
+};
+
+}  // namespace blockflow

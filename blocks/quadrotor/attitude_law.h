@@ -1,0 +1,65 @@
+// What the discrete attitude control laws (smc, smc_neso, ladrc; MODEL.md
+// 3.6-3.8) share: the same four inputs, so that a diagram swaps one law for
+// another by changing only the block's type and its parameters, keeping
+// every connection.
+//
+//   z     (3*width)  the observer's estimate, channel-major:
+//                    z[3i] = z1 angle, z[3i+1] = z2 rate,
+//                    z[3i+2] = z3 lumped disturbance of channel i
+//   r     (width)    the reference angle
+//   rdot  (width)    its rate, optional: unconnected reads 0
+//   rddot (width)    its acceleration, optional: unconnected reads 0
+//
+// A law is discrete with period `sample_time` (default 0.02 s, the paper's
+// 50 Hz): it computes u at its hits and holds it in between. Its error is
+// angle minus reference. Every gain is per channel and lives in the
+// context, so a tuner overrides it per run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/descriptor.h"
+
+namespace blockflow {
+
+class AttitudeLaw : public Block {
+ public:
+  // Input port indices, the same in every law.
+  static constexpr int kZ = 0, kR = 1, kRdot = 2, kRddot = 3;
+
+  int width() const { return width_; }
+
+ protected:
+  // Declares the four inputs and the sample time. Throws
+  // std::invalid_argument unless `sample_time` is discrete.
+  AttitudeLaw(std::string name, std::string type_name, int width, SampleTime sample_time);
+
+  // `v` broadcast to width() values; throws std::invalid_argument unless it
+  // has 1 or width() values, or when one of them is not admitted by
+  // `constraint`.
+  std::vector<double> PerChannel(std::vector<double> v, const char* name,
+                                 Constraint constraint = Constraint::None()) const;
+  // The nominal input gains b (1/I): PerChannel, and none may be 0.
+  std::vector<double> NominalGain(std::vector<double> b) const;
+
+ private:
+  int width_;
+};
+
+// The descriptor's input specs of every law.
+std::vector<PortSpec> AttitudeLawInputs();
+// The output specs of a sliding-mode law: the torque u and the sliding
+// variable s, both of width `width`.
+std::vector<PortSpec> SlidingLawOutputs();
+// `sample_time` (default 0.02) and `b` (required, != 0), for descriptors.
+ParamSpec AttitudeLawSampleTimeParam();
+ParamSpec NominalGainParam();
+
+// For factories: the law's sample time, which must be a period; and b,
+// none of which may be 0. Both fail through args.Fail.
+SampleTime AttitudeLawSampleTime(const BlockArgs& args);
+std::vector<double> AttitudeLawNominalGain(const BlockArgs& args);
+
+}  // namespace blockflow

@@ -1,0 +1,145 @@
+#include "blockflow/blocks/quadrotor/leso.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "blockflow/blocks/quadrotor/leso_discrete.h"
+
+namespace blockflow {
+
+namespace {
+// `v` broadcast to `n` values; throws unless it has 1 or `n`.
+std::vector<double> Broadcast(std::vector<double> v, size_t n, const char* name) {
+  if (v.size() == 1) v.assign(n, v[0]);
+  if (v.size() != n)
+    throw std::invalid_argument(std::string(name) + " must have 1 or " + std::to_string(n) +
+                                " values");
+  return v;
+}
+}  // namespace
+
+Leso::Leso(std::string name, std::vector<double> omega_o, std::vector<double> b,
+           std::vector<double> initial, int width, SampleTime sample_time)
+    : Block(std::move(name), "leso"), width_(width), discrete_(sample_time.is_discrete()) {
+  if (width < 1) throw std::invalid_argument("a leso needs width >= 1");
+  omega_o = Broadcast(std::move(omega_o), width, "omega_o");
+  for (double w : omega_o)
+    if (!(w > 0.0 && std::isfinite(w))) throw std::invalid_argument("omega_o must be > 0");
+  if (!sample_time.is_continuous() && !sample_time.is_discrete())
+    throw std::invalid_argument("a leso is continuous or discrete with a period, not " +
+                                sample_time.ToString());
+  if (discrete_ && !(sample_time.period > 0.0 && std::isfinite(sample_time.period)))
+    throw std::invalid_argument("a discrete leso needs a sample period > 0");
+  period_ = sample_time.period;
+  omega_o_ = DeclareParameter("omega_o", std::move(omega_o));
+  b_ = DeclareParameter("b", Broadcast(std::move(b), width, "b"));
+  initial_ = DeclareParameter("initial", Broadcast(std::move(initial), 3 * width, "initial"));
+  const int y = DeclareInputPort("y", width);
+  DeclareInputPort("u", width);
+  // Continuous: z is the state. Discrete: z[k] reads y[k], and u only
+  // through the discrete state (u[k-1]).
+  DeclareOutputPort("z", 3 * width, discrete_ ? std::vector<int>{y} : std::vector<int>{});
+  if (discrete_) DeclareDiscreteState(4 * width);
+  else DeclareContinuousState(3 * width, initial_);
+  DeclareSampleTime(sample_time);
+}
+
+BlockDescriptor Leso::Describe() {
+  BlockDescriptor d;
+  d.type = "leso";
+  d.summary = "Linear extended state observer (angle, rate, lumped disturbance per channel)";
+  d.equations =
+      "continuous: z1' = z2 + 3 w (y - z1),  z2' = z3 + 3 w^2 (y - z1) + b u,  "
+      "z3' = w^3 (y - z1)   (w = omega_o)\n"
+      "discrete (current estimator, period T): zbar = Phi z[k-1] + Gamma u[k-1],  "
+      "z[k] = zbar + Lc (y[k] - zbar_1),\n"
+      "  Phi = [[1, T, T^2/2], [0, 1, T], [0, 0, 1]],  Gamma = [b T^2/2, b T, 0],\n"
+      "  Lc = [1 - beta^3, 3 (1 - beta)^2 (1 + beta) / (2 T), (1 - beta)^3 / T^2],  "
+      "beta = exp(-w T)";
+  d.width_rule = WidthRule::kChannels;
+  d.params = {
+      {"omega_o", ParamType::kChannels, "rad/s", "", true, Constraint::Positive(), {},
+       "observer bandwidth: every error pole at -omega_o (discrete: exp(-omega_o T))"},
+      {"b", ParamType::kChannels, "", "", true, {}, {}, "nominal input gain (1/I)"},
+      {"initial", ParamType::kVector, "any", "0", false, {}, {},
+       "initial z: 3*width values (z1, z2, z3 of each channel) or one for all"},
+      {"mode", ParamType::kChoice, "", "continuous", false, {}, {"continuous", "discrete"},
+       "continuous (integrated by the solver) or discrete (current estimator)"},
+      SampleTimeParam("", "mode discrete only: the period in s, or [period, offset]; "
+                          "default 0.02"),
+  };
+  d.inputs = {{"y", "width", false, "measured output"}, {"u", "width", false, "control applied"}};
+  d.outputs = {{"z", "3*width", false,
+                "[z1, z2, z3] per channel; continuous: no feedthrough; discrete: from y only"}};
+  return d;
+}
+
+std::unique_ptr<Block> Leso::Make(const BlockArgs& args) {
+  const int n = args.width();
+  SampleTime st = SampleTime::Continuous();
+  if (args.Choice("mode") == "discrete") {
+    st = args.Has("sample_time") ? args.sample_time() : SampleTime::Discrete(0.02);
+    if (!st.is_discrete())
+      args.Fail("sample_time", ErrorKind::kSampleTime,
+                "a discrete leso needs a sample period > 0, not '" + st.ToString() + "'");
+  } else if (args.Has("sample_time") && !args.sample_time().is_continuous()) {
+    args.Fail("sample_time", ErrorKind::kSampleTime,
+              "applies only to mode: discrete (this leso is continuous)");
+  }
+  std::vector<double> initial = args.Vector("initial");
+  if (initial.size() != 1 && initial.size() != static_cast<size_t>(3 * n))
+    args.Fail("initial", ErrorKind::kWidthMismatch,
+              "has " + std::to_string(initial.size()) + " values, expected 1 or 3*width = " +
+                  std::to_string(3 * n));
+  return std::make_unique<Leso>(args.id(), args.Channels("omega_o"), args.Channels("b"),
+                                std::move(initial), n, st);
+}
+
+void Leso::CalcOutput(const BlockContext& c, int, double* z) const {
+  if (discrete_) return CalcCurrentEstimate(c, z);
+  std::copy(c.continuous_state(), c.continuous_state() + 3 * width_, z);
+}
+
+void Leso::CalcDerivatives(const BlockContext& c, double* zdot) const {
+  if (discrete_) return;
+  const double* z = c.continuous_state();
+  const double* y = c.input(0);
+  const double* u = c.input(1);
+  const double* omega_o = c.parameter(omega_o_);
+  const double* b = c.parameter(b_);
+  for (int i = 0; i < width_; ++i) {
+    const double w = omega_o[i];
+    const double e = y[i] - z[3 * i];
+    zdot[3 * i] = z[3 * i + 1] + 3.0 * w * e;
+    zdot[3 * i + 1] = z[3 * i + 2] + 3.0 * w * w * e + b[i] * u[i];
+    zdot[3 * i + 2] = w * w * w * e;
+  }
+}
+
+void Leso::CalcDiscreteUpdate(const BlockContext& c, double* xd_next, AbstractState*) const {
+  if (!discrete_) return;
+  CalcCurrentEstimate(c, xd_next);
+  std::copy(c.input(1), c.input(1) + width_, xd_next + 3 * width_);
+}
+
+void Leso::SetInitialState(const BlockContext& c, double* x0, double* xd0,
+                           AbstractState* abstract) const {
+  if (!discrete_) return Block::SetInitialState(c, x0, xd0, abstract);
+  const double* z0 = c.parameter(initial_);
+  std::copy(z0, z0 + 3 * width_, xd0);
+  std::fill(xd0 + 3 * width_, xd0 + 4 * width_, 0.0);  // u[-1] = 0
+}
+
+void Leso::CalcCurrentEstimate(const BlockContext& c, double* z) const {
+  const double* z_prev = c.discrete_state();
+  const double* u_prev = z_prev + 3 * width_;
+  const double* y = c.input(0);
+  const double* omega_o = c.parameter(omega_o_);
+  const double* b = c.parameter(b_);
+  for (int i = 0; i < width_; ++i)
+    leso_discrete::CurrentEstimate(z_prev + 3 * i, u_prev[i], y[i], omega_o[i], b[i], period_,
+                                   z + 3 * i);
+}
+
+}  // namespace blockflow

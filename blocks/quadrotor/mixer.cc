@@ -1,0 +1,75 @@
+#include "blockflow/blocks/quadrotor/mixer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace blockflow {
+
+Mixer::Mixer(std::string name, double l, double k_thrust, double k_moment, double omega_min,
+             double omega_max)
+    : Block(std::move(name), "mixer") {
+  if (!(l > 0.0 && k_thrust > 0.0 && k_moment > 0.0))
+    throw std::invalid_argument("l, kT and kM must be > 0");
+  if (!(omega_min >= 0.0 && omega_min < omega_max))
+    throw std::invalid_argument("the rotor speed limits need 0 <= omega_min < omega_max");
+  l_ = DeclareParameter("l", {l});
+  k_thrust_ = DeclareParameter("kT", {k_thrust});
+  k_moment_ = DeclareParameter("kM", {k_moment});
+  omega_min_ = DeclareParameter("omega_min", {omega_min});
+  omega_max_ = DeclareParameter("omega_max", {omega_max});
+  const int u = DeclareInputPort("U", 4);
+  DeclareOutputPort("omega", 4, /* feedthrough = */ {u});
+}
+
+BlockDescriptor Mixer::Describe() {
+  BlockDescriptor d;
+  d.type = "mixer";
+  d.summary = "Plus-frame rotor allocation: [thrust, torques] -> rotor speeds, clamped";
+  d.equations =
+      "solve U1 = kT sum(w), U2 = l kT (w4 - w2), U3 = l kT (w3 - w1), "
+      "U4 = kM (w2 + w4 - w1 - w3) for w;\n"
+      "omega_i = sqrt(clamp(w_i, omega_min^2, omega_max^2))";
+  d.width_rule = WidthRule::kNone;
+  d.params = {
+      {"l", ParamType::kReal, "m", "0.2", false, Constraint::Positive(), {}, "arm length"},
+      {"kT", ParamType::kReal, "", "2.5e-5", false, Constraint::Positive(), {},
+       "thrust coefficient, N per (rad/s)^2"},
+      {"kM", ParamType::kReal, "", "1.2e-6", false, Constraint::Positive(), {},
+       "drag moment coefficient, N*m per (rad/s)^2"},
+      {"omega_min", ParamType::kReal, "rad/s", "0", false, Constraint::NonNegative(), {},
+       "lowest rotor speed (< omega_max)"},
+      {"omega_max", ParamType::kReal, "rad/s", "1000", false, Constraint::Positive(), {},
+       "highest rotor speed"},
+  };
+  d.inputs = {{"U", "4", false, "[thrust U1 (N), roll U2, pitch U3, yaw U4 (N*m)]"}};
+  d.outputs = {{"omega", "4", false, "rotor speeds [Omega1..Omega4], rad/s"}};
+  return d;
+}
+
+std::unique_ptr<Block> Mixer::Make(const BlockArgs& args) {
+  const double omega_min = args.Real("omega_min"), omega_max = args.Real("omega_max");
+  if (!(omega_min < omega_max))
+    args.Fail("omega_min", ErrorKind::kOutOfRange, "must be below omega_max");
+  return std::make_unique<Mixer>(args.id(), args.Real("l"), args.Real("kT"), args.Real("kM"),
+                                 omega_min, omega_max);
+}
+
+void Mixer::CalcOutput(const BlockContext& c, int, double* omega) const {
+  const double* u = c.input(0);
+  const double l = c.scalar_parameter(l_);
+  const double k_thrust = c.scalar_parameter(k_thrust_);
+  const double k_moment = c.scalar_parameter(k_moment_);
+  const double omega_min = c.scalar_parameter(omega_min_);
+  const double omega_max = c.scalar_parameter(omega_max_);
+  const double s = u[0] / k_thrust, a = u[1] / (l * k_thrust), b = u[2] / (l * k_thrust);
+  const double yaw = u[3] / k_moment;
+  const double even = 0.5 * (s + yaw);  // w2 + w4
+  const double odd = 0.5 * (s - yaw);   // w1 + w3
+  const double w[4] = {0.5 * (odd - b), 0.5 * (even - a), 0.5 * (odd + b), 0.5 * (even + a)};
+  // Tested against the limits' squares; a clamped rotor gets the limit itself.
+  const double w_min = omega_min * omega_min, w_max = omega_max * omega_max;
+  for (int i = 0; i < 4; ++i)
+    omega[i] = w[i] <= w_min ? omega_min : w[i] >= w_max ? omega_max : std::sqrt(w[i]);
+}
+
+}  // namespace blockflow

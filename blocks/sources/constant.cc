@@ -1,0 +1,34 @@
+#include "blockflow/blocks/sources/constant.h"
+
+#include <algorithm>
+
+namespace blockflow {
+
+Constant::Constant(std::string name, std::vector<double> value)
+    : Block(std::move(name), "constant"), width_(static_cast<int>(value.size())) {
+  value_ = DeclareParameter("value", std::move(value));
+  DeclareOutputPort("y", width_, /* feedthrough = */ {});
+  DeclareSampleTime(SampleTime::Constant());
+}
+
+BlockDescriptor Constant::Describe() {
+  BlockDescriptor d;
+  d.type = "constant";
+  d.summary = "A constant signal";
+  d.equations = "y = value";
+  d.width_rule = WidthRule::kNone;
+  d.params = {{"value", ParamType::kVector, "any", "1", false, {}, {}, "the value; a list for a vector"}};
+  d.outputs = {{"y", "size of value", false, "the value"}};
+  return d;
+}
+
+std::unique_ptr<Block> Constant::Make(const BlockArgs& args) {
+  return std::make_unique<Constant>(args.id(), args.Vector("value"));
+}
+
+void Constant::CalcOutput(const BlockContext& c, int, double* y) const {
+  const double* v = c.parameter(value_);
+  std::copy(v, v + width_, y);
+}
+
+}  // namespace blockflow

@@ -1,0 +1,86 @@
+#include "blockflow/blocks/sources/piecewise.h"
+
+#include <stdexcept>
+
+namespace blockflow {
+
+Piecewise::Piecewise(std::string name, std::vector<double> times, std::vector<double> values,
+                     int width, SampleTime sample_time)
+    : Block(std::move(name), "piecewise"), width_(width), rows_(static_cast<int>(times.size())) {
+  if (rows_ == 0 || values.size() != times.size() * static_cast<size_t>(width))
+    throw std::invalid_argument("piecewise needs one row of width values per time");
+  for (int k = 1; k < rows_; ++k)
+    if (!(times[k] > times[k - 1])) throw std::invalid_argument("piecewise times must increase");
+  // One parameter, rows [t, v0, ..., v_{width-1}], as the diagram writes it.
+  std::vector<double> points;
+  for (int k = 0; k < rows_; ++k) {
+    points.push_back(times[k]);
+    points.insert(points.end(), values.begin() + k * width, values.begin() + (k + 1) * width);
+  }
+  points_ = DeclareParameter("points", std::move(points));
+  DeclareOutputPort("y", width_, {});
+  DeclareOutputPort("ydot", width_, {});
+  DeclareOutputPort("yddot", width_, {});
+  DeclareSampleTime(sample_time);
+  DeclareTimeVarying();
+}
+
+BlockDescriptor Piecewise::Describe() {
+  BlockDescriptor d;
+  d.type = "piecewise";
+  d.summary = "Piecewise-constant reference, with its (zero) derivatives";
+  d.equations = "y = value of the last row [t, value] with t reached;  ydot = yddot = 0";
+  d.width_rule = WidthRule::kNone;
+  d.params = {
+      {"points", ParamType::kTable, "any", "", true, {}, {},
+       "rows [t, value] or [t, v0, v1, ...], times increasing"},
+      {"width", ParamType::kInt, "", "", false, Constraint::Range(1, kMaxPortWidth), {},
+       "number of channels (default: the values per row)"},
+      SampleTimeParam("continuous"),
+  };
+  d.outputs = {{"y", "width", false, "the level"},
+               {"ydot", "width", false, "its derivative (0)"},
+               {"yddot", "width", false, "its second derivative (0)"}};
+  return d;
+}
+
+std::unique_ptr<Block> Piecewise::Make(const BlockArgs& args) {
+  const ParamValue& p = args.Get("points");
+  if (p.shape != ParamValue::Shape::kMatrix || p.cols < 2)
+    args.Fail("points", ErrorKind::kBadValue, "expected rows [t, value], e.g. [[0, 0], [2, 1]]");
+  const int per_row = p.cols - 1;
+  const int width = args.Has("width") ? args.Int("width") : per_row;
+  if (per_row != 1 && per_row != width)
+    args.Fail("points", ErrorKind::kWidthMismatch,
+              "rows have " + std::to_string(per_row) + " values, expected 1 or width = " +
+                  std::to_string(width));
+  std::vector<double> times, values;
+  for (const std::vector<double>& row : args.Table("points")) {
+    if (!times.empty() && !(row[0] > times.back()))
+      args.Fail("points", ErrorKind::kBadValue, "times must increase from row to row");
+    times.push_back(row[0]);
+    for (int i = 0; i < width; ++i) values.push_back(row[per_row == 1 ? 1 : 1 + i]);
+  }
+  return std::make_unique<Piecewise>(args.id(), std::move(times), std::move(values), width,
+                                     args.sample_time());
+}
+
+void Piecewise::CalcOutput(const BlockContext& c, int port, double* y) const {
+  if (port != 0) {
+    for (int i = 0; i < width_; ++i) y[i] = 0.0;
+    return;
+  }
+  const double t = c.time();
+  const double* points = c.parameter(points_);
+  const int stride = width_ + 1;
+  int row = 0;
+  while (row + 1 < rows_) {
+    const double next = points[(row + 1) * stride];
+    if (!(t >= next || SameHit(t, next))) break;
+    ++row;
+  }
+  const double* v = points + row * stride + 1;
+  for (int i = 0; i < width_; ++i) y[i] = v[i];
+}
+
+}  // namespace blockflow

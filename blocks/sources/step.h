@@ -1,0 +1,32 @@
+// step: per channel, y = final for t >= time, else initial (MODEL.md 3.9).
+//
+//   (no inputs)  ->  y, ydot, yddot (width each; the derivatives are 0)
+//
+// A step at t = 0 already has its final value at the first hit. Times
+// within 1e-12 of `time` count as reached, like coinciding hits. Continuous
+// by default (a function of t); with a sample_time it is sampled and held.
+#pragma once
+
+#include <vector>
+
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/descriptor.h"
+
+namespace blockflow {
+
+class Step final : public Block {
+ public:
+  Step(std::string name, std::vector<double> time, std::vector<double> initial,
+       std::vector<double> final_value, SampleTime sample_time = SampleTime::Continuous());
+
+  static BlockDescriptor Describe();
+  static std::unique_ptr<Block> Make(const BlockArgs& args);
+
+  void CalcOutput(const BlockContext& c, int port, double* y) const override;
+
+ private:
+  int width_;
+  int time_, initial_, final_;
+};
+
+}  // namespace blockflow

@@ -1,0 +1,1112 @@
+#include "blockflow/engine/load/loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "blockflow/engine/diagram_builder.h"
+#include "blockflow/engine/load/expression.h"
+#include "blockflow/engine/integers.h"
+#include "blockflow/engine/load/raw.h"
+#include "blockflow/engine/load/values.h"
+#include "blockflow/engine/plugin.h"
+#include "blockflow/engine/units.h"
+
+namespace blockflow {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace loader_internal;
+
+constexpr long long kMaxNumSteps = 2147483647LL;
+
+// ---------------------------------------------------------------------------
+// Elaboration: raw tree -> flat list of blocks and wires.
+
+struct FlatBlock {
+  std::string id;
+  const BlockType* type = nullptr;
+  std::map<std::string, ParamValue> values;
+  SourceLoc loc;
+  int width = 0;       // 0 until known
+  bool infer = false;  // width comes from the driving signal
+};
+
+struct Endpoint {
+  std::string block, port;
+};
+
+struct FlatWire {
+  Endpoint from, to;
+  SourceLoc loc;
+};
+
+// What a subsystem instance exposes, in flat names.
+struct Exposure {
+  std::map<std::string, std::vector<Endpoint>> inputs;
+  std::map<std::string, Endpoint> outputs;
+  // Where each exposed port is mapped, in the subsystem's file.
+  std::map<std::string, SourceLoc> input_locs, output_locs;
+  SourceLoc loc;
+  std::string file;  // the subsystem's file, as the diagram names it
+};
+
+struct Flat {
+  std::vector<FlatBlock> blocks;
+  std::vector<FlatWire> wires;
+  std::set<std::string> declared;  // every block id, including failed ones
+  std::map<std::string, Exposure> subsystems;  // by flat instance id
+};
+
+bool ParseEndpoint(const std::string& text, Endpoint* e) {
+  std::string s = text;
+  s.erase(0, s.find_first_not_of(" \t"));
+  s.erase(s.find_last_not_of(" \t") + 1);
+  size_t dot = s.rfind('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == s.size()) return false;
+  e->block = s.substr(0, dot);
+  e->port = s.substr(dot + 1);
+  for (char c : s)
+    if (std::isspace(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+bool ValidId(const std::string& id) {
+  if (id.empty() || !(std::isalpha(static_cast<unsigned char>(id[0])) || id[0] == '_')) return false;
+  for (char c : id)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+// Where a subsystem block's file is: its path as shown in messages, and
+// the key that identifies it (canonical when it can be).
+struct IncludePath {
+  std::string shown, key;
+};
+
+// Returns nullptr when the block is not a subsystem with a file.
+const RawEntry* SubsystemFile(const RawBlock& rb) {
+  if (!rb.type || !rb.type->value.IsScalar() || rb.type->value.Scalar() != "subsystem") return nullptr;
+  for (const RawEntry& p : rb.params)
+    if (p.key == "file") return p.value.IsScalar() ? &p : nullptr;
+  return nullptr;
+}
+
+IncludePath ResolveInclude(const RawEntry& file, const std::string& dir) {
+  fs::path path = fs::path(file.value.Scalar());
+  if (path.is_relative()) path = fs::path(dir) / path;
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(path, ec);
+  return {path.lexically_normal().string(), ec ? path.string() : canonical.string()};
+}
+
+// Counts, on the files alone, how many blocks a diagram holds once its
+// subsystems are expanded, and how deep they nest: each file is read and
+// parsed once (its parsed tree is kept for the elaboration), and the
+// count of a file is remembered, so that a file used a million times costs
+// one addition per use. Problems of reading a file are left to the
+// elaboration, which reports them where the file is named.
+class IncludeCensus {
+ public:
+  IncludeCensus(const LoadOptions& options, DiagnosticList& errors)
+      : options_(options), errors_(errors) {}
+
+  // The size of a diagram level: its blocks once expanded (saturating at
+  // SIZE_MAX) and how many levels of subsystems lie under it.
+  struct Size {
+    size_t blocks = 0;
+    int height = 0;
+  };
+
+  // Counts `raw`, which lies at depth stack.size(), reporting a nesting
+  // deeper than allowed.
+  Size Count(const RawDiagram& raw, std::vector<std::string>& stack) {
+    Size total;
+    for (const RawBlock& rb : raw.blocks) {
+      const RawEntry* file = SubsystemFile(rb);
+      Size n{1, 0};
+      if (file) {
+        n = CountFile(*file, raw.dir, stack);
+        ++n.height;
+      }
+      total.blocks = total.blocks > SIZE_MAX - n.blocks ? SIZE_MAX : total.blocks + n.blocks;
+      total.height = std::max(total.height, n.height);
+    }
+    return total;
+  }
+
+  // The parsed tree of an included file that was read without problems.
+  const YAML::Node* Root(const std::string& key) const {
+    auto it = roots_.find(key);
+    return it == roots_.end() ? nullptr : &it->second;
+  }
+
+  bool too_deep() const { return too_deep_; }
+
+ private:
+  Size CountFile(const RawEntry& file, const std::string& dir, std::vector<std::string>& stack) {
+    const IncludePath path = ResolveInclude(file, dir);
+    if (std::find(stack.begin(), stack.end(), path.key) != stack.end()) return {};  // a cycle: reported later
+    // The included file is subsystem level `level` (the diagram is level 0).
+    const int level = static_cast<int>(stack.size());
+    auto known = sizes_.find(path.key);
+    if (known == sizes_.end() && level <= options_.max_subsystem_depth) {
+      DiagnosticList ignored;  // reported by the elaboration, where the file is used
+      YAML::Node root;
+      RawDiagram sub;
+      Size n;
+      if (ReadYaml(path.shown, options_.max_file_bytes, file.value_loc(), ErrorKind::kIncludeMissing,
+                   &root, ignored) &&
+          ParseRaw(root, Origin{path.shown}, fs::path(path.shown).parent_path().string(), &sub, ignored,
+                   false)) {
+        roots_[path.key] = root;
+        stack.push_back(path.key);
+        n = Count(sub, stack);
+        stack.pop_back();
+      }
+      known = sizes_.emplace(path.key, n).first;
+    }
+    if (known == sizes_.end() || level + known->second.height > options_.max_subsystem_depth) {
+      if (!too_deep_)
+        errors_.Add(ErrorKind::kIncludeDepth, file.value_loc(),
+                    "subsystems nest more than " + std::to_string(options_.max_subsystem_depth) +
+                        " deep from here (a file that includes a file ...)");
+      too_deep_ = true;
+      return {};
+    }
+    return known->second;
+  }
+
+  const LoadOptions& options_;
+  DiagnosticList& errors_;
+  std::map<std::string, Size> sizes_;
+  std::map<std::string, YAML::Node> roots_;
+  bool too_deep_ = false;
+};
+
+class Elaborator {
+ public:
+  Elaborator(const BlockRegistry& registry, const LoadOptions& options, const IncludeCensus& census,
+             DiagnosticList& errors)
+      : registry_(registry), options_(options), census_(census), errors_(errors) {}
+
+  // Elaborates `raw` into `flat`, with ids prefixed by `prefix` and
+  // parameters overridden by `overrides`. `stack` holds the files being
+  // included, for cycle detection.
+  void Run(const RawDiagram& raw, const std::string& prefix,
+           const std::map<std::string, std::pair<ParamValue, SourceLoc>>& overrides,
+           std::vector<std::string>& stack, Flat& flat, Exposure* exposure, Scope* scope_out);
+
+ private:
+  void Parameters(const RawDiagram& raw,
+                  const std::map<std::string, std::pair<ParamValue, SourceLoc>>& overrides,
+                  Scope& scope);
+  void Block(const RawBlock& rb, const RawDiagram& raw, const std::string& prefix,
+             const Scope& scope, std::vector<std::string>& stack, Flat& flat);
+  void Subsystem(const RawBlock& rb, const RawDiagram& raw, const std::string& prefix,
+                 const Scope& scope, std::vector<std::string>& stack, Flat& flat);
+  // Resolves a connection endpoint in the scope of one diagram level.
+  bool ResolveOutput(const Endpoint& e, const std::string& prefix, const Flat& flat,
+                     const SourceLoc& loc, Endpoint* out);
+  bool ResolveInputs(const Endpoint& e, const std::string& prefix, const Flat& flat,
+                     const SourceLoc& loc, std::vector<Endpoint>* out);
+  // NodeToValue, counting towards options_.max_numbers the numbers the node
+  // holds (before it is read) and those an expression stands for. Once
+  // there are too many, it reports it once for the whole diagram and reads
+  // no more values.
+  bool Evaluate(const RawEntry& p, const std::string& unit, const Scope& scope,
+                const std::string& what, ParamValue* out);
+  bool Count(size_t numbers, const SourceLoc& loc);
+
+  const BlockRegistry& registry_;
+  const LoadOptions& options_;
+  const IncludeCensus& census_;
+  DiagnosticList& errors_;
+  size_t numbers_ = 0;
+  bool too_many_numbers_ = false;
+};
+
+bool Elaborator::Evaluate(const RawEntry& p, const std::string& unit, const Scope& scope,
+                          const std::string& what, ParamValue* out) {
+  const YAML::Node& node = p.value;
+  size_t numbers = 1;
+  if (node.IsSequence() && node.size() > 0)
+    numbers = node[0].IsSequence() ? node.size() * node[0].size() : node.size();
+  // NodeToValue refuses a value beyond kMaxValueNumbers before reading it.
+  if ((numbers <= kMaxValueNumbers && !Count(numbers, p.value_loc())) ||
+      !NodeToValue(node, p.origin, unit, scope, what, out, errors_))
+    return false;
+  // An expression ("= b", "= 2*b") can stand for many numbers.
+  return out->size() <= numbers || Count(out->size() - numbers, p.value_loc());
+}
+
+bool Elaborator::Count(size_t numbers, const SourceLoc& loc) {
+  if (too_many_numbers_) return false;
+  numbers_ += numbers;
+  if (numbers_ <= options_.max_numbers) return true;
+  too_many_numbers_ = true;
+  errors_.Add(ErrorKind::kFileTooLarge, loc,
+              "the diagram's values hold more than " + std::to_string(options_.max_numbers) +
+                  " numbers in all (YAML aliases repeat a list wherever they are used)");
+  return false;
+}
+
+void Elaborator::Parameters(const RawDiagram& raw,
+                            const std::map<std::string, std::pair<ParamValue, SourceLoc>>& overrides,
+                            Scope& scope) {
+  std::set<std::string> known;
+  for (const RawEntry& p : raw.parameters) {
+    known.insert(p.key);
+    auto o = overrides.find(p.key);
+    if (o != overrides.end()) {
+      scope.Set(p.key, o->second.first);
+      continue;
+    }
+    ParamValue v;
+    if (!Evaluate(p, "any", scope, "parameter '" + p.key + "'", &v)) continue;
+    if (v.shape == ParamValue::Shape::kString) {
+      errors_.Add(ErrorKind::kBadValue, v.loc,
+                  "parameter '" + p.key + "': expected a number, a list or '= expression', got '" +
+                      v.text + "'");
+      continue;
+    }
+    scope.Set(p.key, std::move(v));
+  }
+  std::vector<std::string> names(known.begin(), known.end());
+  for (const auto& [name, value] : overrides) {
+    if (known.count(name)) continue;
+    std::string close = ClosestName(name, names);
+    errors_.Add(ErrorKind::kUnknownParameter, value.second,
+                "'" + name + "' is not a parameter of " + raw.origin.file +
+                    (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+  }
+}
+
+void Elaborator::Subsystem(const RawBlock& rb, const RawDiagram& raw, const std::string& prefix,
+                           const Scope& scope, std::vector<std::string>& stack, Flat& flat) {
+  const std::string flat_id = prefix + rb.id;
+  // Declared even if it cannot be included, so that the wires to it are not
+  // reported again as wires to a block that does not exist.
+  flat.declared.insert(flat_id);
+  const RawEntry* file = nullptr;
+  const RawEntry* params = nullptr;
+  for (const RawEntry& p : rb.params) {
+    if (p.key == "file") file = &p;
+    else if (p.key == "parameters") params = &p;
+    else {
+      std::string close = ClosestName(p.key, {"file", "parameters"});
+      errors_.Add(ErrorKind::kUnknownParameter, p.loc(),
+                  "subsystem '" + rb.id + "' has no parameter '" + p.key + "'" +
+                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                      "; a subsystem takes file: and parameters:");
+    }
+  }
+  if (!file || !file->value.IsScalar()) {
+    errors_.Add(ErrorKind::kMissingParameter, file ? file->value_loc() : rb.loc,
+                "subsystem '" + rb.id + "' needs 'file: other.yaml'");
+    return;
+  }
+  const IncludePath include = ResolveInclude(*file, raw.dir);
+  const std::string& key = include.key;
+  if (std::find(stack.begin(), stack.end(), key) != stack.end()) {
+    std::string chain;
+    for (const std::string& s : stack) chain += fs::path(s).filename().string() + " -> ";
+    chain += fs::path(key).filename().string();
+    errors_.Add(ErrorKind::kIncludeCycle, file->value_loc(),
+                "subsystem '" + rb.id + "' includes itself: " + chain);
+    return;
+  }
+  // Overrides are evaluated in this (the parent's) scope.
+  std::map<std::string, std::pair<ParamValue, SourceLoc>> overrides;
+  if (params && !params->value.IsNull()) {
+    if (!params->value.IsMap()) {
+      errors_.Add(ErrorKind::kBadValue, params->value_loc(),
+                  "subsystem '" + rb.id + "': parameters: must be a map of name: value");
+    } else {
+      for (const RawEntry& p : MapEntries(params->value, params->origin, "parameters", errors_)) {
+        ParamValue v;
+        if (Evaluate(p, "any", scope, "subsystem '" + rb.id + "', parameter '" + p.key + "'", &v))
+          overrides[p.key] = {std::move(v), p.loc()};
+      }
+    }
+  }
+  YAML::Node root;
+  const std::string& shown = include.shown;
+  // Read once, by the census; a file it could not read is read again here,
+  // so that its problem is reported where this instance names it.
+  if (const YAML::Node* known = census_.Root(key)) {
+    root = *known;
+  } else if (!ReadYaml(shown, options_.max_file_bytes, file->value_loc(), ErrorKind::kIncludeMissing,
+                       &root, errors_)) {
+    return;
+  }
+  RawDiagram sub;
+  if (!ParseRaw(root, Origin{shown}, fs::path(shown).parent_path().string(), &sub, errors_, false)) return;
+  if (!sub.plugins.empty())
+    errors_.Add(ErrorKind::kPlugin, sub.plugins.front().loc,
+                "a subsystem file cannot load plugins: name them under plugins: in the diagram "
+                "that uses it (or pass --plugin)");
+  stack.push_back(key);
+  Exposure exposure;
+  exposure.loc = rb.loc;
+  exposure.file = shown;
+  Run(sub, flat_id + "/", overrides, stack, flat, &exposure, nullptr);
+  stack.pop_back();
+  flat.subsystems[flat_id] = std::move(exposure);
+}
+
+void Elaborator::Block(const RawBlock& rb, const RawDiagram& raw, const std::string& prefix,
+                       const Scope& scope, std::vector<std::string>& stack, Flat& flat) {
+  const std::string flat_id = prefix + rb.id;
+  if (!ValidId(rb.id)) {
+    errors_.Add(ErrorKind::kBadValue, rb.loc,
+                "block id '" + rb.id + "' must start with a letter and hold only letters, "
+                "digits, '_' and '-'");
+    return;
+  }
+  if (!rb.type) {
+    errors_.Add(ErrorKind::kMissingKey, rb.loc, "block '" + rb.id + "' has no 'type:'");
+    flat.declared.insert(flat_id);
+    return;
+  }
+  const std::string type_name = rb.type->value.IsScalar() ? rb.type->value.Scalar() : "";
+  if (type_name == "subsystem") {
+    Subsystem(rb, raw, prefix, scope, stack, flat);
+    return;
+  }
+  flat.declared.insert(flat_id);
+  const BlockType* type = registry_.Find(type_name);
+  if (!type) {
+    std::vector<std::string> names = registry_.TypeNames();
+    names.push_back("subsystem");
+    std::string close = ClosestName(type_name, names);
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    errors_.Add(ErrorKind::kUnknownBlockType, rb.type->value_loc(),
+                "unknown block type '" + type_name + "'" +
+                    (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                    "; known types: " + list);
+    return;
+  }
+  const BlockDescriptor& desc = type->descriptor;
+  FlatBlock fb;
+  fb.id = flat_id;
+  fb.type = type;
+  fb.loc = rb.loc;
+  bool ok = true;
+  for (const RawEntry& p : rb.params) {
+    const ParamSpec* spec = desc.FindParam(p.key);
+    if (!spec) {
+      std::string close = ClosestName(p.key, desc.ParamNames());
+      std::string list;
+      for (const std::string& n : desc.ParamNames()) list += (list.empty() ? "" : ", ") + n;
+      errors_.Add(ErrorKind::kUnknownParameter, p.loc(),
+                  "block '" + rb.id + "' (" + type_name + ") has no parameter '" + p.key + "'" +
+                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                      "; its parameters are: " + (list.empty() ? "none" : list));
+      ok = false;
+      continue;
+    }
+    const std::string what = "block '" + rb.id + "' (" + type_name + "), parameter '" + p.key + "'";
+    ParamValue v;
+    if (!Evaluate(p, spec->unit, scope, what, &v) || !CheckValue(*spec, what, &v, errors_)) {
+      ok = false;
+      continue;
+    }
+    fb.values[p.key] = std::move(v);
+  }
+  for (const ParamSpec& spec : desc.params) {
+    if (fb.values.count(spec.name)) continue;
+    bool given = std::any_of(rb.params.begin(), rb.params.end(),
+                             [&](const RawEntry& p) { return p.key == spec.name; });
+    if (given) continue;  // given but invalid: already reported
+    if (spec.required) {
+      errors_.Add(ErrorKind::kMissingParameter, rb.loc,
+                  "block '" + rb.id + "' (" + type_name + ") needs parameter '" + spec.name + "'" +
+                      (spec.doc.empty() ? "" : " (" + spec.doc + ")"));
+      ok = false;
+      continue;
+    }
+    if (spec.default_value.empty()) continue;
+    YAML::Node node = YAML::Load(spec.default_value);
+    ParamValue v;
+    DiagnosticList local;
+    if (!NodeToValue(node, Origin{"<default>", true}, spec.unit, scope, spec.name, &v, local))
+      throw std::logic_error(type_name + "." + spec.name + ": bad default '" + spec.default_value + "'");
+    v.loc = rb.loc;
+    fb.values[spec.name] = std::move(v);
+  }
+  if (!ok) return;
+  flat.blocks.push_back(std::move(fb));
+}
+
+bool Elaborator::ResolveOutput(const Endpoint& e, const std::string& prefix, const Flat& flat,
+                               const SourceLoc& loc, Endpoint* out) {
+  const std::string id = prefix + e.block;
+  auto sub = flat.subsystems.find(id);
+  if (sub == flat.subsystems.end()) {
+    *out = {id, e.port};
+    return true;
+  }
+  auto it = sub->second.outputs.find(e.port);
+  if (it == sub->second.outputs.end()) {
+    std::vector<std::string> names;
+    std::string list;
+    for (const auto& [n, ep] : sub->second.outputs) {
+      names.push_back(n);
+      list += (list.empty() ? "" : ", ") + n;
+    }
+    std::string close = ClosestName(e.port, names);
+    errors_.Add(ErrorKind::kUnknownPort, loc,
+                "subsystem '" + e.block + "' has no output '" + e.port + "'" +
+                    (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                    "; its outputs are: " + (list.empty() ? "none" : list));
+    return false;
+  }
+  *out = it->second;
+  return true;
+}
+
+bool Elaborator::ResolveInputs(const Endpoint& e, const std::string& prefix, const Flat& flat,
+                               const SourceLoc& loc, std::vector<Endpoint>* out) {
+  const std::string id = prefix + e.block;
+  auto sub = flat.subsystems.find(id);
+  if (sub == flat.subsystems.end()) {
+    out->push_back({id, e.port});
+    return true;
+  }
+  auto it = sub->second.inputs.find(e.port);
+  if (it == sub->second.inputs.end()) {
+    std::vector<std::string> names;
+    std::string list;
+    for (const auto& [n, eps] : sub->second.inputs) {
+      names.push_back(n);
+      list += (list.empty() ? "" : ", ") + n;
+    }
+    std::string close = ClosestName(e.port, names);
+    errors_.Add(ErrorKind::kUnknownPort, loc,
+                "subsystem '" + e.block + "' has no input '" + e.port + "'" +
+                    (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                    "; its inputs are: " + (list.empty() ? "none" : list));
+    return false;
+  }
+  out->insert(out->end(), it->second.begin(), it->second.end());
+  return true;
+}
+
+void Elaborator::Run(const RawDiagram& raw, const std::string& prefix,
+                     const std::map<std::string, std::pair<ParamValue, SourceLoc>>& overrides,
+                     std::vector<std::string>& stack, Flat& flat, Exposure* exposure,
+                     Scope* scope_out) {
+  Scope scope;
+  Parameters(raw, overrides, scope);
+  for (const RawBlock& rb : raw.blocks) Block(rb, raw, prefix, scope, stack, flat);
+
+  for (const RawEntry& c : raw.connections) {
+    const SourceLoc loc = c.value_loc();
+    std::vector<std::pair<std::string, std::string>> pairs;  // from text, to text
+    if (c.value.IsScalar()) {
+      const std::string& s = c.value.Scalar();
+      size_t arrow = s.find("->");
+      if (arrow == std::string::npos || s.find("->", arrow + 2) != std::string::npos) {
+        errors_.Add(ErrorKind::kBadConnection, loc,
+                    "a connection is 'block.port -> block.port', got '" + s + "'");
+        continue;
+      }
+      pairs.push_back({s.substr(0, arrow), s.substr(arrow + 2)});
+    } else if (c.value.IsMap() && c.value["from"] && c.value["to"]) {
+      const YAML::Node& to = c.value["to"];
+      if (!c.value["from"].IsScalar()) {
+        errors_.Add(ErrorKind::kBadConnection, loc, "'from:' must be block.port");
+        continue;
+      }
+      if (to.IsScalar()) pairs.push_back({c.value["from"].Scalar(), to.Scalar()});
+      else if (to.IsSequence())
+        for (const YAML::Node& t : to)
+          if (t.IsScalar()) pairs.push_back({c.value["from"].Scalar(), t.Scalar()});
+    } else {
+      errors_.Add(ErrorKind::kBadConnection, loc,
+                  "a connection is 'block.port -> block.port' or {from: block.port, to: "
+                  "[block.port, ...]}, got " + Describe(c.value));
+      continue;
+    }
+    for (const auto& [from_text, to_text] : pairs) {
+      Endpoint from, to;
+      if (!ParseEndpoint(from_text, &from) || !ParseEndpoint(to_text, &to)) {
+        errors_.Add(ErrorKind::kBadConnection, loc,
+                    "a connection is 'block.port -> block.port', got '" + from_text + "->" +
+                        to_text + "'");
+        continue;
+      }
+      Endpoint src;
+      std::vector<Endpoint> dsts;
+      bool ok = ResolveOutput(from, prefix, flat, loc, &src);
+      ok = ResolveInputs(to, prefix, flat, loc, &dsts) && ok;
+      if (!ok) continue;
+      for (const Endpoint& d : dsts) flat.wires.push_back({src, d, loc});
+    }
+  }
+
+  if (exposure) {
+    for (const RawEntry& in : raw.inputs) {
+      std::vector<std::string> targets;
+      if (in.value.IsScalar()) targets.push_back(in.value.Scalar());
+      else if (in.value.IsSequence())
+        for (const YAML::Node& t : in.value)
+          if (t.IsScalar()) targets.push_back(t.Scalar());
+      if (targets.empty())
+        errors_.Add(ErrorKind::kBadConnection, in.value_loc(),
+                    "input '" + in.key + "' must name block.port (or a list of them)");
+      for (const std::string& t : targets) {
+        Endpoint e;
+        if (!ParseEndpoint(t, &e)) {
+          errors_.Add(ErrorKind::kBadConnection, in.value_loc(),
+                      "input '" + in.key + "' must name block.port, got '" + t + "'");
+          continue;
+        }
+        std::vector<Endpoint> dsts;
+        if (ResolveInputs(e, prefix, flat, in.value_loc(), &dsts))
+          for (const Endpoint& d : dsts) exposure->inputs[in.key].push_back(d);
+        exposure->input_locs[in.key] = in.value_loc();
+      }
+    }
+    for (const RawEntry& out : raw.outputs) {
+      Endpoint e, src;
+      if (!out.value.IsScalar() || !ParseEndpoint(out.value.Scalar(), &e)) {
+        errors_.Add(ErrorKind::kBadConnection, out.value_loc(),
+                    "output '" + out.key + "' must name block.port");
+        continue;
+      }
+      if (ResolveOutput(e, prefix, flat, out.value_loc(), &src)) {
+        exposure->outputs[out.key] = src;
+        exposure->output_locs[out.key] = out.value_loc();
+      }
+    }
+  }
+  if (scope_out) *scope_out = std::move(scope);
+}
+
+// ---------------------------------------------------------------------------
+// Diagram-level settings.
+
+void ParseSolver(const RawEntry& e, SimulationOptions& options, const Scope& scope,
+                 DiagnosticList& errors) {
+  if (!e.value.IsMap()) {
+    errors.Add(ErrorKind::kBadValue, e.value_loc(),
+               "solver: must be a map such as {type: cvode, method: bdf, rtol: 1e-6}");
+    return;
+  }
+  SolverConfig& s = options.solver;
+  const std::vector<std::string> keys = {"type", "method", "iteration", "rtol", "atol",
+                                         "max_step", "max_num_steps", "h", "restart"};
+  auto number = [&](const RawEntry& p, double* out, bool positive, const std::string& unit) {
+    ParamValue v;
+    if (!NodeToValue(p.value, p.origin, unit, scope, "solver " + p.key, &v, errors)) return;
+    if (v.shape == ParamValue::Shape::kString || v.size() != 1) {
+      errors.Add(ErrorKind::kBadValue, p.value_loc(), "solver " + p.key + ": expected a number");
+      return;
+    }
+    double d = v.data[0];
+    if (!std::isfinite(d) || (positive ? d <= 0.0 : d < 0.0)) {
+      errors.Add(ErrorKind::kOutOfRange, p.value_loc(),
+                 "solver " + p.key + ": must be " + (positive ? "> 0" : ">= 0"));
+      return;
+    }
+    *out = d;
+  };
+  auto choice = [&](const RawEntry& p, const std::vector<std::string>& allowed) -> std::string {
+    std::string v = p.value.IsScalar() ? p.value.Scalar() : "";
+    if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    errors.Add(ErrorKind::kBadValue, p.value_loc(),
+               "solver " + p.key + ": expected one of " + list + ", got " + Describe(p.value));
+    return "";
+  };
+  for (const RawEntry& p : MapEntries(e.value, e.origin, "solver", errors)) {
+    if (p.key == "type") {
+      std::string t = choice(p, {"cvode", "ode4"});
+      if (t == "ode4") s.type = SolverConfig::Type::kOde4;
+      else if (t == "cvode") s.type = SolverConfig::Type::kCvode;
+    } else if (p.key == "method") {
+      std::string m = choice(p, {"bdf", "adams"});
+      if (m == "adams") s.method = SolverConfig::Method::kAdams;
+      else if (m == "bdf") s.method = SolverConfig::Method::kBdf;
+    } else if (p.key == "iteration") {
+      std::string m = choice(p, {"newton", "fixed_point"});
+      if (m == "fixed_point") s.iteration = SolverConfig::Iteration::kFixedPoint;
+      else if (m == "newton") s.iteration = SolverConfig::Iteration::kNewton;
+    } else if (p.key == "restart") {
+      std::string m = choice(p, {"on_change", "always"});
+      if (m == "always") s.restart = SolverConfig::Restart::kAlways;
+      else if (m == "on_change") s.restart = SolverConfig::Restart::kOnChange;
+    } else if (p.key == "rtol") number(p, &s.rtol, true, "");
+    else if (p.key == "atol") number(p, &s.atol, true, "any");
+    else if (p.key == "max_step") number(p, &s.max_step, false, "s");
+    else if (p.key == "h") number(p, &s.h, true, "s");
+    else if (p.key == "max_num_steps") {
+      double d = static_cast<double>(s.max_num_steps);
+      number(p, &d, true, "");
+      // CVODE counts its steps in a long; 2^31 - 1 is more than any run needs.
+      if (std::optional<long long> n = ExactInteger(d, 1, kMaxNumSteps)) {
+        s.max_num_steps = static_cast<long>(*n);
+      } else {
+        std::ostringstream os;
+        os.precision(12);
+        os << "solver max_num_steps: must be a whole number in [1, " << kMaxNumSteps << "], got " << d;
+        errors.Add(ErrorKind::kOutOfRange, p.value_loc(), os.str());
+      }
+    } else {
+      std::string close = ClosestName(p.key, keys);
+      errors.Add(ErrorKind::kUnknownKey, p.loc(),
+                 "unknown solver option '" + p.key + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; options: type, method, iteration, rtol, atol, max_step, max_num_steps, h, "
+                     "restart");
+    }
+  }
+}
+
+double TimeValue(const RawEntry& e, const Scope& scope, const std::string& what, bool allow_zero,
+                 DiagnosticList& errors, double fallback) {
+  ParamValue v;
+  if (!NodeToValue(e.value, e.origin, "s", scope, what, &v, errors)) return fallback;
+  if (v.shape == ParamValue::Shape::kString || v.size() != 1) {
+    errors.Add(ErrorKind::kBadValue, e.value_loc(), what + ": expected a time in s");
+    return fallback;
+  }
+  double d = v.data[0];
+  if (!std::isfinite(d) || d < 0.0 || (!allow_zero && d == 0.0)) {
+    errors.Add(ErrorKind::kOutOfRange, e.value_loc(),
+               what + ": must be a finite time " + (allow_zero ? ">= 0" : "> 0") + ", got " +
+                   std::to_string(d));
+    return fallback;
+  }
+  return d;
+}
+
+// ---------------------------------------------------------------------------
+// Width inference and construction.
+
+int VectorWidth(const FlatBlock& fb) {
+  int w = 0;
+  for (const ParamSpec& spec : fb.type->descriptor.params) {
+    // Per-channel values, and a matrix parameter written as one list (a
+    // gain's k = [1, 2, 3]), give the width.
+    if (spec.type != ParamType::kChannels && spec.type != ParamType::kMatrix) continue;
+    auto it = fb.values.find(spec.name);
+    if (it == fb.values.end()) continue;
+    if (spec.type == ParamType::kMatrix && it->second.shape != ParamValue::Shape::kVector) continue;
+    if (it->second.size() > 1)
+      w = std::max(w, static_cast<int>(it->second.size()));
+  }
+  return w;
+}
+
+LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const LoadOptions& options,
+                          DiagnosticList& errors, const std::string& file) {
+  // Overlays.
+  for (const std::string& path : options.overlay_files) {
+    YAML::Node root;
+    if (!ReadYaml(path, options.max_file_bytes, SourceLoc{}, ErrorKind::kIncludeMissing, &root,
+                  errors))
+      continue;
+    RawDiagram overlay;
+    if (ParseRaw(root, Origin{path}, fs::path(path).parent_path().string(), &overlay, errors, true))
+      ApplyOverlay(overlay, raw, errors);
+  }
+  for (const std::string& s : options.sets) ApplySet(s, raw, errors);
+
+  // Plugins, before any block type is looked up. The registry is extended
+  // in a copy: the caller's stays as it was.
+  std::optional<BlockRegistry> with_plugins;
+  if (!raw.plugins.empty()) {
+    with_plugins.emplace(registry);
+    bool loaded = true;
+    for (const RawPlugin& p : raw.plugins) {
+      try {
+        std::error_code ec;
+        const std::string canonical = fs::weakly_canonical(fs::absolute(p.path, ec), ec).string();
+        // Already loaded with the user's consent (--plugin LIB).
+        if (!ec && with_plugins->HasPlugin(canonical)) continue;
+        if (!options.allow_plugins)
+          throw InputError(ErrorKind::kPlugin, p.loc,
+                           "this names a plugin, a shared library whose code would run in this "
+                           "program: '" + (ec ? p.path : canonical) +
+                               "'; it is loaded only with your consent: pass --allow-plugins to "
+                               "load the plugins the diagram names, or --plugin " +
+                               (ec ? p.path : canonical) + " to load this one");
+        if (options.before_plugin) options.before_plugin(ec ? p.path : canonical, p.loc);
+        LoadPlugin(p.path, *with_plugins, p.loc);
+      } catch (const InputError& e) {
+        errors.Append(e);
+        loaded = false;
+      }
+    }
+    // The blocks of a missing plugin's types would each be reported again
+    // as of an unknown type.
+    if (!loaded) errors.ThrowIfAny();
+  }
+  const BlockRegistry& types = with_plugins ? *with_plugins : registry;
+
+  // Elaborate.
+  Flat flat;
+  Scope scope;
+  std::vector<std::string> stack;
+  {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(file, ec);
+    stack.push_back(ec ? file : canonical.string());
+  }
+  // How large the diagram is once expanded, before anything is expanded.
+  IncludeCensus census(options, errors);
+  {
+    const size_t blocks = census.Count(raw, stack).blocks;
+    if (census.too_deep()) errors.ThrowIfAny();
+    if (blocks > options.max_blocks) {
+      errors.Add(ErrorKind::kTooManyBlocks, raw.root_loc,
+                 "the diagram holds " + (blocks == SIZE_MAX ? std::string("more than 2^64") : std::to_string(blocks)) +
+                     " blocks once its subsystems are expanded, more than the " +
+                     std::to_string(options.max_blocks) + " allowed");
+      errors.ThrowIfAny();
+    }
+  }
+  Elaborator elaborator(types, options, census, errors);
+  elaborator.Run(raw, "", {}, stack, flat, nullptr, &scope);
+
+  LoadedDiagram out;
+  out.file = file;
+  for (const auto& [id, exposure] : flat.subsystems) out.subsystems.push_back({id, exposure.file});
+  if (raw.name && raw.name->value.IsScalar()) out.name = raw.name->value.Scalar();
+  if (raw.description && raw.description->value.IsScalar())
+    out.description = raw.description->value.Scalar();
+
+  // Settings.
+  SimulationOptions& sim = out.options;
+  if (raw.t_end) sim.t_end = TimeValue(*raw.t_end, scope, "t_end", false, errors, sim.t_end);
+  if (options.t_end) {
+    if (!(std::isfinite(*options.t_end) && *options.t_end > 0.0))
+      errors.Add(ErrorKind::kOutOfRange, SourceLoc{"--t-end"}, "t_end must be a finite time > 0");
+    else sim.t_end = *options.t_end;
+  }
+  if (raw.solver) ParseSolver(*raw.solver, sim, scope, errors);
+  // Where log_dt is written, for what the run would make of it.
+  SourceLoc log_dt_loc = raw.log ? raw.log->value_loc() : raw.root_loc;
+  if (raw.log_dt) {
+    sim.log_dt = TimeValue(*raw.log_dt, scope, "log_dt", false, errors, 0.0);
+    log_dt_loc = raw.log_dt->value_loc();
+  }
+  std::vector<std::pair<std::string, SourceLoc>> log_names;
+  if (raw.log) {
+    // Nodes are rebound with reset(): assigning one would overwrite the node
+    // it refers to, in the diagram's tree.
+    YAML::Node list = raw.log->value;
+    SourceLoc list_loc = raw.log->value_loc();
+    if (list.IsMap()) {
+      YAML::Node signals;
+      for (const RawEntry& p : MapEntries(list, raw.log->origin, "log", errors)) {
+        if (p.key == "signals") {
+          signals.reset(p.value);
+          list_loc = p.value_loc();
+        } else if (p.key == "log_dt") {
+          sim.log_dt = TimeValue(p, scope, "log_dt", false, errors, 0.0);
+          log_dt_loc = p.value_loc();
+        } else {
+          errors.Add(ErrorKind::kUnknownKey, p.loc(),
+                     "unknown key '" + p.key + "' in log: (expected signals and log_dt)");
+        }
+      }
+      list.reset(signals);
+    }
+    if (list.IsSequence()) {
+      for (const YAML::Node& s : list) {
+        if (s.IsScalar()) log_names.push_back({s.Scalar(), LocOf(s, raw.log->origin)});
+        else errors.Add(ErrorKind::kBadValue, LocOf(s, raw.log->origin), "a logged signal is block.port");
+      }
+    } else if (list.IsScalar()) {
+      log_names.push_back({list.Scalar(), list_loc});
+    } else if (list.IsDefined() && !list.IsNull()) {
+      errors.Add(ErrorKind::kBadValue, list_loc,
+                 "log: must be a list of block.port, or {signals: [...], log_dt: T}");
+    }
+  }
+
+  // Widths and construction, in passes: a block that takes its width from
+  // its input waits for the block that drives it.
+  std::map<std::string, const FlatWire*> driver_of;  // "block.port" of an input
+  for (const FlatWire& w : flat.wires) driver_of.emplace(w.to.block + "." + w.to.port, &w);
+  std::map<std::string, std::vector<const FlatWire*>> wires_into;
+  for (const FlatWire& w : flat.wires) wires_into[w.to.block].push_back(&w);
+
+  std::map<std::string, std::unique_ptr<blockflow::Block>> built;
+  std::set<std::string> failed;
+  std::vector<FlatBlock*> pending;
+  for (FlatBlock& fb : flat.blocks) {
+    const BlockDescriptor& d = fb.type->descriptor;
+    if (d.width_rule == WidthRule::kNone) {
+      fb.width = 1;
+    } else if (fb.values.count("width")) {
+      fb.width = static_cast<int>(fb.values["width"].data[0]);
+    } else if (int w = VectorWidth(fb); w > 0) {
+      fb.width = w;
+    } else if (d.width_rule == WidthRule::kChannels) {
+      fb.width = 1;
+    } else {
+      fb.infer = true;
+    }
+    pending.push_back(&fb);
+  }
+  auto construct = [&](FlatBlock& fb) {
+    try {
+      BlockArgs args(fb.id, &fb.type->descriptor, fb.width, fb.values, fb.loc);
+      std::unique_ptr<blockflow::Block> b = fb.type->factory(args);
+      b->AdoptParameterRules(fb.type->descriptor);
+      if (b->name() != fb.id)
+        throw std::logic_error("factory of '" + fb.type->descriptor.type + "' named its block '" +
+                               b->name() + "'");
+      built[fb.id] = std::move(b);
+    } catch (const InputError& e) {
+      errors.Append(e);
+      failed.insert(fb.id);
+    } catch (const std::invalid_argument& e) {
+      errors.Add(ErrorKind::kBadValue, fb.loc, "block '" + fb.id + "': " + e.what());
+      failed.insert(fb.id);
+    } catch (const std::exception& e) {
+      // A factory of a plugin may fail in any way; it is reported, not fatal.
+      errors.Add(ErrorKind::kBadValue, fb.loc,
+                 "block '" + fb.id + "' (" + fb.type->descriptor.type + "): its factory failed: " +
+                     e.what());
+      failed.insert(fb.id);
+    } catch (...) {
+      errors.Add(ErrorKind::kBadValue, fb.loc,
+                 "block '" + fb.id + "' (" + fb.type->descriptor.type +
+                     "): its factory threw something that is not a std::exception");
+      failed.insert(fb.id);
+    }
+  };
+  std::set<std::string> pending_ids;
+  for (const FlatBlock* fb : pending) pending_ids.insert(fb->id);
+  // When every remaining block waits on another (a loop of blocks that all
+  // take their width from their input), the first one is scalar, as in
+  // Simulink, and the rest follow from it.
+  bool progress = true, stuck = false;
+  while (!pending.empty()) {
+    if (!progress) stuck = true;
+    progress = false;
+    std::vector<FlatBlock*> still;
+    for (FlatBlock* fb : pending) {
+      if (fb->infer) {
+        int w = 0;
+        bool waiting = false;
+        for (const FlatWire* wire : wires_into[fb->id]) {
+          auto src = built.find(wire->from.block);
+          if (src == built.end()) {
+            if (pending_ids.count(wire->from.block)) waiting = true;
+            continue;
+          }
+          int port = src->second->FindOutput(wire->from.port);
+          if (port >= 0) {
+            w = src->second->output(port).width;
+            break;
+          }
+        }
+        if (w == 0 && waiting && !stuck) {
+          still.push_back(fb);
+          continue;
+        }
+        stuck = false;
+        fb->width = w > 0 ? w : 1;
+        fb->infer = false;
+      }
+      construct(*fb);
+      pending_ids.erase(fb->id);
+      progress = true;
+    }
+    pending.swap(still);
+  }
+
+  // Build.
+  DiagramBuilder builder;
+  std::map<std::string, SourceLoc> locs;
+  for (FlatBlock& fb : flat.blocks) {
+    auto it = built.find(fb.id);
+    if (it != built.end()) builder.AddBlock(std::move(it->second), fb.loc);
+  }
+  // A subsystem that exposes a port its block does not have is reported at
+  // its inputs:/outputs: entry (the cause), and the wires through it are
+  // not reported again at the parent's connections.
+  std::set<std::string> bad_exposed;  // "block.port"
+  for (const auto& [id, exposure] : flat.subsystems) {
+    auto check = [&](const std::string& name, const Endpoint& e, bool input, const SourceLoc& loc) {
+      const blockflow::Block* b = builder.FindBlock(e.block);
+      if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
+      std::vector<std::string> ports;
+      const int n = input ? b->num_inputs() : b->num_outputs();
+      for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
+      std::string list;
+      for (const std::string& p : ports) list += (list.empty() ? "" : ", ") + p;
+      const std::string close = ClosestName(e.port, ports);
+      const std::string local = e.block.substr(id.size() + 1);
+      errors.Add(ErrorKind::kUnknownPort, loc,
+                 std::string(input ? "input '" : "output '") + name + "' of this subsystem maps to '" + local +
+                     "." + e.port + "', but block '" + local + "' (" + b->type_name() + ") has no " +
+                     (input ? "input '" : "output '") + e.port + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; its " +
+                     (input ? "inputs" : "outputs") + " are: " + (list.empty() ? "none" : list));
+      bad_exposed.insert(e.block + "." + e.port);
+    };
+    for (const auto& [name, endpoint] : exposure.outputs) check(name, endpoint, false, exposure.output_locs.at(name));
+    for (const auto& [name, endpoints] : exposure.inputs)
+      for (const Endpoint& e : endpoints) check(name, e, true, exposure.input_locs.at(name));
+  }
+  for (const FlatWire& w : flat.wires) {
+    if (bad_exposed.count(w.from.block + "." + w.from.port) || bad_exposed.count(w.to.block + "." + w.to.port))
+      continue;
+    const bool from_missing = !builder.FindBlock(w.from.block);
+    const bool to_missing = !builder.FindBlock(w.to.block);
+    // A wire to a block that was declared but could not be made has
+    // already been reported through that block.
+    if ((from_missing && flat.declared.count(w.from.block)) ||
+        (to_missing && flat.declared.count(w.to.block))) {
+      // Still check the port names on the end that exists.
+      auto check = [&](const Endpoint& e, bool input) {
+        const blockflow::Block* b = builder.FindBlock(e.block);
+        if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
+        std::vector<std::string> ports;
+        int n = input ? b->num_inputs() : b->num_outputs();
+        for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
+        std::string close = ClosestName(e.port, ports);
+        std::string list;
+        for (const std::string& p : ports) list += (list.empty() ? "" : ", ") + p;
+        errors.Add(ErrorKind::kUnknownPort, w.loc,
+                   "block '" + e.block + "' (" + b->type_name() + ") has no " +
+                       (input ? "input '" : "output '") + e.port + "'" +
+                       (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; its " +
+                       (input ? "inputs" : "outputs") + " are: " + (list.empty() ? "none" : list));
+      };
+      check(w.from, false);
+      check(w.to, true);
+      continue;
+    }
+    builder.Connect(w.from.block, w.from.port, w.to.block, w.to.port, w.loc);
+  }
+  const bool complete = failed.empty() && errors.empty();
+  try {
+    out.diagram = builder.Build();
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics()) {
+      // Unconnected inputs of an incomplete diagram are noise.
+      if (!complete && d.kind == ErrorKind::kNotDriven) continue;
+      errors.Add(d.kind, d.loc, d.message);
+    }
+  }
+
+  // Logged signals.
+  if (out.diagram) {
+    // The closest id to an unknown one, worked out once per id: a YAML alias
+    // can repeat one wrong signal thousands of times.
+    std::map<std::string, std::string> closest_id;
+    for (const auto& [name, loc] : log_names) {
+      Endpoint e;
+      if (!ParseEndpoint(name, &e)) {
+        errors.Add(ErrorKind::kBadValue, loc, "a logged signal is block.port, got '" + name + "'");
+        continue;
+      }
+      auto sub = flat.subsystems.find(e.block);
+      if (sub != flat.subsystems.end()) {
+        auto it = sub->second.outputs.find(e.port);
+        if (it == sub->second.outputs.end()) {
+          errors.Add(ErrorKind::kUnknownPort, loc, "subsystem '" + e.block + "' has no output '" + e.port + "'");
+          continue;
+        }
+        e = it->second;
+      }
+      int b = out.diagram->FindBlock(e.block);
+      if (b < 0 && flat.declared.count(e.block)) continue;  // reported with the block
+      if (b < 0) {
+        auto [known, fresh] = closest_id.try_emplace(e.block);
+        if (fresh) {
+          std::vector<std::string> ids;
+          for (int i = 0; i < out.diagram->num_blocks(); ++i)
+            ids.push_back(out.diagram->block(i).name());
+          known->second = ClosestName(e.block, ids);
+        }
+        const std::string& close = known->second;
+        errors.Add(ErrorKind::kUnknownBlock, loc,
+                   "cannot log '" + name + "': no block '" + e.block + "'" +
+                       (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+        continue;
+      }
+      const blockflow::Block& blk = out.diagram->block(b);
+      int p = blk.FindOutput(e.port);
+      if (p < 0) {
+        std::vector<std::string> ports;
+        for (int i = 0; i < blk.num_outputs(); ++i) ports.push_back(blk.output(i).name);
+        std::string close = ClosestName(e.port, ports);
+        errors.Add(ErrorKind::kUnknownPort, loc,
+                   "cannot log '" + name + "': block '" + e.block + "' (" + blk.type_name() +
+                       ") has no output '" + e.port + "'" +
+                       (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+        continue;
+      }
+      out.log_signals.push_back({b, p});
+    }
+  }
+  try {
+    sim.Validate();
+  } catch (const std::invalid_argument& e) {
+    errors.Add(ErrorKind::kOutOfRange, raw.root_loc, e.what());
+  }
+  // What the run would need (major steps, solver memory), before it starts.
+  if (out.diagram && errors.empty()) {
+    const SourceLoc& log_dt = log_dt_loc;
+    const SourceLoc solver = raw.solver ? raw.solver->value_loc() : raw.root_loc;
+    for (const SimulationProblem& p : CheckSimulation(*out.diagram, sim)) {
+      switch (p.setting) {
+        case SimulationProblem::Setting::kRate:
+          errors.Add(ErrorKind::kSampleTime, out.diagram->layout(p.block).loc,
+                     "block '" + out.diagram->block(p.block).name() + "': " + p.message);
+          break;
+        case SimulationProblem::Setting::kLogDt: errors.Add(ErrorKind::kOutOfRange, log_dt, p.message); break;
+        case SimulationProblem::Setting::kSolver: errors.Add(ErrorKind::kOutOfRange, solver, p.message); break;
+      }
+    }
+  }
+  errors.ThrowIfAny();
+  return out;
+}
+
+LoadedDiagram LoadRoot(const YAML::Node& root, const std::string& file, const std::string& dir,
+                       const BlockRegistry& registry, const LoadOptions& options,
+                       DiagnosticList& errors) {
+  RawDiagram raw;
+  ParseRaw(root, Origin{file}, dir, &raw, errors, false);
+  return LoadFromRaw(std::move(raw), registry, options, errors, file);
+}
+}  // namespace
+
+LoadedDiagram LoadDiagram(const std::string& path, const BlockRegistry& registry,
+                          const LoadOptions& options) {
+  DiagnosticList errors;
+  YAML::Node root;
+  if (!ReadYaml(path, options.max_file_bytes, SourceLoc{}, ErrorKind::kIncludeMissing, &root, errors))
+    errors.ThrowIfAny();
+  return LoadRoot(root, path, fs::path(path).parent_path().string(), registry, options, errors);
+}
+
+LoadedDiagram LoadDiagramFromString(const std::string& yaml, const std::string& file,
+                                    const BlockRegistry& registry, const LoadOptions& options) {
+  DiagnosticList errors;
+  YAML::Node root;
+  if (!ParseYamlText(yaml, file, &root, errors)) errors.ThrowIfAny();
+  return LoadRoot(root, file, fs::path(file).parent_path().string(), registry, options, errors);
+}
+
+}  // namespace blockflow

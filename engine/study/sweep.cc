@@ -1,0 +1,477 @@
+#include "blockflow/engine/study/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <csignal>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+#include "blockflow/engine/external.h"
+#include "blockflow/engine/files.h"
+#include "blockflow/engine/integers.h"
+#include "blockflow/engine/interrupt.h"
+#include "blockflow/engine/load/values.h"
+#include "blockflow/engine/random.h"
+#include "blockflow/engine/signal_ref.h"
+#include "blockflow/engine/study/study_file.h"
+
+namespace blockflow {
+
+namespace fs = std::filesystem;
+using namespace loader_internal;
+
+// ---------------------------------------------------------------------------
+// Sweeps.
+
+SweepSpec LoadSweepSpec(const std::string& path) {
+  DiagnosticList errors;
+  YAML::Node root = ReadStudyFile(path, errors);
+  SweepSpec spec;
+  const Origin origin{path};
+  bool have_grid = false, have_mc = false;
+  spec.base = ParseStudy(path, root, "a sweep file",
+                         {"grid", "monte_carlo", "noise", "metrics", "save_runs", "seed"}, errors,
+                         [&](const RawEntry& e) {
+    if (e.key == "grid") {
+      have_grid = true;
+      if (!e.value.IsMap()) {
+        errors.Add(ErrorKind::kBadValue, e.value_loc(), "grid: is a map of block.param: values");
+        return;
+      }
+      for (const RawEntry& a : MapEntries(e.value, origin, "grid", errors)) {
+        SweepAxis axis;
+        axis.name = a.key;
+        axis.loc = a.loc();
+        if (a.value.IsSequence()) {
+          for (const YAML::Node& v : a.value) axis.values.push_back(NumberOf(v, origin, a.key, errors));
+        } else if (a.value.IsMap() && a.value["from"] && a.value["to"] && a.value["count"]) {
+          const double from = NumberOf(a.value["from"], origin, a.key + " from", errors);
+          const double to = NumberOf(a.value["to"], origin, a.key + " to", errors);
+          const std::optional<long long> count =
+              IntegerOf(a.value["count"], origin, a.key + " count", 1, kMaxAxisValues, errors);
+          if (!count) continue;
+          for (long long i = 0; i < *count; ++i)
+            axis.values.push_back(*count == 1 ? from
+                                              : from + (to - from) * static_cast<double>(i) /
+                                                           static_cast<double>(*count - 1));
+        } else {
+          errors.Add(ErrorKind::kBadValue, a.value_loc(),
+                     a.key + ": expected a list of values or {from, to, count}");
+          continue;
+        }
+        if (axis.values.empty()) errors.Add(ErrorKind::kBadValue, a.value_loc(), a.key + ": no values");
+        spec.grid.push_back(axis);
+      }
+    } else if (e.key == "monte_carlo") {
+      have_mc = true;
+      if (!e.value.IsMap()) {
+        errors.Add(ErrorKind::kBadValue, e.value_loc(), "monte_carlo: is a map {runs, seed, parameters}");
+        return;
+      }
+      for (const RawEntry& k : MapEntries(e.value, origin, "monte_carlo", errors)) {
+        if (k.key == "runs") {
+          if (std::optional<long long> runs = IntegerOf(k.value, origin, "runs", 1, kMaxSweepRuns, errors))
+            spec.runs = static_cast<size_t>(*runs);
+        } else if (k.key == "seed") {
+          if (std::optional<long long> seed = IntegerOf(k.value, origin, "seed", 0, kMaxSeed, errors))
+            spec.seed = static_cast<std::uint32_t>(*seed);
+        } else if (k.key == "parameters") {
+          if (!k.value.IsMap()) {
+            errors.Add(ErrorKind::kBadValue, k.value_loc(), "parameters: is a map of block.param: distribution");
+            continue;
+          }
+          for (const RawEntry& p : MapEntries(k.value, origin, "parameters", errors)) {
+            SweepDraw d;
+            d.name = p.key;
+            d.loc = p.loc();
+            YAML::Node dist = p.value;
+            bool scale = false;
+            if (dist.IsMap() && dist.size() == 1 && dist["scale"]) {
+              scale = true;
+              dist = dist["scale"];
+            }
+            if (dist.IsMap() && dist.size() == 1 && dist["uniform"]) {
+              d.kind = scale ? SweepDraw::Kind::kScaleUniform : SweepDraw::Kind::kUniform;
+              if (!PairOf(dist["uniform"], origin, p.key + " uniform", &d.a, &d.b, errors)) continue;
+              if (!(d.a <= d.b)) {
+                errors.Add(ErrorKind::kOutOfRange, LocOf(dist["uniform"], origin),
+                           p.key + " uniform: [a, b] needs a <= b, got [" + Number(d.a) + ", " + Number(d.b) + "]");
+                continue;
+              }
+            } else if (dist.IsMap() && dist.size() == 1 && dist["normal"]) {
+              d.kind = scale ? SweepDraw::Kind::kScaleNormal : SweepDraw::Kind::kNormal;
+              if (!PairOf(dist["normal"], origin, p.key + " normal", &d.a, &d.b, errors)) continue;
+              if (!(d.b >= 0)) {
+                errors.Add(ErrorKind::kOutOfRange, LocOf(dist["normal"], origin),
+                           p.key + " normal: [mean, std] needs std >= 0, got " + Number(d.b));
+                continue;
+              }
+            } else {
+              errors.Add(ErrorKind::kBadValue, p.value_loc(),
+                         p.key + ": expected {uniform: [a, b]}, {normal: [mean, std]} or "
+                                 "{scale: {uniform: [a, b]}} (nominal * (1 + draw))");
+              continue;
+            }
+            spec.draws.push_back(d);
+          }
+        } else {
+          errors.Add(ErrorKind::kUnknownKey, k.loc(),
+                     "unknown key '" + k.key + "' in monte_carlo; it has runs, seed, parameters");
+        }
+      }
+    } else if (e.key == "noise") {
+      spec.noise_loc = e.loc();
+      const std::string v = e.value.IsScalar() ? e.value.Scalar() : "";
+      if (v == "per_run") spec.noise_per_run = true;
+      else if (v == "fixed") spec.noise_per_run = false;
+      else errors.Add(ErrorKind::kBadValue, e.value_loc(), "noise: is per_run or fixed");
+    } else if (e.key == "metrics") {
+      spec.metrics = ParseMeasures(e, true, errors);
+    } else if (e.key == "save_runs") {
+      const std::string v = e.value.IsScalar() ? e.value.Scalar() : "";
+      if (v == "true" || v == "false") spec.save_runs = v == "true";
+      else errors.Add(ErrorKind::kBadValue, e.value_loc(), "save_runs: is true or false");
+    } else if (e.key == "seed") {
+      if (std::optional<long long> seed = IntegerOf(e.value, origin, "seed", 0, kMaxSeed, errors))
+        spec.seed = static_cast<std::uint32_t>(*seed);
+    }
+  });
+  const SourceLoc top = LocOf(root, origin);
+  if (!spec.noise_loc.known()) spec.noise_loc = top;
+  if (have_grid == have_mc)
+    errors.Add(ErrorKind::kMissingKey, top, "a sweep has either grid: or monte_carlo:");
+  if (have_mc && spec.runs == 0) errors.Add(ErrorKind::kMissingKey, top, "monte_carlo needs runs:");
+  if (have_grid) {
+    // The product of the axes, refused before it overflows.
+    spec.runs = 1;
+    std::string sizes;
+    bool too_many = false;
+    for (const SweepAxis& a : spec.grid) {
+      sizes += (sizes.empty() ? "" : " x ") + std::to_string(a.values.size());
+      too_many = too_many || a.values.size() > kMaxSweepRuns / std::max<size_t>(spec.runs, 1);
+      if (!too_many) spec.runs *= a.values.size();
+    }
+    if (too_many)
+      errors.Add(ErrorKind::kOutOfRange, top,
+                 "the grid has " + sizes + " runs, more than the " + std::to_string(kMaxSweepRuns) +
+                     " a sweep may hold");
+  }
+  if (spec.metrics.empty()) errors.Add(ErrorKind::kMissingKey, top, "missing 'metrics:'");
+  errors.ThrowIfAny();
+  return spec;
+}
+
+std::pair<size_t, size_t> ParseRunRange(const std::string& text, size_t runs) {
+  const SourceLoc where{"--runs"};
+  const std::string expected = "expected A:B, run indices with 0 <= A < B <= " + std::to_string(runs) +
+                               " (A: from A to the end), got '" + text + "'";
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw InputError(ErrorKind::kBadValue, where, expected);
+  const long long limit = static_cast<long long>(runs);
+  const std::optional<long long> begin = ParseInteger(std::string_view(text).substr(0, colon), 0, limit);
+  const std::string_view rest = std::string_view(text).substr(colon + 1);
+  const std::optional<long long> end = rest.empty() ? std::optional<long long>(limit) : ParseInteger(rest, 0, limit);
+  if (!begin || !end) {
+    // Digits that only fall out of range are a range problem, not a typo.
+    const bool digits = ParseInteger(std::string_view(text).substr(0, colon), 0, LLONG_MAX) &&
+                        (rest.empty() || ParseInteger(rest, 0, LLONG_MAX));
+    if (digits)
+      throw InputError(ErrorKind::kOutOfRange, where,
+                       "the sweep has runs 0 to " + std::to_string(runs - 1) + ", got '" + text + "'");
+    throw InputError(ErrorKind::kBadValue, where, expected);
+  }
+  if (*begin >= *end)
+    throw InputError(ErrorKind::kOutOfRange, where, "the range '" + text + "' is empty; " + expected);
+  return {static_cast<size_t>(*begin), static_cast<size_t>(*end)};
+}
+
+size_t SweepOutcome::failed() const {
+  size_t n = 0;
+  for (const SweepRun& r : runs) n += !r.outcome.ok;
+  return n;
+}
+
+namespace {
+
+// The sweep's parameters in the loaded diagram, each cited by its entry.
+ParameterRef SweptParameter(const Diagram& d, const std::string& name, const SourceLoc& loc,
+                            DiagnosticList& errors) {
+  try {
+    return FindParameterRef(d, name);
+  } catch (const std::invalid_argument& e) {
+    errors.Add(ErrorKind::kUnknownParameter, loc, "cannot sweep '" + name + "': " + e.what());
+    return ParameterRef{};
+  }
+}
+
+// Every value a run of the sweep gets, checked against the parameters'
+// rules before the first run: the grid's values, each run's draws (the
+// first refusal of each column, with how many runs it hits) and each run's
+// noise seeds.
+class SweepValueCheck {
+ public:
+  explicit SweepValueCheck(DiagnosticList& errors) : errors_(errors) {}
+
+  void Grid(const Diagram& d, const SweepAxis& axis, const ParameterRef& ref) {
+    for (double v : axis.values)
+      if (std::string problem = RuleOf(d, ref).Check(v); !problem.empty()) {
+        errors_.Add(ErrorKind::kOutOfRange, axis.loc, "grid " + axis.name + ": " + problem);
+        return;
+      }
+  }
+
+  // One column of values (a draw, or a block's noise seed) over the runs.
+  void Column(const ValueRule& rule, const std::string& column, const std::string& what,
+              const SourceLoc& loc, const std::vector<SweepRun>& runs, const std::function<double(const SweepRun&)>& value) {
+    size_t refused = 0;
+    const SweepRun* first = nullptr;
+    std::string problem;
+    for (const SweepRun& r : runs) {
+      std::string p = rule.Check(value(r));
+      if (p.empty()) continue;
+      if (refused++ == 0) {
+        first = &r;
+        problem = p;
+      }
+    }
+    if (refused == 0) return;
+    errors_.Add(ErrorKind::kOutOfRange, loc,
+                "run " + std::to_string(first->index) + ": " + what + " " + column + " " + problem +
+                    (refused > 1 ? " (and " + std::to_string(refused - 1) + " more of the " +
+                                       std::to_string(runs.size()) + " runs)"
+                                 : ""));
+  }
+
+ private:
+  DiagnosticList& errors_;
+};
+
+}  // namespace
+
+SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads, size_t begin,
+                      size_t end, bool progress, const std::string& runs_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  end = std::min(end, spec.runs);
+  if (begin > end) throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--runs"}, "the range is empty");
+  if (end - begin > kMaxRunsPerInvocation)
+    throw InputError(ErrorKind::kOutOfRange, SourceLoc{spec.base.file},
+                     "runs " + std::to_string(begin) + " to " + std::to_string(end - 1) + " are " +
+                         std::to_string(end - begin) + " runs; one invocation runs at most " +
+                         std::to_string(kMaxRunsPerInvocation) + " (split the sweep with --runs A:B)");
+  LoadedDiagram loaded = LoadDiagram(spec.base.diagram, registry, spec.base.load);
+  const Diagram& d = *loaded.diagram;
+  DiagnosticList errors;
+  std::vector<ParameterRef> axes, draws;
+  for (const SweepAxis& a : spec.grid) axes.push_back(SweptParameter(d, a.name, a.loc, errors));
+  for (const SweepDraw& dr : spec.draws) draws.push_back(SweptParameter(d, dr.name, dr.loc, errors));
+  errors.ThrowIfAny();
+  for (size_t k = 0; k < draws.size(); ++k)
+    if (RuleOf(d, draws[k]).integer)
+      errors.Add(ErrorKind::kBadValue, spec.draws[k].loc,
+                 "cannot draw '" + spec.draws[k].name + "' from a distribution: it is a whole number "
+                 "(sweep it on a grid instead)");
+  errors.ThrowIfAny();
+  MeasureSet measures(d, spec.metrics);
+  std::vector<PortRef> log = measures.log();
+  if (!runs_dir.empty())
+    for (const PortRef& p : loaded.log_signals)
+      if (std::find(log.begin(), log.end(), p) == log.end()) log.push_back(p);
+
+  SweepOutcome outcome;
+  for (const SweepAxis& a : spec.grid) outcome.parameter_columns.push_back(a.name);
+  // A whole parameter drawn at random gets one draw per entry.
+  struct Column { size_t draw; int index; };
+  std::vector<Column> draw_columns;
+  for (size_t k = 0; k < spec.draws.size(); ++k) {
+    const ParameterRef& r = draws[k];
+    const std::vector<double>& nominal = d.block(r.block).parameter(r.param).value;
+    if (r.index >= 0) {
+      draw_columns.push_back({k, r.index});
+      outcome.parameter_columns.push_back(spec.draws[k].name);
+    } else {
+      for (size_t i = 0; i < nominal.size(); ++i) {
+        draw_columns.push_back({k, static_cast<int>(i)});
+        outcome.parameter_columns.push_back(spec.draws[k].name + (nominal.size() > 1 ? "[" + std::to_string(i) + "]" : ""));
+      }
+    }
+  }
+  for (const Measure& m : spec.metrics) outcome.metric_names.push_back(m.name);
+  std::vector<int> seeded;  // blocks with a `seed` parameter: noise sources
+  for (int b = 0; b < d.num_blocks(); ++b)
+    if (d.block(b).FindParameter("seed") >= 0) seeded.push_back(b);
+
+  // A run's parameter values depend on its index only.
+  auto values_of = [&](size_t index, std::uint32_t run_seed) {
+    std::vector<double> v;
+    size_t rest = index;
+    std::vector<double> grid_values(spec.grid.size());
+    for (size_t a = spec.grid.size(); a-- > 0;) {
+      grid_values[a] = spec.grid[a].values[rest % spec.grid[a].values.size()];
+      rest /= spec.grid[a].values.size();
+    }
+    v = grid_values;
+    PortableRandom random(run_seed);
+    for (const Column& col : draw_columns) {
+      const SweepDraw& dr = spec.draws[col.draw];
+      const ParameterRef& r = draws[col.draw];
+      const double nominal = d.block(r.block).parameter(r.param).value.at(col.index);
+      double x = 0;
+      switch (dr.kind) {
+        case SweepDraw::Kind::kUniform: x = dr.a + (dr.b - dr.a) * random.Uniform(); break;
+        case SweepDraw::Kind::kNormal: x = dr.a + dr.b * random.Normal(); break;
+        case SweepDraw::Kind::kScaleUniform: x = nominal * (1 + dr.a + (dr.b - dr.a) * random.Uniform()); break;
+        case SweepDraw::Kind::kScaleNormal: x = nominal * (1 + dr.a + dr.b * random.Normal()); break;
+      }
+      v.push_back(x);
+    }
+    return v;
+  };
+  const size_t n = end - begin;
+  outcome.planned = n;
+  outcome.runs.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    SweepRun& run = outcome.runs[i];
+    run.index = begin + i;
+    run.seed = SeedForRun(spec.seed, run.index);
+    run.values = values_of(run.index, run.seed);
+  }
+  // Every value checked before the first run.
+  SweepValueCheck check(errors);
+  for (size_t k = 0; k < axes.size(); ++k) check.Grid(d, spec.grid[k], axes[k]);
+  for (size_t c = 0; c < draw_columns.size(); ++c) {
+    const size_t column = spec.grid.size() + c;
+    check.Column(RuleOf(d, draws[draw_columns[c].draw]), outcome.parameter_columns[column], "the draw of",
+                 spec.draws[draw_columns[c].draw].loc, outcome.runs,
+                 [&](const SweepRun& r) { return r.values[column]; });
+  }
+  if (spec.noise_per_run)
+    for (int b : seeded) {
+      const ParameterDecl& seed = d.block(b).parameter(d.block(b).FindParameter("seed"));
+      check.Column(seed.rule, d.block(b).name() + ".seed", "the noise seed", spec.noise_loc, outcome.runs,
+                   [&](const SweepRun& r) { return static_cast<double>(SeedForRun(r.seed, b)); });
+    }
+  errors.ThrowIfAny();
+
+  auto setup = [&](size_t index, Context& c) {
+    const SweepRun& run = outcome.runs[index - begin];
+    size_t k = 0;
+    for (; k < axes.size(); ++k) SetParameter(c, axes[k], run.values[k]);
+    for (const Column& col : draw_columns) {
+      ParameterRef r = draws[col.draw];
+      r.index = col.index;
+      SetParameter(c, r, run.values[k++]);
+    }
+    if (spec.noise_per_run)
+      for (int b : seeded)
+        c.SetParameterElement(b, d.block(b).FindParameter("seed"), 0, SeedForRun(run.seed, b));
+  };
+  // A run's CSV that cannot be written does not lose its metrics: the
+  // failure is kept for the command to report.
+  std::mutex save_mutex;
+  auto save = [&](size_t index, const MemorySink& sink) {
+    const std::string path = (fs::path(runs_dir) / ("run_" + std::to_string(index) + ".csv")).string();
+    try {
+      CsvSink csv(path);
+      csv.Begin(sink.columns());
+      std::vector<double> row(sink.columns().size());
+      for (size_t r = 0; r < sink.num_rows(); ++r) {
+        for (size_t c = 0; c < row.size(); ++c) row[c] = sink.value(r, c);
+        csv.Record(sink.times()[r], row.data(), static_cast<int>(row.size()));
+      }
+      csv.Finish("");
+    } catch (const WriteError& e) {
+      std::lock_guard<std::mutex> lock(save_mutex);
+      if (outcome.save_failures++ == 0) outcome.save_failure = e.what();
+    }
+  };
+  auto measure = [&](size_t index, const MemorySink& sink) {
+    std::vector<double> values = measures.Evaluate(sink);
+    if (!runs_dir.empty()) save(index, sink);
+    return values;
+  };
+  if (!runs_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(runs_dir, ec);
+    if (ec) throw WriteError(runs_dir, "cannot create the directory: " + ec.message());
+  }
+  BatchRunner::Options o;
+  o.threads = threads;
+  o.simulation = loaded.options;
+  o.log = log;
+  BatchRunner runner(d, o);
+  std::vector<RunOutcome> results =
+      runner.Run(begin, end, setup, measure,
+                 progress ? StderrProgress("sweep " + fs::path(spec.base.file).stem().string()) : nullptr);
+  for (size_t i = 0; i < n; ++i) outcome.runs[i].outcome = std::move(results[i]);
+  // Interrupted runs are neither results nor failures: only the finished
+  // ones are kept.
+  const auto unfinished = std::remove_if(outcome.runs.begin(), outcome.runs.end(),
+                                         [](const SweepRun& r) { return r.outcome.interrupted; });
+  if (unfinished != outcome.runs.end()) {
+    outcome.runs.erase(unfinished, outcome.runs.end());
+    outcome.interrupted = InterruptSignal() != 0 ? InterruptSignal() : SIGINT;
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "run,seed";
+  for (const std::string& c : outcome.parameter_columns) out << ',' << c;
+  for (const std::string& m : outcome.metric_names) out << ',' << m;
+  out << ",status\n";
+  for (const SweepRun& r : outcome.runs) {
+    out << r.index << ',' << r.seed;
+    for (double v : r.values) out << ',' << v;
+    for (size_t m = 0; m < outcome.metric_names.size(); ++m)
+      out << ',' << (r.outcome.ok ? r.outcome.values[m] : NAN);
+    std::string status = r.outcome.ok ? "ok" : "failed: " + r.outcome.failure;
+    std::replace(status.begin(), status.end(), '"', '\'');
+    std::replace(status.begin(), status.end(), '\n', ' ');
+    out << ",\"" << status << "\"\n";
+  }
+  if (outcome.interrupted)
+    out << "# stopped: interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()
+        << " of " << outcome.planned << " runs\n";
+  WriteFileAtomically(path, out.str());
+}
+
+void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os) {
+  os << outcome.runs.size() << " runs, " << outcome.failed() << " failed, " << std::setprecision(3)
+     << outcome.seconds << " s\n";
+  os << std::left << std::setw(24) << "metric" << std::right << std::setw(14) << "mean" << std::setw(14)
+     << "std" << std::setw(14) << "min" << std::setw(14) << "max" << std::setw(12) << "worst run" << "\n";
+  std::vector<double> values;
+  for (size_t m = 0; m < outcome.metric_names.size(); ++m) {
+    double lo = INFINITY, hi = -INFINITY;
+    size_t worst = 0;
+    values.clear();
+    for (const SweepRun& r : outcome.runs) {
+      if (!r.outcome.ok) continue;
+      const double v = r.outcome.values[m];
+      values.push_back(v);
+      lo = std::min(lo, v);
+      if (v > hi) {
+        hi = v;
+        worst = r.index;
+      }
+    }
+    const auto [mean, sd] = MeanAndStd(values);
+    if (values.empty()) lo = hi = NAN;
+    os << std::left << std::setw(24) << outcome.metric_names[m] << std::right << std::setprecision(6)
+       << std::setw(14) << mean << std::setw(14) << sd << std::setw(14) << lo << std::setw(14) << hi
+       << std::setw(12) << (values.empty() ? "-" : std::to_string(worst)) << "\n";
+  }
+}
+
+}  // namespace blockflow

@@ -1,0 +1,122 @@
+// Sweeping a diagram's parameters over a grid or a Monte Carlo (`blockflow
+// sweep`): the sweep file, the runs, the summary and its statistics.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "blockflow/engine/study/abc.h"
+#include "blockflow/engine/study/batch.h"
+#include "blockflow/engine/study/study.h"
+
+namespace blockflow {
+
+// A sweep file:
+//
+//   file_format: 1
+//   diagram: ../paper/case2.yaml
+//   grid:                           # every combination (the product of the axes)...
+//     ctrl.k: [1, 2, 3]
+//     observer.omega_o: {from: 20, to: 60, count: 3}
+//   monte_carlo:                    # ...or `runs` random draws
+//     runs: 200
+//     seed: 7
+//     parameters:
+//       plant.inertia_scale: {scale: {uniform: [0, 0.25]}}   # nominal * (1 + U[0, 0.25]) per entry
+//       ctrl.eta: {uniform: [0.3, 0.7]}
+//       plant.initial_rates[0]: {normal: [0, 0.1]}
+//   noise: per_run                  # each run's noise seeds from the seed and the index; or fixed
+//   metrics:
+//     - {name: rms_roll, rms: plant.angles[0], minus: ref.y[0], from: 2}
+//   save_runs: false                # true: one CSV per run, in <summary without .csv>.runs/
+//
+// Every value a run gets is checked before the first run against the
+// parameter's rule (its descriptor's constraint, a whole number): every grid
+// value, every Monte Carlo draw of every run of the invocation (they are all
+// drawn first) and every run's noise seeds; a refusal is an InputError
+// citing the entry (and the run). A whole-number parameter is never drawn
+// from a distribution. `uniform: [a, b]` needs a <= b, `normal: [m, s]`
+// s >= 0. Integers: runs in [1, kMaxSweepRuns], count in [1,
+// kMaxAxisValues], seed in [0, 2^32).
+//
+// A spec holds at most kMaxSweepRuns runs (a grid's product of its axes
+// too); one invocation runs at most kMaxRunsPerInvocation of them, since
+// each keeps its summary row in memory: a larger sweep is split with
+// `--runs A:B`.
+inline constexpr size_t kMaxSweepRuns = 1'000'000'000;
+inline constexpr size_t kMaxRunsPerInvocation = 1'000'000;
+inline constexpr long long kMaxAxisValues = 1'000'000;
+
+struct SweepAxis {
+  std::string name;
+  std::vector<double> values;
+  SourceLoc loc;  // its entry in the sweep file
+};
+
+struct SweepDraw {
+  enum class Kind { kUniform, kNormal, kScaleUniform, kScaleNormal };
+  std::string name;
+  Kind kind = Kind::kUniform;
+  double a = 0.0, b = 0.0;
+  SourceLoc loc;
+};
+
+struct SweepSpec {
+  StudyBase base;
+  std::vector<SweepAxis> grid;
+  std::vector<SweepDraw> draws;
+  size_t runs = 0;  // grid: the product of the axes
+  std::uint32_t seed = 1;
+  bool noise_per_run = true;
+  SourceLoc noise_loc;  // the noise: entry, or the file
+  std::vector<Measure> metrics;
+  bool save_runs = false;  // `blockflow sweep` saves them in <summary>.runs/
+};
+
+struct SweepRun {
+  size_t index = 0;
+  std::uint32_t seed = 0;
+  std::vector<double> values;   // one per column of SweepOutcome::parameter_columns
+  RunOutcome outcome;           // metrics in outcome.values
+};
+
+struct SweepOutcome {
+  std::vector<std::string> parameter_columns;  // "plant.inertia_scale[0]", ...
+  std::vector<std::string> metric_names;
+  // Every run asked for; when interrupted, the finished ones only (ok or
+  // failed), in index order.
+  std::vector<SweepRun> runs;
+  size_t planned = 0;       // runs asked for
+  int interrupted = 0;      // the signal that stopped the sweep, or 0
+  // The first run CSV (--save-runs) that could not be written: "could not
+  // write FILE: reason", and how many could not.
+  std::string save_failure;
+  size_t save_failures = 0;
+  double seconds = 0.0;
+
+  size_t failed() const;
+};
+
+SweepSpec LoadSweepSpec(const std::string& path);
+// `--runs A:B`: runs [A, B), or from A to the end with "A:"; A and B are
+// written with digits only, 0 <= A < B <= runs. Throws InputError
+// ("1e3:2e3", "2x:5junk", "-1:3", "5:3", ":3" and "7" are refused).
+std::pair<size_t, size_t> ParseRunRange(const std::string& text, size_t runs);
+// Runs indices [begin, end) of the sweep (all of it by default). Throws
+// InputError for a value a parameter refuses, or more runs than
+// kMaxRunsPerInvocation. A request to stop (engine/interrupt.h) ends the
+// sweep after the runs in progress: the outcome keeps the finished runs.
+SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads,
+                      size_t begin = 0, size_t end = SIZE_MAX, bool progress = true,
+                      const std::string& runs_dir = "");
+// One row per run: run, seed, parameters, metrics, status; an interrupted
+// sweep ends with "# stopped: interrupted by SIGINT after N of M runs".
+// Written whole (engine/files.h); throws WriteError.
+void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path);
+// Mean, std (two passes), min, max and the worst run of each metric.
+void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os);
+
+}  // namespace blockflow
