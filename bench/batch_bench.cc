@@ -3,7 +3,7 @@
 // studies cost. Compare the two rows' items_per_second in one run.
 #include <benchmark/benchmark.h>
 
-#include "bench/bench_util.h"
+#include "blockflow/bench/bench_util.h"
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/study/batch.h"
 #include "blockflow/engine/load/loader.h"

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_util.h"
-#include "bench/chain_diagram.h"
+#include "blockflow/bench/bench_util.h"
+#include "blockflow/bench/chain_diagram.h"
 #include "blockflow/engine/log_sink.h"
 #include "blockflow/engine/simulator.h"
 

@@ -10,8 +10,8 @@
 
 #include <limits>
 
-#include "bench/bench_util.h"
-#include "bench/hand_written_fig3.h"
+#include "blockflow/bench/bench_util.h"
+#include "blockflow/bench/hand_written_fig3.h"
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/log_sink.h"

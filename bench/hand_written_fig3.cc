@@ -1,4 +1,4 @@
-#include "bench/hand_written_fig3.h"
+#include "blockflow/bench/hand_written_fig3.h"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -17,7 +17,7 @@ namespace blockflow::bench {
 
 namespace {
 
-// Table 1 and MODEL.md 4.
+// Table 1 and docs/paper_blocks.md#figure-3.
 constexpr double kIxx = 0.094, kIyy = 0.094, kIzz = 0.086;
 constexpr double kInertia[3] = {kIxx, kIyy, kIzz};
 constexpr double kMass = 1.923, kGravity = 9.8;
@@ -37,7 +37,7 @@ constexpr double kNoiseTn = 0.02;
 // b = 1/I, the controllers' nominal input gain.
 constexpr double kB[3] = {1.0 / kIxx, 1.0 / kIyy, 1.0 / kIzz};
 
-// Two times are one major step when this close (MODEL.md 1).
+// Two times are one major step when this close (docs/semantics.md).
 inline bool SameTime(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(a));
 }

@@ -1,15 +1,15 @@
 // The paper's Figure 3 loop (SMC on a LESO, quadrotor attitude, wind gust)
 // written by hand, with no engine: what a competent engineer would write
 // for this one simulation, as the reference the engine is measured against.
-// It computes what diagrams/fig3_smc_leso.yaml computes, by MODEL.md alone.
+// It computes what diagrams/fig3_smc_leso.yaml computes, by docs/semantics.md and docs/paper_blocks.md alone.
 //
 // Continuous state (18), in the engine's order (block declaration order):
 //   x[0..5]   plant  [phi, theta, psi, phidot, thetadot, psidot]
 //   x[6..14]  LESO   [z1, z2, z3] per axis (channel-major)
 //   x[15..17] wind   d per axis (shaping filter)
 //
-// At every major step t_k (the 50 Hz hits k * 0.02 and t_end), in MODEL.md
-// order: (1) the step reference, the SMC law on z(t_k), the mixer (the 4x4
+// At every major step t_k (the 50 Hz hits k * 0.02 and t_end), in the order of
+// docs/semantics.md#order-of-work: (1) the step reference, the SMC law on z(t_k), the mixer (the 4x4
 // allocation solved in closed form, each w_i clamped to [0, 1000^2]), the
 // rotors' forward equations and the noise output sqrt(power/Tn) z_k;
 // (2) the row is logged; (3) the noise draws its next three normals;
@@ -20,7 +20,7 @@
 // ode4 rule: 0.02 / 1e-3 is 20 in doubles, but a span t_{k+1} - t_k carries
 // the rounding of t, so a bare ceil would sometimes give 21).
 //
-// Only engine/random.h (the portable MT19937 stream of MODEL.md 2) comes
+// Only engine/random.h (the portable MT19937 stream of docs/semantics.md#random-streams) comes
 // from blockflow. Nothing allocates inside Run() once the log is reserved.
 #pragma once
 

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "bench/bench_util.h"
-#include "bench/chain_diagram.h"
+#include "blockflow/bench/bench_util.h"
+#include "blockflow/bench/chain_diagram.h"
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/load/loader.h"
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "bench/bench_util.h"
+#include "blockflow/bench/bench_util.h"
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/log_sink.h"

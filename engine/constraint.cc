@@ -17,6 +17,7 @@ bool Constraint::Admits(double v) const {
 
 std::string Constraint::ToString() const {
   std::ostringstream os;
+  os.precision(12);
   switch (kind) {
     case Kind::kNone: return "";
     case Kind::kPositive: return "> 0";

@@ -57,7 +57,7 @@ class Diagram {
   int FindBlock(const std::string& name) const;
 
   // Output ports of every block, in the order they are computed: every
-  // direct-feedthrough dependency comes first (MODEL.md 1, step 1).
+  // direct-feedthrough dependency comes first (docs/semantics.md, step 1).
   const std::vector<PortRef>& sorted_outputs() const { return sorted_outputs_; }
   // What a solver evaluation recomputes: the continuous-class outputs that
   // a continuous state's derivative reads, directly or through direct

@@ -1,4 +1,4 @@
-// The portable random stream of MODEL.md section 2: bit-identical across
+// The portable random stream of docs/semantics.md#random-streams: bit-identical across
 // compilers and platforms, because nothing here is left to the standard
 // library's distributions.
 //

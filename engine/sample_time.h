@@ -1,4 +1,4 @@
-// When a block computes: its sample time (MODEL.md section 1).
+// When a block computes: its sample time (docs/semantics.md).
 #pragma once
 
 #include <string>
@@ -44,7 +44,7 @@ struct SampleTime {
   }
 };
 
-// Two times are one major step when they are this close (MODEL.md 1).
+// Two times are one major step when they are this close (docs/semantics.md).
 inline bool SameHit(double a, double b) {
   double scale = (a < 0 ? -a : a) > 1.0 ? (a < 0 ? -a : a) : 1.0;
   double d = a - b;

@@ -1,4 +1,4 @@
-// Runs a Diagram: the scheduler of MODEL.md section 1.
+// Runs a Diagram: the scheduler of docs/semantics.md.
 //
 // Major steps are the hits t_k = offset + k * Ts of every discrete rate,
 // computed from the integer k (never accumulated), merged when they

@@ -1,5 +1,5 @@
 // Options of the continuous solver, from a diagram's `solver:` section
-// (MODEL.md section 1 gives the defaults).
+// (docs/semantics.md gives the defaults).
 #pragma once
 
 #include <memory>
@@ -29,7 +29,7 @@ struct SolverConfig {
   double max_step = 0.0;       // 0: no limit
   long max_num_steps = 100000; // per interval between major steps (CVODE and ode4)
   // kOnChange restarts the solver at a major step only when an output that
-  // is held between major steps changed there (MODEL.md 1 allows it);
+  // is held between major steps changed there (docs/semantics.md allows it);
   // kAlways restarts at every major step.
   enum class Restart { kOnChange, kAlways };
   Restart restart = Restart::kOnChange;

@@ -56,3 +56,8 @@ foreach(file ${shipped_diagram_tests} ${CMAKE_CURRENT_SOURCE_DIR}/diagram_tests/
   get_filename_component(stem ${file} NAME_WE)
   blockflow_add_diagram_test(diagram.${stem} ${file})
 endforeach()
+
+# The rooms of docs/layout.md: no include runs against them.
+add_test(NAME layout.rooms COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_rooms.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME layout.function_length COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_function_length.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME layout.citations COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_citations.sh ${CMAKE_SOURCE_DIR})

@@ -1,5 +1,5 @@
-// What the discrete attitude control laws (smc, smc_neso, ladrc; MODEL.md
-// 3.6-3.8) share: the same four inputs, so that a diagram swaps one law for
+// What the discrete attitude control laws (smc, smc_neso, ladrc;
+// docs/paper_blocks.md#attitude-laws) share: the same four inputs, so that a diagram swaps one law for
 // another by changing only the block's type and its parameters, keeping
 // every connection.
 //

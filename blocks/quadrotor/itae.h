@@ -1,4 +1,4 @@
-// itae: the paper's cost, eq. 29, integrated by the solver (MODEL.md 3.9).
+// itae: the paper's cost, eq. 29, integrated by the solver (docs/paper_blocks.md#itae).
 //
 //   e (width), u (width, optional)  ->  J (1), per_channel (width)
 //

@@ -1,5 +1,5 @@
 // ladrc: linear ADRC, a PD law on the LESO's estimate with disturbance
-// rejection (paper eqs. A.5-A.7, MODEL.md 3.8), per channel, discrete.
+// rejection (paper eqs. A.5-A.7, docs/paper_blocks.md#ladrc), per channel, discrete.
 //
 //   z (3*width), r, rdot, rddot (width)  ->  u (width)
 //

@@ -1,4 +1,4 @@
-// leso: linear extended state observer, per channel (MODEL.md 3.4).
+// leso: linear extended state observer, per channel (docs/paper_blocks.md#leso).
 //
 //   y (width, measured output), u (width, control applied)
 //     ->  z (3*width): z[3i] = z1 (output estimate), z[3i+1] = z2 (its rate),

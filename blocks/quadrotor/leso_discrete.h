@@ -1,4 +1,4 @@
-// The discrete LESO of Miklosovic, Radke and Gao (MODEL.md 3.4), one channel.
+// The discrete LESO of Miklosovic, Radke and Gao (docs/paper_blocks.md#leso), one channel.
 //
 // The ZOH model of the extended plant z = [y, y', f] with period T,
 //

@@ -1,4 +1,4 @@
-// mixer: rotor allocation of a plus-frame quadrotor (MODEL.md 3.2, paper eq. 3).
+// mixer: rotor allocation of a plus-frame quadrotor (docs/paper_blocks.md#mixer, paper eq. 3).
 //
 //   U (4: thrust, roll, pitch, yaw torque)  ->  omega (4, rad/s), direct feedthrough
 //

@@ -1,4 +1,4 @@
-// quadrotor_attitude: the rigid-body attitude plant (MODEL.md 3.1, paper eq. 1).
+// quadrotor_attitude: the rigid-body attitude plant (docs/paper_blocks.md#quadrotor_attitude, paper eq. 1).
 //
 //   tau (3, N*m), d (3, rad/s^2, optional)  ->  angles (3), rates (3), accel (3)
 //

@@ -1,5 +1,5 @@
 // rotors: thrust and torques of a plus-frame quadrotor's four rotors
-// (MODEL.md 3.2), with an optional first-order motor lag.
+// (docs/paper_blocks.md#mixer), with an optional first-order motor lag.
 //
 //   omega (4, commanded speeds, rad/s)  ->  U (4: thrust, roll, pitch, yaw), tau (3)
 //

@@ -1,5 +1,5 @@
 // shaping_filter: the Gauss-Markov wind gust of the paper's eq. 2
-// (MODEL.md 3.3), per channel
+// (docs/paper_blocks.md#shaping_filter), per channel
 //
 //   d' = -d / tau_s + rho q,     d(0) = d0
 //

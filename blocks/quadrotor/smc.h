@@ -1,4 +1,4 @@
-// smc: the sliding-mode law of the paper (eqs. 22-26, MODEL.md 3.6), per
+// smc: the sliding-mode law of the paper (eqs. 22-26, docs/paper_blocks.md#smc), per
 // channel, discrete.
 //
 //   z (3*width), r, rdot, rddot (width)  ->  u (width), s (width)

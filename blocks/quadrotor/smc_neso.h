@@ -1,5 +1,5 @@
 // smc_neso: the sliding-mode law of the paper's SMC-NESO comparison (eqs.
-// A.3-A.4, MODEL.md 3.7), per channel, discrete.
+// A.3-A.4, docs/paper_blocks.md#smc_neso), per channel, discrete.
 //
 //   z (3*width), r, rdot, rddot (width)  ->  u (width), s (width)
 //

@@ -1,5 +1,5 @@
 // band_limited_noise: Simulink's band-limited white noise on the portable
-// random stream (MODEL.md 2 and 3.3).
+// random stream (docs/semantics.md#random-streams and 3.3).
 //
 //   (no inputs)  ->  y (width)
 //

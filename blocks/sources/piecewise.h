@@ -1,5 +1,5 @@
 // piecewise: a reference made of levels, each held until the next time
-// (MODEL.md 3.9).
+// (docs/paper_blocks.md#piecewise).
 //
 //   (no inputs)  ->  y, ydot, yddot (width each; the derivatives are 0)
 //

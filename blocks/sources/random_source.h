@@ -1,5 +1,5 @@
 // What the random sources share: a discrete block that draws one number per
-// channel at each hit from the portable random stream (MODEL.md 2), channel
+// channel at each hit from the portable random stream (docs/semantics.md#random-streams), channel
 // 0 first, the first draw at t = 0. The current draws are its discrete
 // state, the generator is its abstract state (advanced by the discrete
 // update), and the seed is a context parameter, so that each run of a

@@ -1,4 +1,4 @@
-// sine: per channel, y = bias + A sin(2 pi f t + phase) (MODEL.md 3.9).
+// sine: per channel, y = bias + A sin(2 pi f t + phase) (docs/paper_blocks.md#sine).
 //
 //   (no inputs)  ->  y, ydot, yddot (width each)
 //

@@ -1,4 +1,4 @@
-// step: per channel, y = final for t >= time, else initial (MODEL.md 3.9).
+// step: per channel, y = final for t >= time, else initial (docs/paper_blocks.md#step).
 //
 //   (no inputs)  ->  y, ydot, yddot (width each; the derivatives are 0)
 //

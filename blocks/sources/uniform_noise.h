@@ -1,5 +1,5 @@
 // uniform_noise: a disturbance uniform in [-amplitude, amplitude], held
-// between hits, on the portable random stream (MODEL.md 2).
+// between hits, on the portable random stream (docs/semantics.md#random-streams).
 //
 //   (no inputs)  ->  y (width)
 //

@@ -2,7 +2,7 @@ file_format: 1
 name: case1_smc_leso
 description: >
   Case 1: steps of 57, -86 and 115 deg at t = 0 from rest, the wind gust of eq. 2 on all three axes. Controller: SMC-LESO.
-  Gains: MODEL.md section 4's starting values; the paper's runs use the
+  Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/case1_smc_leso.yaml --params diagrams/tuned/smc_leso.params.yaml
 t_end: 10
 solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}

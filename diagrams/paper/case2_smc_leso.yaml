@@ -2,7 +2,7 @@ file_format: 1
 name: case2_smc_leso
 description: >
   Case 2: sine references on all three axes, no wind; the plant's true inertia is I * inertia_scale (the Monte Carlo of case2_*.sweep.yaml draws 1 + U[0, 0.25] per axis) while the laws keep the nominal b. Controller: SMC-LESO.
-  Gains: MODEL.md section 4's starting values; the paper's runs use the
+  Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/case2_smc_leso.yaml --params diagrams/tuned/smc_leso.params.yaml
 t_end: 10
 solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}

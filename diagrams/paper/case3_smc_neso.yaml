@@ -2,7 +2,7 @@ file_format: 1
 name: case3_smc_neso
 description: >
   Case 3: piecewise references; on each axis a uniform random disturbance in [-dM, dM] rad/s^2, held at 50 Hz (dM = 0.3 here; the paper also runs dM = 3: --set dM=3). Controller: SMC-NESO.
-  Gains: MODEL.md section 4's starting values; the paper's runs use the
+  Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/case3_smc_neso.yaml --params diagrams/tuned/smc_neso.params.yaml
 t_end: 12
 solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}

@@ -2,7 +2,7 @@ file_format: 1
 name: exp1_ladrc
 description: >
   Experiment analogue 1 (Table 2): a 60 deg roll step at t = 0 with the wind gust, pitch and yaw held at 0, over 20 s. Controller: LADRC.
-  Gains: MODEL.md section 4's starting values; the paper's runs use the
+  Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/exp1_ladrc.yaml --params diagrams/tuned/ladrc.params.yaml
 t_end: 20
 solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}

@@ -2,7 +2,7 @@ file_format: 1
 name: exp2_ladrc
 description: >
   Experiment analogue 2: the three stages of the flight test. Roll works in [35, 55] s, yaw in [80, 88] s, pitch in [300, 340] s (a 20 deg command on that axis); step gusts of 1 rad/s^2 arrive on roll at 46 s, on yaw at 82 s and on pitch at 307 s, over the wind gust of eq. 2. Controller: LADRC.
-  Gains: MODEL.md section 4's starting values; the paper's runs use the
+  Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/exp2_ladrc.yaml --params diagrams/tuned/ladrc.params.yaml
 t_end: 340
 solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}

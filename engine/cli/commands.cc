@@ -14,6 +14,7 @@
 #include "blockflow/engine/log_sink.h"
 #include "blockflow/engine/study/metrics.h"
 #include "blockflow/engine/tools/plot.h"
+#include "blockflow/engine/tools/reference.h"
 #include "blockflow/engine/units.h"
 #include "blockflow/engine/simulator.h"
 #include "blockflow/engine/study/sweep.h"
@@ -156,20 +157,9 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
   // Expand each signal to its columns.
   std::vector<int> columns;
   for (const std::string& s : args.signals) {
-    int c = table.Find(s);
-    if (c > 0) {
-      columns.push_back(c);
-      continue;
-    }
-    size_t before = columns.size();
-    for (size_t i = 1; i < table.columns.size(); ++i)
-      if (table.columns[i].rfind(s + "[", 0) == 0) columns.push_back(static_cast<int>(i));
-    if (columns.size() == before) {
-      std::vector<std::string> names(table.columns.begin() + 1, table.columns.end());
-      std::string close = ClosestName(s, names);
-      throw InputError(ErrorKind::kUnknownPort, where,
-                       "no column '" + s + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"));
-    }
+    const std::vector<int> named = table.ColumnsOf(s);
+    if (named.empty()) table.ThrowNoColumn(s, args.csv);
+    columns.insert(columns.end(), named.begin(), named.end());
   }
   if (!args.minus.empty() && args.minus.size() != 1 && args.minus.size() != columns.size())
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--minus"},
@@ -364,25 +354,13 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   return 0;
 }
 
-namespace {
-std::string TypeName(ParamType t) {
-  switch (t) {
-    case ParamType::kReal: return "real";
-    case ParamType::kChannels: return "per-channel";
-    case ParamType::kVector: return "vector";
-    case ParamType::kMatrix: return "matrix";
-    case ParamType::kInt: return "integer";
-    case ParamType::kChoice: return "choice";
-    case ParamType::kBool: return "bool";
-    case ParamType::kSampleTime: return "sample time";
-    case ParamType::kTable: return "table";
-    case ParamType::kString: return "text";
+int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os, bool markdown) {
+  if (markdown) {
+    if (!type.empty())
+      throw InputError(ErrorKind::kBadValue, SourceLoc{"--markdown"}, "--markdown writes every type; give no TYPE");
+    os << ReferenceMarkdown(registry);
+    return 0;
   }
-  return "?";
-}
-}  // namespace
-
-int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os) {
   if (type.empty()) {
     size_t w = 0;
     for (const std::string& n : registry.TypeNames()) w = std::max(w, n.size());
@@ -393,61 +371,17 @@ int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::o
   }
   const BlockType* t = registry.Find(type);
   if (!t) {
-    std::string close = ClosestName(type, registry.TypeNames());
     throw InputError(ErrorKind::kUnknownBlockType, SourceLoc{},
                      "unknown block type '" + type + "'" +
-                         (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                         DidYouMean(type, registry.TypeNames()) +
                          "; 'blockflow blocks' lists them");
   }
-  const BlockDescriptor& d = t->descriptor;
-  os << d.type << ": " << d.summary << "\n";
-  if (!d.equations.empty()) {
-    os << "\n";
-    std::istringstream lines(d.equations);
-    for (std::string line; std::getline(lines, line);) os << "  " << line << "\n";
-  }
-  // Prints rows as columns as wide as their widest cell, two spaces apart.
-  auto table = [&](const char* title, const std::vector<std::vector<std::string>>& rows) {
-    if (rows.empty()) return;
-    os << "\n" << title << ":\n";
-    std::vector<size_t> widths;
-    for (const auto& row : rows)
-      for (size_t c = 0; c < row.size(); ++c) {
-        if (widths.size() <= c) widths.push_back(0);
-        widths[c] = std::max(widths[c], row[c].size());
-      }
-    for (const auto& row : rows) {
-      std::string line = " ";
-      for (size_t c = 0; c < row.size(); ++c) {
-        line += " " + row[c];
-        if (c + 1 < row.size()) line += std::string(widths[c] - row[c].size() + 1, ' ');
-      }
-      while (!line.empty() && line.back() == ' ') line.pop_back();
-      os << line << "\n";
-    }
-  };
-  auto ports = [&](const std::vector<PortSpec>& list) {
-    std::vector<std::vector<std::string>> rows;
-    for (const PortSpec& p : list)
-      rows.push_back({p.name, "[" + p.width + "]",
-                      (p.optional ? "optional, reads 0 when unconnected. " : "") + p.doc});
-    return rows;
-  };
-  table("inputs", ports(d.inputs));
-  table("outputs", ports(d.outputs));
-  std::vector<std::vector<std::string>> params = {
-      {"name", "type", "unit", "default", "constraint", "meaning"}};
-  for (const ParamSpec& p : d.params) {
-    std::string def = p.required ? "required" : (p.default_value.empty() ? "-" : p.default_value);
-    std::string constraint = p.constraint.ToString();
-    if (!p.choices.empty()) {
-      constraint = "one of:";
-      for (const std::string& c : p.choices) constraint += " " + c;
-    }
-    params.push_back({p.name, TypeName(p.type), p.unit.empty() ? "-" : p.unit, def,
-                      constraint.empty() ? "-" : constraint, p.doc});
-  }
-  table("parameters", params);
+  PrintBlockReference(t->descriptor, os);
+  return 0;
+}
+
+int SolversCommand(std::ostream& os) {
+  PrintSolverReference(os);
   return 0;
 }
 

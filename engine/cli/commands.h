@@ -92,6 +92,9 @@ struct SweepArgs {
 };
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os);
 
-int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os);
+// The types, one type's reference, or (markdown) docs/blocks.md.
+int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os, bool markdown = false);
+// The solver options.
+int SolversCommand(std::ostream& os);
 
 }  // namespace blockflow

@@ -13,7 +13,9 @@
 #include "blockflow/engine/diagram_builder.h"
 #include "blockflow/engine/load/expression.h"
 #include "blockflow/engine/integers.h"
+#include "blockflow/engine/signal_ref.h"
 #include "blockflow/engine/load/raw.h"
+#include "blockflow/engine/load/solver.h"
 #include "blockflow/engine/load/values.h"
 #include "blockflow/engine/plugin.h"
 #include "blockflow/engine/units.h"
@@ -25,7 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace loader_internal;
 
-constexpr long long kMaxNumSteps = 2147483647LL;
 
 // ---------------------------------------------------------------------------
 // Elaboration: raw tree -> flat list of blocks and wires.
@@ -65,16 +66,16 @@ struct Flat {
   std::map<std::string, Exposure> subsystems;  // by flat instance id
 };
 
+// "block.port", with spaces around it (a connection's halves); no index:
+// a wire connects whole ports.
 bool ParseEndpoint(const std::string& text, Endpoint* e) {
   std::string s = text;
   s.erase(0, s.find_first_not_of(" \t"));
   s.erase(s.find_last_not_of(" \t") + 1);
-  size_t dot = s.rfind('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 == s.size()) return false;
-  e->block = s.substr(0, dot);
-  e->port = s.substr(dot + 1);
-  for (char c : s)
-    if (std::isspace(static_cast<unsigned char>(c))) return false;
+  const std::optional<SignalRef> ref = ParseSignalRef(s);
+  if (!ref || ref->index >= 0) return false;
+  e->block = ref->block;
+  e->port = ref->port;
   return true;
 }
 
@@ -282,10 +283,9 @@ void Elaborator::Parameters(const RawDiagram& raw,
   std::vector<std::string> names(known.begin(), known.end());
   for (const auto& [name, value] : overrides) {
     if (known.count(name)) continue;
-    std::string close = ClosestName(name, names);
     errors_.Add(ErrorKind::kUnknownParameter, value.second,
                 "'" + name + "' is not a parameter of " + raw.origin.file +
-                    (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+                    DidYouMean(name, names));
   }
 }
 
@@ -301,10 +301,9 @@ void Elaborator::Subsystem(const RawBlock& rb, const RawDiagram& raw, const std:
     if (p.key == "file") file = &p;
     else if (p.key == "parameters") params = &p;
     else {
-      std::string close = ClosestName(p.key, {"file", "parameters"});
       errors_.Add(ErrorKind::kUnknownParameter, p.loc(),
                   "subsystem '" + rb.id + "' has no parameter '" + p.key + "'" +
-                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                      DidYouMean(p.key, {"file", "parameters"}) +
                       "; a subsystem takes file: and parameters:");
     }
   }
@@ -386,13 +385,10 @@ void Elaborator::Block(const RawBlock& rb, const RawDiagram& raw, const std::str
   if (!type) {
     std::vector<std::string> names = registry_.TypeNames();
     names.push_back("subsystem");
-    std::string close = ClosestName(type_name, names);
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     errors_.Add(ErrorKind::kUnknownBlockType, rb.type->value_loc(),
                 "unknown block type '" + type_name + "'" +
-                    (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                    "; known types: " + list);
+                    DidYouMean(type_name, names) +
+                    "; known types: " + JoinNames(names));
     return;
   }
   const BlockDescriptor& desc = type->descriptor;
@@ -404,13 +400,10 @@ void Elaborator::Block(const RawBlock& rb, const RawDiagram& raw, const std::str
   for (const RawEntry& p : rb.params) {
     const ParamSpec* spec = desc.FindParam(p.key);
     if (!spec) {
-      std::string close = ClosestName(p.key, desc.ParamNames());
-      std::string list;
-      for (const std::string& n : desc.ParamNames()) list += (list.empty() ? "" : ", ") + n;
       errors_.Add(ErrorKind::kUnknownParameter, p.loc(),
                   "block '" + rb.id + "' (" + type_name + ") has no parameter '" + p.key + "'" +
-                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                      "; its parameters are: " + (list.empty() ? "none" : list));
+                      DidYouMean(p.key, desc.ParamNames()) +
+                      "; its parameters are: " + JoinNames(desc.ParamNames()));
       ok = false;
       continue;
     }
@@ -463,10 +456,9 @@ bool Elaborator::ResolveOutput(const Endpoint& e, const std::string& prefix, con
       names.push_back(n);
       list += (list.empty() ? "" : ", ") + n;
     }
-    std::string close = ClosestName(e.port, names);
     errors_.Add(ErrorKind::kUnknownPort, loc,
                 "subsystem '" + e.block + "' has no output '" + e.port + "'" +
-                    (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                    DidYouMean(e.port, names) +
                     "; its outputs are: " + (list.empty() ? "none" : list));
     return false;
   }
@@ -490,10 +482,9 @@ bool Elaborator::ResolveInputs(const Endpoint& e, const std::string& prefix, con
       names.push_back(n);
       list += (list.empty() ? "" : ", ") + n;
     }
-    std::string close = ClosestName(e.port, names);
     errors_.Add(ErrorKind::kUnknownPort, loc,
                 "subsystem '" + e.block + "' has no input '" + e.port + "'" +
-                    (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                    DidYouMean(e.port, names) +
                     "; its inputs are: " + (list.empty() ? "none" : list));
     return false;
   }
@@ -595,84 +586,6 @@ void Elaborator::Run(const RawDiagram& raw, const std::string& prefix,
 
 // ---------------------------------------------------------------------------
 // Diagram-level settings.
-
-void ParseSolver(const RawEntry& e, SimulationOptions& options, const Scope& scope,
-                 DiagnosticList& errors) {
-  if (!e.value.IsMap()) {
-    errors.Add(ErrorKind::kBadValue, e.value_loc(),
-               "solver: must be a map such as {type: cvode, method: bdf, rtol: 1e-6}");
-    return;
-  }
-  SolverConfig& s = options.solver;
-  const std::vector<std::string> keys = {"type", "method", "iteration", "rtol", "atol",
-                                         "max_step", "max_num_steps", "h", "restart"};
-  auto number = [&](const RawEntry& p, double* out, bool positive, const std::string& unit) {
-    ParamValue v;
-    if (!NodeToValue(p.value, p.origin, unit, scope, "solver " + p.key, &v, errors)) return;
-    if (v.shape == ParamValue::Shape::kString || v.size() != 1) {
-      errors.Add(ErrorKind::kBadValue, p.value_loc(), "solver " + p.key + ": expected a number");
-      return;
-    }
-    double d = v.data[0];
-    if (!std::isfinite(d) || (positive ? d <= 0.0 : d < 0.0)) {
-      errors.Add(ErrorKind::kOutOfRange, p.value_loc(),
-                 "solver " + p.key + ": must be " + (positive ? "> 0" : ">= 0"));
-      return;
-    }
-    *out = d;
-  };
-  auto choice = [&](const RawEntry& p, const std::vector<std::string>& allowed) -> std::string {
-    std::string v = p.value.IsScalar() ? p.value.Scalar() : "";
-    if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
-    std::string list;
-    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    errors.Add(ErrorKind::kBadValue, p.value_loc(),
-               "solver " + p.key + ": expected one of " + list + ", got " + Describe(p.value));
-    return "";
-  };
-  for (const RawEntry& p : MapEntries(e.value, e.origin, "solver", errors)) {
-    if (p.key == "type") {
-      std::string t = choice(p, {"cvode", "ode4"});
-      if (t == "ode4") s.type = SolverConfig::Type::kOde4;
-      else if (t == "cvode") s.type = SolverConfig::Type::kCvode;
-    } else if (p.key == "method") {
-      std::string m = choice(p, {"bdf", "adams"});
-      if (m == "adams") s.method = SolverConfig::Method::kAdams;
-      else if (m == "bdf") s.method = SolverConfig::Method::kBdf;
-    } else if (p.key == "iteration") {
-      std::string m = choice(p, {"newton", "fixed_point"});
-      if (m == "fixed_point") s.iteration = SolverConfig::Iteration::kFixedPoint;
-      else if (m == "newton") s.iteration = SolverConfig::Iteration::kNewton;
-    } else if (p.key == "restart") {
-      std::string m = choice(p, {"on_change", "always"});
-      if (m == "always") s.restart = SolverConfig::Restart::kAlways;
-      else if (m == "on_change") s.restart = SolverConfig::Restart::kOnChange;
-    } else if (p.key == "rtol") number(p, &s.rtol, true, "");
-    else if (p.key == "atol") number(p, &s.atol, true, "any");
-    else if (p.key == "max_step") number(p, &s.max_step, false, "s");
-    else if (p.key == "h") number(p, &s.h, true, "s");
-    else if (p.key == "max_num_steps") {
-      double d = static_cast<double>(s.max_num_steps);
-      number(p, &d, true, "");
-      // CVODE counts its steps in a long; 2^31 - 1 is more than any run needs.
-      if (std::optional<long long> n = ExactInteger(d, 1, kMaxNumSteps)) {
-        s.max_num_steps = static_cast<long>(*n);
-      } else {
-        std::ostringstream os;
-        os.precision(12);
-        os << "solver max_num_steps: must be a whole number in [1, " << kMaxNumSteps << "], got " << d;
-        errors.Add(ErrorKind::kOutOfRange, p.value_loc(), os.str());
-      }
-    } else {
-      std::string close = ClosestName(p.key, keys);
-      errors.Add(ErrorKind::kUnknownKey, p.loc(),
-                 "unknown solver option '" + p.key + "'" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                     "; options: type, method, iteration, rtol, atol, max_step, max_num_steps, h, "
-                     "restart");
-    }
-  }
-}
 
 double TimeValue(const RawEntry& e, const Scope& scope, const std::string& what, bool allow_zero,
                  DiagnosticList& errors, double fallback) {
@@ -797,6 +710,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     else sim.t_end = *options.t_end;
   }
   if (raw.solver) ParseSolver(*raw.solver, sim, scope, errors);
+  for (const RawEntry& set : raw.solver_sets) ParseSolverOption(set, sim, scope, errors);
   // Where log_dt is written, for what the run would make of it.
   SourceLoc log_dt_loc = raw.log ? raw.log->value_loc() : raw.root_loc;
   if (raw.log_dt) {
@@ -836,6 +750,13 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
       errors.Add(ErrorKind::kBadValue, list_loc,
                  "log: must be a list of block.port, or {signals: [...], log_dt: T}");
     }
+  }
+
+  // `--log SIGNAL`: the signals to log, in place of the diagram's list (its
+  // log_dt stays).
+  if (!options.log.empty()) {
+    log_names.clear();
+    for (const std::string& name : options.log) log_names.push_back({name, SourceLoc{"--log " + name}});
   }
 
   // Widths and construction, in passes: a block that takes its width from
@@ -950,16 +871,13 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
       std::vector<std::string> ports;
       const int n = input ? b->num_inputs() : b->num_outputs();
       for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
-      std::string list;
-      for (const std::string& p : ports) list += (list.empty() ? "" : ", ") + p;
-      const std::string close = ClosestName(e.port, ports);
       const std::string local = e.block.substr(id.size() + 1);
       errors.Add(ErrorKind::kUnknownPort, loc,
                  std::string(input ? "input '" : "output '") + name + "' of this subsystem maps to '" + local +
                      "." + e.port + "', but block '" + local + "' (" + b->type_name() + ") has no " +
                      (input ? "input '" : "output '") + e.port + "'" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; its " +
-                     (input ? "inputs" : "outputs") + " are: " + (list.empty() ? "none" : list));
+                     DidYouMean(e.port, ports) + "; its " +
+                     (input ? "inputs" : "outputs") + " are: " + JoinNames(ports));
       bad_exposed.insert(e.block + "." + e.port);
     };
     for (const auto& [name, endpoint] : exposure.outputs) check(name, endpoint, false, exposure.output_locs.at(name));
@@ -982,14 +900,11 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         std::vector<std::string> ports;
         int n = input ? b->num_inputs() : b->num_outputs();
         for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
-        std::string close = ClosestName(e.port, ports);
-        std::string list;
-        for (const std::string& p : ports) list += (list.empty() ? "" : ", ") + p;
         errors.Add(ErrorKind::kUnknownPort, w.loc,
                    "block '" + e.block + "' (" + b->type_name() + ") has no " +
                        (input ? "input '" : "output '") + e.port + "'" +
-                       (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; its " +
-                       (input ? "inputs" : "outputs") + " are: " + (list.empty() ? "none" : list));
+                       DidYouMean(e.port, ports) + "; its " +
+                       (input ? "inputs" : "outputs") + " are: " + JoinNames(ports));
       };
       check(w.from, false);
       check(w.to, true);
@@ -1049,11 +964,10 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
       if (p < 0) {
         std::vector<std::string> ports;
         for (int i = 0; i < blk.num_outputs(); ++i) ports.push_back(blk.output(i).name);
-        std::string close = ClosestName(e.port, ports);
         errors.Add(ErrorKind::kUnknownPort, loc,
                    "cannot log '" + name + "': block '" + e.block + "' (" + blk.type_name() +
                        ") has no output '" + e.port + "'" +
-                       (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+                       DidYouMean(e.port, ports));
         continue;
       }
       out.log_signals.push_back({b, p});

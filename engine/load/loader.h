@@ -1,4 +1,4 @@
-// Loads a YAML diagram (../shared/FORMAT.md) into a checked Diagram.
+// Loads a YAML diagram (docs/format.md) into a checked Diagram.
 //
 // The loader is strict and reports every problem at once, each citing
 // file:line:column: YAML syntax, the file_format, unknown keys, block
@@ -36,6 +36,9 @@ struct LoadOptions {
   // parameter); the value is YAML ("3", "[1, 2]", "57 deg").
   std::vector<std::string> sets;
   std::optional<double> t_end;
+  // "block.port" signals to log in place of the diagram's `log:` list
+  // (`blockflow run --log`); its log_dt is kept.
+  std::vector<std::string> log;
   // Files larger than this are refused (kFileTooLarge).
   size_t max_file_bytes = 8u << 20;
   // So are diagrams whose parameters and block parameters hold more numbers

@@ -275,9 +275,8 @@ bool ParseRaw(const YAML::Node& root, const Origin& origin, const std::string& d
     } else if (k == "plugins") {
       ParsePlugins(e, dir, raw, errors);
     } else {
-      std::string close = ClosestName(k, kTopKeys);
       errors.Add(ErrorKind::kUnknownKey, e.loc(),
-                 "unknown key '" + k + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                 "unknown key '" + k + "'" + DidYouMean(k, kTopKeys) +
                      "; a diagram has: file_format, name, description, t_end, solver, "
                      "parameters, blocks, connections, log, log_dt, inputs, outputs, plugins");
     }
@@ -370,10 +369,9 @@ void ApplyOverlay(const RawDiagram& overlay, RawDiagram& base, DiagnosticList& e
     if (it == base.blocks.end()) {
       std::vector<std::string> ids;
       for (const RawBlock& b : base.blocks) ids.push_back(b.id);
-      std::string close = ClosestName(ob.id, ids);
       errors.Add(ErrorKind::kBadOverride, ob.loc,
                  "the diagram has no block '" + ob.id + "' to override" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     DidYouMean(ob.id, ids) +
                      "; give a 'type:' to add a new block");
       continue;
     }
@@ -421,10 +419,9 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
     if (it == base.parameters.end()) {
       std::vector<std::string> names;
       for (const RawEntry& e : base.parameters) names.push_back(e.key);
-      std::string close = ClosestName(path, names);
       errors.Add(ErrorKind::kBadOverride, loc,
                  "the diagram has no parameter '" + path + "'" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+                     DidYouMean(path, names));
       return;
     }
     Replace(*it, RawEntry{path, key_node, value, origin});
@@ -433,13 +430,17 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
   std::string block = path.substr(0, dot), param = path.substr(dot + 1);
   auto it = std::find_if(base.blocks.begin(), base.blocks.end(),
                          [&](const RawBlock& b) { return b.id == block; });
+  // "solver.rtol=1e-8" sets a solver option (unless a block is named solver).
+  if (block == "solver" && it == base.blocks.end()) {
+    base.solver_sets.push_back(RawEntry{param, key_node, value, origin});
+    return;
+  }
   if (it == base.blocks.end()) {
     std::vector<std::string> ids;
     for (const RawBlock& b : base.blocks) ids.push_back(b.id);
-    std::string close = ClosestName(block, ids);
     errors.Add(ErrorKind::kBadOverride, loc,
                "the diagram has no block '" + block + "'" +
-                   (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+                   DidYouMean(block, ids));
     return;
   }
   RawEntry entry{param, key_node, value, origin};

@@ -203,12 +203,9 @@ bool CheckValue(const ParamSpec& spec, const std::string& what, ParamValue* v,
   switch (spec.type) {
     case ParamType::kChoice: {
       if (!is_string || std::find(spec.choices.begin(), spec.choices.end(), v->text) == spec.choices.end()) {
-        std::string list;
-        for (const std::string& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
         std::string got = is_string ? v->text : "a number";
-        std::string close = is_string ? ClosestName(v->text, spec.choices) : "";
-        return bad(ErrorKind::kBadValue, "expected one of " + list + ", got '" + got + "'" +
-                                             (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+        return bad(ErrorKind::kBadValue, "expected one of " + JoinNames(spec.choices) + ", got '" + got + "'" +
+                                             (is_string ? DidYouMean(v->text, spec.choices) : std::string()));
       }
       return true;
     }

@@ -95,9 +95,7 @@ bool DiagramRun::HasSignal(const std::string& name) const {
 std::vector<double> DiagramRun::Signal(const std::string& name) const {
   const int c = sink_.FindColumn(ColumnName(name));
   if (c < 0) {
-    std::string list;
-    for (const std::string& col : sink_.columns()) list += (list.empty() ? "" : ", ") + col;
-    throw std::invalid_argument("'" + name + "' is not logged; the logged columns are: " + list);
+    throw std::invalid_argument("'" + name + "' is not logged; the logged columns are: " + JoinNames(sink_.columns()));
   }
   return sink_.Column(c);
 }

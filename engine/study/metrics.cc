@@ -1,11 +1,13 @@
 #include "blockflow/engine/study/metrics.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
 
+#include "blockflow/engine/diagnostics.h"
 #include "blockflow/engine/files.h"
 #include "blockflow/engine/sample_time.h"
 
@@ -87,6 +89,24 @@ StepInfo MeasureStep(const std::vector<double>& t, const std::vector<double>& y,
     info.settling_time = t[last_out] + frac * (t[last_out + 1] - t[last_out]) - step_time;
   }
   return info;
+}
+
+std::vector<int> CsvTable::ColumnsOf(const std::string& signal) const {
+  if (int c = Find(signal); c > 0) return {c};
+  std::vector<int> cols;
+  for (size_t i = 1; i < columns.size(); ++i)
+    if (columns[i].rfind(signal + "[", 0) == 0) cols.push_back(static_cast<int>(i));
+  return cols;
+}
+
+void CsvTable::ThrowNoColumn(const std::string& signal, const std::string& file) const {
+  constexpr size_t kShown = 24;
+  std::vector<std::string> names(columns.begin() + (columns.empty() ? 0 : 1), columns.end());
+  std::vector<std::string> shown(names.begin(), names.begin() + std::min(names.size(), kShown));
+  throw InputError(ErrorKind::kUnknownPort, SourceLoc{file},
+                   "no column '" + signal + "'" + DidYouMean(signal, names) + "; the columns are: " +
+                       JoinNames(shown) +
+                       (names.size() > kShown ? " and " + std::to_string(names.size() - kShown) + " more" : ""));
 }
 
 int CsvTable::Find(const std::string& name) const {

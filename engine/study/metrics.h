@@ -1,4 +1,4 @@
-// Statistics of a logged signal (MODEL.md 3.9).
+// Statistics of a logged signal (docs/paper_blocks.md#error-statistics).
 #pragma once
 
 #include <string>
@@ -55,6 +55,12 @@ struct CsvTable {
 
   // Column index by name, or -1.
   int Find(const std::string& name) const;
+  // The columns (after t) a signal names: itself, or every "signal[i]" of
+  // a port; empty when none.
+  std::vector<int> ColumnsOf(const std::string& signal) const;
+  // Throws InputError (kUnknownPort, citing `file`): "no column 'x' (did
+  // you mean 'y'?); the columns are: ..." naming at most 24 of them.
+  [[noreturn]] void ThrowNoColumn(const std::string& signal, const std::string& file) const;
 };
 
 // The most bytes ReadCsv reads.

@@ -257,128 +257,163 @@ class SweepValueCheck {
 
 }  // namespace
 
-SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads, size_t begin,
-                      size_t end, bool progress, const std::string& runs_dir) {
-  const auto start = std::chrono::steady_clock::now();
-  end = std::min(end, spec.runs);
+namespace {
+
+// What a sweep needs of its diagram, worked out once before the runs: the
+// parameters it sets, one column per value a run gets, the noise sources
+// it reseeds, the measures and the log.
+class SweepPlan {
+ public:
+  SweepPlan(const SweepSpec& spec, const BlockRegistry& registry, const std::string& runs_dir)
+      : spec_(spec), loaded_(LoadDiagram(spec.base.diagram, registry, spec.base.load)), d_(*loaded_.diagram) {
+    FindParameters();
+    measures_ = std::make_unique<MeasureSet>(d_, spec.metrics);
+    log_ = measures_->log();
+    // Saved runs keep what the diagram logs as well.
+    if (!runs_dir.empty())
+      for (const PortRef& p : loaded_.log_signals)
+        if (std::find(log_.begin(), log_.end(), p) == log_.end()) log_.push_back(p);
+    for (int b = 0; b < d_.num_blocks(); ++b)
+      if (d_.block(b).FindParameter("seed") >= 0) seeded_.push_back(b);
+  }
+
+  // The summary's columns: the grid's axes, then one per drawn entry (a
+  // whole parameter drawn at random gets one draw per entry), and the
+  // metrics.
+  void NameColumns(SweepOutcome& outcome) const {
+    for (const SweepAxis& a : spec_.grid) outcome.parameter_columns.push_back(a.name);
+    for (const Column& col : draw_columns_) {
+      const std::string& name = spec_.draws[col.draw].name;
+      const size_t entries = d_.block(draws_[col.draw].block).parameter(draws_[col.draw].param).value.size();
+      outcome.parameter_columns.push_back(draws_[col.draw].index >= 0 || entries == 1
+                                              ? name
+                                              : name + "[" + std::to_string(col.index) + "]");
+    }
+    for (const Measure& m : spec_.metrics) outcome.metric_names.push_back(m.name);
+  }
+
+  // A run's values depend on its index (and seed) only.
+  std::vector<double> ValuesOf(size_t index, std::uint32_t run_seed) const {
+    std::vector<double> v(spec_.grid.size());
+    size_t rest = index;
+    for (size_t a = spec_.grid.size(); a-- > 0;) {
+      v[a] = spec_.grid[a].values[rest % spec_.grid[a].values.size()];
+      rest /= spec_.grid[a].values.size();
+    }
+    PortableRandom random(run_seed);
+    for (const Column& col : draw_columns_) v.push_back(Draw(col, random));
+    return v;
+  }
+
+  // Every value the runs will get, checked before the first of them.
+  void CheckValues(const SweepOutcome& outcome) const {
+    DiagnosticList errors;
+    SweepValueCheck check(errors);
+    for (size_t k = 0; k < axes_.size(); ++k) check.Grid(d_, spec_.grid[k], axes_[k]);
+    for (size_t c = 0; c < draw_columns_.size(); ++c) {
+      const size_t column = spec_.grid.size() + c;
+      check.Column(RuleOf(d_, draws_[draw_columns_[c].draw]), outcome.parameter_columns[column], "the draw of",
+                   spec_.draws[draw_columns_[c].draw].loc, outcome.runs,
+                   [&](const SweepRun& r) { return r.values[column]; });
+    }
+    if (spec_.noise_per_run)
+      for (int b : seeded_) {
+        const ParameterDecl& seed = d_.block(b).parameter(d_.block(b).FindParameter("seed"));
+        check.Column(seed.rule, d_.block(b).name() + ".seed", "the noise seed", spec_.noise_loc, outcome.runs,
+                     [&](const SweepRun& r) { return static_cast<double>(SeedForRun(r.seed, b)); });
+      }
+    errors.ThrowIfAny();
+  }
+
+  // Gives a run's context its values and its noise seeds.
+  void SetUp(const SweepRun& run, Context& c) const {
+    size_t k = 0;
+    for (; k < axes_.size(); ++k) SetParameter(c, axes_[k], run.values[k]);
+    for (const Column& col : draw_columns_) {
+      ParameterRef r = draws_[col.draw];
+      r.index = col.index;
+      SetParameter(c, r, run.values[k++]);
+    }
+    if (spec_.noise_per_run)
+      for (int b : seeded_) c.SetParameterElement(b, d_.block(b).FindParameter("seed"), 0, SeedForRun(run.seed, b));
+  }
+
+  const Diagram& diagram() const { return d_; }
+  const SimulationOptions& options() const { return loaded_.options; }
+  const MeasureSet& measures() const { return *measures_; }
+  const std::vector<PortRef>& log() const { return log_; }
+
+ private:
+  struct Column {
+    size_t draw;  // into spec.draws
+    int index;    // the entry drawn
+  };
+
+  void FindParameters() {
+    DiagnosticList errors;
+    for (const SweepAxis& a : spec_.grid) axes_.push_back(SweptParameter(d_, a.name, a.loc, errors));
+    for (const SweepDraw& dr : spec_.draws) draws_.push_back(SweptParameter(d_, dr.name, dr.loc, errors));
+    errors.ThrowIfAny();
+    for (size_t k = 0; k < draws_.size(); ++k)
+      if (RuleOf(d_, draws_[k]).integer)
+        errors.Add(ErrorKind::kBadValue, spec_.draws[k].loc,
+                   "cannot draw '" + spec_.draws[k].name + "' from a distribution: it is a whole number "
+                   "(sweep it on a grid instead)");
+    errors.ThrowIfAny();
+    for (size_t k = 0; k < draws_.size(); ++k) {
+      const ParameterRef& r = draws_[k];
+      const size_t entries = d_.block(r.block).parameter(r.param).value.size();
+      if (r.index >= 0) draw_columns_.push_back({k, r.index});
+      else
+        for (size_t i = 0; i < entries; ++i) draw_columns_.push_back({k, static_cast<int>(i)});
+    }
+  }
+
+  double Draw(const Column& col, PortableRandom& random) const {
+    const SweepDraw& dr = spec_.draws[col.draw];
+    const ParameterRef& r = draws_[col.draw];
+    const double nominal = d_.block(r.block).parameter(r.param).value.at(col.index);
+    switch (dr.kind) {
+      case SweepDraw::Kind::kUniform: return dr.a + (dr.b - dr.a) * random.Uniform();
+      case SweepDraw::Kind::kNormal: return dr.a + dr.b * random.Normal();
+      case SweepDraw::Kind::kScaleUniform: return nominal * (1 + dr.a + (dr.b - dr.a) * random.Uniform());
+      case SweepDraw::Kind::kScaleNormal: return nominal * (1 + dr.a + dr.b * random.Normal());
+    }
+    return 0.0;
+  }
+
+  const SweepSpec& spec_;
+  LoadedDiagram loaded_;
+  const Diagram& d_;
+  std::vector<ParameterRef> axes_, draws_;
+  std::vector<Column> draw_columns_;
+  std::vector<int> seeded_;  // blocks with a `seed` parameter: noise sources
+  std::unique_ptr<MeasureSet> measures_;
+  std::vector<PortRef> log_;
+};
+
+void CheckRange(const SweepSpec& spec, size_t begin, size_t end) {
   if (begin > end) throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--runs"}, "the range is empty");
   if (end - begin > kMaxRunsPerInvocation)
     throw InputError(ErrorKind::kOutOfRange, SourceLoc{spec.base.file},
                      "runs " + std::to_string(begin) + " to " + std::to_string(end - 1) + " are " +
                          std::to_string(end - begin) + " runs; one invocation runs at most " +
                          std::to_string(kMaxRunsPerInvocation) + " (split the sweep with --runs A:B)");
-  LoadedDiagram loaded = LoadDiagram(spec.base.diagram, registry, spec.base.load);
-  const Diagram& d = *loaded.diagram;
-  DiagnosticList errors;
-  std::vector<ParameterRef> axes, draws;
-  for (const SweepAxis& a : spec.grid) axes.push_back(SweptParameter(d, a.name, a.loc, errors));
-  for (const SweepDraw& dr : spec.draws) draws.push_back(SweptParameter(d, dr.name, dr.loc, errors));
-  errors.ThrowIfAny();
-  for (size_t k = 0; k < draws.size(); ++k)
-    if (RuleOf(d, draws[k]).integer)
-      errors.Add(ErrorKind::kBadValue, spec.draws[k].loc,
-                 "cannot draw '" + spec.draws[k].name + "' from a distribution: it is a whole number "
-                 "(sweep it on a grid instead)");
-  errors.ThrowIfAny();
-  MeasureSet measures(d, spec.metrics);
-  std::vector<PortRef> log = measures.log();
-  if (!runs_dir.empty())
-    for (const PortRef& p : loaded.log_signals)
-      if (std::find(log.begin(), log.end(), p) == log.end()) log.push_back(p);
+}
 
-  SweepOutcome outcome;
-  for (const SweepAxis& a : spec.grid) outcome.parameter_columns.push_back(a.name);
-  // A whole parameter drawn at random gets one draw per entry.
-  struct Column { size_t draw; int index; };
-  std::vector<Column> draw_columns;
-  for (size_t k = 0; k < spec.draws.size(); ++k) {
-    const ParameterRef& r = draws[k];
-    const std::vector<double>& nominal = d.block(r.block).parameter(r.param).value;
-    if (r.index >= 0) {
-      draw_columns.push_back({k, r.index});
-      outcome.parameter_columns.push_back(spec.draws[k].name);
-    } else {
-      for (size_t i = 0; i < nominal.size(); ++i) {
-        draw_columns.push_back({k, static_cast<int>(i)});
-        outcome.parameter_columns.push_back(spec.draws[k].name + (nominal.size() > 1 ? "[" + std::to_string(i) + "]" : ""));
-      }
-    }
+// Writes each run's CSV into `dir`; a file that cannot be written does not
+// lose the run's metrics: the first failure is kept for the command.
+class RunSaver {
+ public:
+  RunSaver(std::string dir, SweepOutcome& outcome) : dir_(std::move(dir)), outcome_(outcome) {
+    if (dir_.empty()) return;
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    if (ec) throw WriteError(dir_, "cannot create the directory: " + ec.message());
   }
-  for (const Measure& m : spec.metrics) outcome.metric_names.push_back(m.name);
-  std::vector<int> seeded;  // blocks with a `seed` parameter: noise sources
-  for (int b = 0; b < d.num_blocks(); ++b)
-    if (d.block(b).FindParameter("seed") >= 0) seeded.push_back(b);
-
-  // A run's parameter values depend on its index only.
-  auto values_of = [&](size_t index, std::uint32_t run_seed) {
-    std::vector<double> v;
-    size_t rest = index;
-    std::vector<double> grid_values(spec.grid.size());
-    for (size_t a = spec.grid.size(); a-- > 0;) {
-      grid_values[a] = spec.grid[a].values[rest % spec.grid[a].values.size()];
-      rest /= spec.grid[a].values.size();
-    }
-    v = grid_values;
-    PortableRandom random(run_seed);
-    for (const Column& col : draw_columns) {
-      const SweepDraw& dr = spec.draws[col.draw];
-      const ParameterRef& r = draws[col.draw];
-      const double nominal = d.block(r.block).parameter(r.param).value.at(col.index);
-      double x = 0;
-      switch (dr.kind) {
-        case SweepDraw::Kind::kUniform: x = dr.a + (dr.b - dr.a) * random.Uniform(); break;
-        case SweepDraw::Kind::kNormal: x = dr.a + dr.b * random.Normal(); break;
-        case SweepDraw::Kind::kScaleUniform: x = nominal * (1 + dr.a + (dr.b - dr.a) * random.Uniform()); break;
-        case SweepDraw::Kind::kScaleNormal: x = nominal * (1 + dr.a + dr.b * random.Normal()); break;
-      }
-      v.push_back(x);
-    }
-    return v;
-  };
-  const size_t n = end - begin;
-  outcome.planned = n;
-  outcome.runs.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    SweepRun& run = outcome.runs[i];
-    run.index = begin + i;
-    run.seed = SeedForRun(spec.seed, run.index);
-    run.values = values_of(run.index, run.seed);
-  }
-  // Every value checked before the first run.
-  SweepValueCheck check(errors);
-  for (size_t k = 0; k < axes.size(); ++k) check.Grid(d, spec.grid[k], axes[k]);
-  for (size_t c = 0; c < draw_columns.size(); ++c) {
-    const size_t column = spec.grid.size() + c;
-    check.Column(RuleOf(d, draws[draw_columns[c].draw]), outcome.parameter_columns[column], "the draw of",
-                 spec.draws[draw_columns[c].draw].loc, outcome.runs,
-                 [&](const SweepRun& r) { return r.values[column]; });
-  }
-  if (spec.noise_per_run)
-    for (int b : seeded) {
-      const ParameterDecl& seed = d.block(b).parameter(d.block(b).FindParameter("seed"));
-      check.Column(seed.rule, d.block(b).name() + ".seed", "the noise seed", spec.noise_loc, outcome.runs,
-                   [&](const SweepRun& r) { return static_cast<double>(SeedForRun(r.seed, b)); });
-    }
-  errors.ThrowIfAny();
-
-  auto setup = [&](size_t index, Context& c) {
-    const SweepRun& run = outcome.runs[index - begin];
-    size_t k = 0;
-    for (; k < axes.size(); ++k) SetParameter(c, axes[k], run.values[k]);
-    for (const Column& col : draw_columns) {
-      ParameterRef r = draws[col.draw];
-      r.index = col.index;
-      SetParameter(c, r, run.values[k++]);
-    }
-    if (spec.noise_per_run)
-      for (int b : seeded)
-        c.SetParameterElement(b, d.block(b).FindParameter("seed"), 0, SeedForRun(run.seed, b));
-  };
-  // A run's CSV that cannot be written does not lose its metrics: the
-  // failure is kept for the command to report.
-  std::mutex save_mutex;
-  auto save = [&](size_t index, const MemorySink& sink) {
-    const std::string path = (fs::path(runs_dir) / ("run_" + std::to_string(index) + ".csv")).string();
+  void Save(size_t index, const MemorySink& sink) {
+    if (dir_.empty()) return;
+    const std::string path = (fs::path(dir_) / ("run_" + std::to_string(index) + ".csv")).string();
     try {
       CsvSink csv(path);
       csv.Begin(sink.columns());
@@ -389,37 +424,65 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
       }
       csv.Finish("");
     } catch (const WriteError& e) {
-      std::lock_guard<std::mutex> lock(save_mutex);
-      if (outcome.save_failures++ == 0) outcome.save_failure = e.what();
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (outcome_.save_failures++ == 0) outcome_.save_failure = e.what();
     }
-  };
+  }
+
+ private:
+  std::string dir_;
+  SweepOutcome& outcome_;
+  std::mutex mutex_;
+};
+
+// Interrupted runs are neither results nor failures: only the finished
+// ones are kept, and the outcome says which signal stopped the rest.
+void KeepFinished(SweepOutcome& outcome) {
+  const auto unfinished = std::remove_if(outcome.runs.begin(), outcome.runs.end(),
+                                         [](const SweepRun& r) { return r.outcome.interrupted; });
+  if (unfinished == outcome.runs.end()) return;
+  outcome.runs.erase(unfinished, outcome.runs.end());
+  outcome.interrupted = InterruptSignal() != 0 ? InterruptSignal() : SIGINT;
+}
+
+}  // namespace
+
+SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads, size_t begin,
+                      size_t end, bool progress, const std::string& runs_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  end = std::min(end, spec.runs);
+  CheckRange(spec, begin, end);
+  const SweepPlan plan(spec, registry, runs_dir);
+  SweepOutcome outcome;
+  plan.NameColumns(outcome);
+  const size_t n = end - begin;
+  outcome.planned = n;
+  outcome.runs.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    SweepRun& run = outcome.runs[i];
+    run.index = begin + i;
+    run.seed = SeedForRun(spec.seed, run.index);
+    run.values = plan.ValuesOf(run.index, run.seed);
+  }
+  plan.CheckValues(outcome);
+
+  RunSaver saver(runs_dir, outcome);
+  auto setup = [&](size_t index, Context& c) { plan.SetUp(outcome.runs[index - begin], c); };
   auto measure = [&](size_t index, const MemorySink& sink) {
-    std::vector<double> values = measures.Evaluate(sink);
-    if (!runs_dir.empty()) save(index, sink);
+    std::vector<double> values = plan.measures().Evaluate(sink);
+    saver.Save(index, sink);
     return values;
   };
-  if (!runs_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(runs_dir, ec);
-    if (ec) throw WriteError(runs_dir, "cannot create the directory: " + ec.message());
-  }
   BatchRunner::Options o;
   o.threads = threads;
-  o.simulation = loaded.options;
-  o.log = log;
-  BatchRunner runner(d, o);
+  o.simulation = plan.options();
+  o.log = plan.log();
+  BatchRunner runner(plan.diagram(), o);
   std::vector<RunOutcome> results =
       runner.Run(begin, end, setup, measure,
                  progress ? StderrProgress("sweep " + fs::path(spec.base.file).stem().string()) : nullptr);
   for (size_t i = 0; i < n; ++i) outcome.runs[i].outcome = std::move(results[i]);
-  // Interrupted runs are neither results nor failures: only the finished
-  // ones are kept.
-  const auto unfinished = std::remove_if(outcome.runs.begin(), outcome.runs.end(),
-                                         [](const SweepRun& r) { return r.outcome.interrupted; });
-  if (unfinished != outcome.runs.end()) {
-    outcome.runs.erase(unfinished, outcome.runs.end());
-    outcome.interrupted = InterruptSignal() != 0 ? InterruptSignal() : SIGINT;
-  }
+  KeepFinished(outcome);
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }

@@ -115,11 +115,9 @@ TestFile ParseTestFile(const std::string& path) {
         x.loc = entries[0].loc();
         auto kind = Kinds().find(x.kind);
         if (kind == Kinds().end()) {
-          std::string list;
-          for (const std::string& k : KindNames()) list += (list.empty() ? "" : ", ") + k;
           errors.Add(ErrorKind::kUnknownKey, x.loc,
                      "unknown expectation '" + x.kind + "'" + Suggestion(x.kind, KindNames()) +
-                         "; an expectation starts with one of: " + list);
+                         "; an expectation starts with one of: " + JoinNames(KindNames()));
           continue;
         }
         if (!entries[0].value.IsScalar()) {
@@ -135,11 +133,9 @@ TestFile ParseTestFile(const std::string& path) {
         for (size_t i = 1; i < entries.size(); ++i) {
           const RawEntry& f = entries[i];
           if (std::find(allowed.begin(), allowed.end(), f.key) == allowed.end()) {
-            std::string list;
-            for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
             errors.Add(ErrorKind::kUnknownKey, f.loc(),
                        "'" + x.kind + "' has no field '" + f.key + "'" + Suggestion(f.key, allowed) +
-                           "; its fields are: " + list);
+                           "; its fields are: " + JoinNames(allowed));
             continue;
           }
           x.fields.emplace(f.key, f);

@@ -106,7 +106,7 @@ class Reproduction {
   void Case3();
   void Experiment1();
   void Experiment2();
-  void WritePage(double seconds);
+  void WritePage();
 
   // A figure of stacked panels from one CSV; written under --out and copied
   // to --figures, where the page links it. Returns the Markdown image.
@@ -518,7 +518,7 @@ void Reproduction::Case2() {
              "chatter; the reproduction keeps the paper's sign. LADRC's mean RMS error, "
           << Fixed(err["ladrc"][0].mean / kDeg, 2) << "/" << Fixed(err["ladrc"][1].mean / kDeg, 2) << "/"
           << Fixed(err["ladrc"][2].mean / kDeg, 2)
-          << " deg, is a lag: its law u0 = omega_c^2 (r - z1) - 2 omega_c z2 (MODEL.md 3.8) has no "
+          << " deg, is a lag: its law u0 = omega_c^2 (r - z1) - 2 omega_c z2 (docs/paper_blocks.md#ladrc) has no "
              "feedforward of rdot and rddot, which a sine needs.\n\n";
   }
   page_ << fig8 << "\n" << fig9 << "\n" << fig_spread << "\n";
@@ -694,7 +694,7 @@ void Reproduction::Experiment2() {
         "peak error after each gust, deg: " + numbers + " (roll/yaw/pitch)");
 }
 
-void Reproduction::WritePage(double seconds) {
+void Reproduction::WritePage() {
   std::ofstream out(o_.results);
   out << "# Reproducing the paper: SMC-LESO against SMC-NESO and LADRC\n\n"
       << "This page is written by `make paper` (`examples/paper/reproduce.cc`); every number and verdict on it "
@@ -702,12 +702,9 @@ void Reproduction::WritePage(double seconds) {
          "gains of `diagrams/tuned/`) or `make paper` (tune afresh first).\n\n"
       << "- gains: " << (o_.tune ? "tuned in this run by the ABC search (`diagrams/tuning/*.tune.yaml`)"
                                  : "the shipped tuned gains, `diagrams/tuned/*.params.yaml`")
-      << "\n- runs: " << runs_ << " simulations"
-      << "\n- wall time of the whole reproduction on this machine (" << std::thread::hardware_concurrency()
-      << " cores, " << o_.threads << " threads): " << Fixed(seconds, 1) << " s"
-      << (o_.tune ? " (tuning " + Fixed(tune_seconds_, 1) + " s)" : std::string()) << "\n\n"
+      << "\n- runs: " << runs_ << " simulations (`make paper` prints its wall time)\n\n"
       << "## The paper's claims\n\n"
-      << "The paper's text is not in this repository. Its claims, as this project's issue and `MODEL.md` "
+      << "The paper's text is not in this repository. Its claims, as this project's issues "
          "relay them, are that SMC-LESO outperforms SMC-NESO and LADRC in tracking, in estimating the "
          "lumped disturbance, under inertia uncertainty and in the experiments (Table 2, the flight "
          "test); that the LESO rejects a large disturbance better and the NESO a small one; and that the "
@@ -728,8 +725,12 @@ int Reproduction::Main() {
   Experiment1();
   Experiment2();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  WritePage(seconds);
-  std::cout << "wrote " << o_.results << " (" << runs_ << " runs, " << Fixed(seconds, 1) << " s); CSVs and figures in "
+  WritePage();
+  // The wall time goes to the console, not into the committed page, so
+  // that a rerun that changes nothing leaves the tree clean.
+  std::cout << "wrote " << o_.results << " (" << runs_ << " runs, " << Fixed(seconds, 1) << " s on "
+            << std::thread::hardware_concurrency() << " cores, " << o_.threads << " threads"
+            << (o_.tune ? ", tuning " + Fixed(tune_seconds_, 1) + " s" : std::string()) << "); CSVs and figures in "
             << o_.out << "\n";
   return 0;
 }

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <string>
 
-#include "bench/hand_written_fig3.h"
+#include "blockflow/bench/hand_written_fig3.h"
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/log_sink.h"

@@ -14,7 +14,7 @@ namespace {
 using testing::Column;
 using testing::Simulate;
 
-// MODEL.md 3.8, written out independently of the block.
+// docs/paper_blocks.md#ladrc, written out independently of the block.
 double LadrcLaw(double omega_c, double b, const double* z, double r) {
   const double u0 = omega_c * omega_c * (r - z[0]) - 2.0 * omega_c * z[1];
   return (u0 - z[2]) / b;

@@ -93,7 +93,7 @@ Eigen::Vector3d TriplePoleAt(double pole) {
   return {-3.0 * pole, 3.0 * pole * pole, -pole * pole * pole};
 }
 
-// The current estimator of MODEL.md 3.4, written out independently of the
+// The current estimator of docs/paper_blocks.md#leso, written out independently of the
 // block.
 struct HandEstimator {
   HandEstimator(double omega_o, double b, double t) : b(b), t(t) {
@@ -370,7 +370,7 @@ connections:
 
 // The canonical diagram's loop: the estimate drives a law (direct
 // feedthrough) whose output is the observer's input `wire_into` ("u", as in
-// MODEL.md 4, or "y"); the other input is a constant.
+// docs/paper_blocks.md#figure-3, or "y"); the other input is a constant.
 std::string LoopDiagram(const std::string& mode, const std::string& wire_into) {
   return R"(
 file_format: 1

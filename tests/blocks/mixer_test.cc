@@ -26,7 +26,7 @@ using Vec = std::vector<double>;
 // Table 1.
 constexpr double kL = 0.2, kThrust = 2.5e-5, kMoment = 1.2e-6, kMass = 1.923, kG = 9.8;
 
-// The allocation matrix of MODEL.md 3.2: U = M w.
+// The allocation matrix of docs/paper_blocks.md#mixer: U = M w.
 Eigen::Matrix4d Allocation() {
   const double lk = kL * kThrust;
   Eigen::Matrix4d m;

@@ -23,7 +23,7 @@ using testing::Simulate;
 
 constexpr double kB = 1.0 / 0.094;
 
-// The paper's NESO (MODEL.md 4): beta = [120, 480, 2025], alpha1 = 0.5,
+// The paper's NESO (docs/paper_blocks.md#figure-3): beta = [120, 480, 2025], alpha1 = 0.5,
 // alpha2 = 0.25, delta = 0.01, b0 = b.
 NesoParameters PaperGains() {
   NesoParameters p;

@@ -14,7 +14,7 @@ namespace {
 using testing::Column;
 using testing::Simulate;
 
-// MODEL.md 3.7, written out independently of the block.
+// docs/paper_blocks.md#smc_neso, written out independently of the block.
 double SlidingVariable(double c, const double* z, double r, double rdot) {
   return c * (z[0] - r) + (z[1] - rdot);
 }

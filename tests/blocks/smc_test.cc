@@ -18,7 +18,7 @@ using testing::FindDiagnostic;
 using testing::LoadError;
 using testing::Simulate;
 
-// MODEL.md 3.6, written out independently of the block.
+// docs/paper_blocks.md#smc, written out independently of the block.
 double Sign(double s) { return s > 0 ? 1.0 : (s < 0 ? -1.0 : 0.0); }
 double SlidingVariable(double k, double z1, double z2, double r, double rdot) {
   return k * (z1 - r) + (z2 - rdot);

@@ -53,7 +53,7 @@ TEST(StepTest, StepSwitchesAtItsTimePerChannel) {
 }
 
 TEST(StepTest, StepTimeWithinCoincidenceToleranceCountsAsReached) {
-  // MODEL.md 1: times within 1e-12 * max(1, |t|) are one major step.
+  // docs/semantics.md: times within 1e-12 * max(1, |t|) are one major step.
   BlockHarness h(MakeStep({0.3}, {0.0}, {1.0}));
   h.SetTime(0.1 + 0.2);  // 0.30000000000000004
   EXPECT_EQ(h.Output("y")[0], 1.0);

@@ -250,3 +250,23 @@ add_test(NAME cli.run_on_a_small_disk_keeps_whole_rows COMMAND bash -c
          "trap '' XFSZ; ulimit -f 200; rm -f ${OUT}/small_disk.csv; ${EXPECT} 1 '^error: could not write ${OUT}/small_disk\\.csv: File too large$' -- ${CLI} run ${HERE}/long_run.yaml --t-end 100 --out ${OUT}/small_disk.csv --quiet || exit 1; [ \"$(tail -c 1 ${OUT}/small_disk.csv | od -An -c | tr -d ' ')\" = '\\n' ] || { echo 'the log ends inside a row'; tail -c 100 ${OUT}/small_disk.csv; exit 1; }; ! awk -F, 'NR > 1 && NF != 3' ${OUT}/small_disk.csv | grep -q .")
 add_test(NAME cli.sweep_on_a_small_disk_fails COMMAND bash -c
          "trap '' XFSZ; ulimit -f 1; ${EXPECT} 1 'could not write ${OUT}/small_disk\\.summary\\.csv: File too large' -- ${CLI} sweep ${STUDY}/monte_carlo.sweep.yaml --out ${OUT}/small_disk.summary.csv -q")
+# One source per fact: the block reference (docs/blocks.md) is generated
+# from the descriptors and the solver options' table, and kept current.
+add_test(NAME cli.blocks_markdown_is_current COMMAND bash -c
+         "diff <(${CLI} blocks --markdown) ${CMAKE_SOURCE_DIR}/docs/blocks.md > /dev/null || { echo 'docs/blocks.md is stale: run build/bin/blockflow blocks --markdown > docs/blocks.md'; exit 1; }")
+cli_test(solvers_lists_the_options 0 "^ +rtol +cvode +number +- +1e-06 +> 0 +relative tolerance$" "^ +h +ode4 +number +s +0\\.001 "
+         -- ${CLI} solvers)
+cli_test(set_a_solver_option 0 "^t,ref_hold" -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet
+         --set solver.type=ode4 --set solver.h=1e-3)
+cli_test(set_an_unknown_solver_option 2 "unknown solver option 'rtoll' \\(did you mean 'rtol'\\?\\); options: type, method"
+         -- ${CLI} check ${DIAGRAMS}/mixed_rate_servo.yaml --set solver.rtoll=1)
+cli_test(set_a_solver_option_out_of_range 2 "solver rtol: must be > 0, got -1"
+         -- ${CLI} check ${DIAGRAMS}/mixed_rate_servo.yaml --set solver.rtol=-1)
+# run --log chooses what is logged.
+cli_test(run_log_chooses_the_signals 0 "^t,angle\\.y\\[0\\],law\\.y\\[0\\]$"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet --log angle.y --log law.y)
+cli_test(run_log_of_an_unknown_port 2 "--log angle\\.z: error\\[unknown-port\\]: cannot log 'angle\\.z': block 'angle' \\(integrator\\) has no output 'z' \\(did you mean 'y'\\?\\)"
+         -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --log angle.z)
+# A column that does not exist: those that do are listed.
+cli_test(stats_lists_the_columns 2 "no column 'a\\.z'; the columns are: a\\.y\\[0\\], a\\.y\\[1\\]"
+         -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.z)

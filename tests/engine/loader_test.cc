@@ -1,5 +1,5 @@
 // The YAML loader and the builder's checks: every error kind, cited at its
-// file:line:column, and the conventions of FORMAT.md that must load.
+// file:line:column, and the conventions of docs/format.md that must load.
 #include "blockflow/engine/load/loader.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The solver restarts at a major step only when a held output changed
-// there (MODEL.md 1 allows skipping the restart otherwise), unless the
+// there (docs/semantics.md allows skipping the restart otherwise), unless the
 // diagram asks for `restart: always`.
 #include <gtest/gtest.h>
 

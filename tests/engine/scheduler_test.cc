@@ -1,4 +1,4 @@
-// The scheduler of MODEL.md section 1, end to end: YAML diagrams loaded with
+// The scheduler of docs/semantics.md, end to end: YAML diagrams loaded with
 // LoadDiagramFromString, run by the Simulator into a MemorySink, compared
 // with closed forms and with independent computations (hit times from
 // integers, the exact ZOH discretisation by the matrix exponential).
@@ -294,7 +294,7 @@ log: [ramp.y, z2.y, z5.y]
 }
 
 // ---------------------------------------------------------------------------
-// The order of a major step (MODEL.md 1, steps 1-4).
+// The order of a major step (docs/semantics.md, steps 1-4).
 
 TEST(SchedulerTest, OffsetBlocksHoldTheirInitialOutputUntilTheirFirstHit) {
   // ramp = 5 + t. `late` and `dly` run at 0.1 s with offset 0.035; `fast`
@@ -462,7 +462,7 @@ double ServoError(const RunResult& run) {
     EXPECT_EQ(run.sink.times()[r], static_cast<double>(r) * kTs);
     const double x1 = run.At(r, "x1.y[0]"), x2 = run.At(r, "x2.y[0]");
     const double u = run.At(r, "law.y[0]");
-    // MODEL.md 1, steps 1-2: the u logged at t_k is computed from the x at
+    // docs/semantics.md, steps 1-2: the u logged at t_k is computed from the x at
     // t_k (not t_k-1).
     EXPECT_DOUBLE_EQ(u, -(kK1 * x1) - (kK2 * x2)) << "t = " << run.sink.times()[r];
     const double u_exact = -(k * x)(0);

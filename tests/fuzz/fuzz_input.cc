@@ -1,4 +1,4 @@
-#include "tests/fuzz/fuzz_input.h"
+#include "blockflow/tests/fuzz/fuzz_input.h"
 
 #include <algorithm>
 

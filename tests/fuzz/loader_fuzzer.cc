@@ -8,7 +8,7 @@
 #include <string>
 
 #include "blockflow/blocks/register.h"
-#include "tests/fuzz/fuzz_input.h"
+#include "blockflow/tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const blockflow::BlockRegistry registry = blockflow::BuiltinBlockRegistry();

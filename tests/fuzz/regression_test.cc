@@ -17,7 +17,7 @@
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/diagnostics.h"
 #include "blockflow/engine/load/loader.h"
-#include "tests/fuzz/fuzz_input.h"
+#include "blockflow/tests/fuzz/fuzz_input.h"
 
 namespace blockflow::fuzz {
 namespace {

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# check_rooms.sh SOURCE_DIR: fails when an include runs against the rooms of
+# docs/layout.md (a room may include only the rooms it lists).
+set -u
+cd "$1"
+status=0
+# room, then the prefixes it may include (besides itself, std and deps).
+check() {
+  local room=$1; shift
+  local allowed="$*"
+  while IFS= read -r line; do
+    file=${line%%:*}
+    inc=$(sed -E 's/.*#include "blockflow\/([^"]+)".*/\1/' <<<"$line")
+    ok=0
+    for a in $allowed; do [[ $inc == $a* ]] && ok=1; done
+    if [ $ok = 0 ]; then echo "$file includes $inc, which $room may not (docs/layout.md)"; status=1; fi
+  done < <(grep -Hn '#include "blockflow/' $(find "$room" -maxdepth 1 -name '*.h' -o -maxdepth 1 -name '*.cc'))
+}
+# engine/ itself: only engine/*.h (not its sub-rooms) and solvers/.
+core_headers=$(cd engine && ls *.h | sed 's|^|engine/|')
+check engine $core_headers solvers/
+check engine/load engine/load/ $core_headers solvers/
+check engine/study engine/study/ engine/load/ $core_headers solvers/
+check engine/tools engine/tools/ engine/study/ engine/load/ $core_headers solvers/
+check solvers solvers/ engine/constraint.h
+for family in blocks/*/; do check "${family%/}" blocks/ $core_headers solvers/; done
+[ $status = 0 ] && echo "every include keeps to the rooms"
+exit $status
