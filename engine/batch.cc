@@ -69,6 +69,7 @@ BatchRunner::BatchRunner(const Diagram& diagram, Options options)
 std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& setup,
                                          const Measure& measure, const Progress& progress) const {
   if (end < begin) throw std::invalid_argument("a run range ends before it begins");
+  const InterruptibleScope interruptible;  // Ctrl-C stops handing out runs
   const size_t total = end - begin;
   std::vector<RunOutcome> results(total);
   std::atomic<size_t> next{0}, done{0};

@@ -821,6 +821,8 @@ std::string DiagramTestReport::InterruptMessage() const {
 
 DiagramTestReport RunDiagramTests(const std::vector<std::string>& files, const BlockRegistry& registry,
                                   const DiagramTestOptions& options, std::ostream& os, std::ostream& err) {
+  // Ctrl-C ends the file being run; the files before it are reported.
+  const InterruptibleScope interruptible;
   DiagramTestReport report;
   report.files = files.size();
   for (const std::string& file : files) {

@@ -13,10 +13,20 @@ namespace {
 std::atomic<int> pending{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
+// How many InterruptibleScopes are open.
+std::atomic<int> interruptible{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
 extern "C" void OnSignal(int signal) {
-  pending.store(signal, std::memory_order_relaxed);
   // The next one of the same kind ends the program, as usual.
   std::signal(signal, SIG_DFL);
+  // Nothing is running that would look at the record: end now (signal and
+  // raise are async-signal-safe).
+  if (interruptible.load(std::memory_order_relaxed) == 0) {
+    std::raise(signal);
+    return;
+  }
+  pending.store(signal, std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -29,6 +39,9 @@ void InstallInterruptHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
+
+InterruptibleScope::InterruptibleScope() { interruptible.fetch_add(1, std::memory_order_relaxed); }
+InterruptibleScope::~InterruptibleScope() { interruptible.fetch_sub(1, std::memory_order_relaxed); }
 
 void RequestInterrupt(int signal) { pending.store(signal, std::memory_order_relaxed); }
 

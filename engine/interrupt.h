@@ -15,7 +15,22 @@
 namespace blockflow {
 
 // Installs the handlers of SIGINT and SIGTERM (the program does, once).
+// A signal is only recorded while an InterruptibleScope is open (a run, a
+// batch, a search, a test file): there it is honoured at the next major
+// step. Anywhere else (loading a file, writing one) nothing would look at
+// the record, so the signal ends the program at once, as it would without
+// a handler.
 void InstallInterruptHandlers();
+
+// While one lives, SIGINT and SIGTERM are recorded for the scheduler to
+// honour (see above). Scopes nest and may live on several threads.
+class InterruptibleScope {
+ public:
+  InterruptibleScope();
+  ~InterruptibleScope();
+  InterruptibleScope(const InterruptibleScope&) = delete;
+  InterruptibleScope& operator=(const InterruptibleScope&) = delete;
+};
 
 // Records a request to stop, as the handlers do; tests call it directly.
 void RequestInterrupt(int signal);

@@ -409,6 +409,7 @@ bool Simulator::StepOnce() {
 }
 
 void Simulator::Run() {
+  const InterruptibleScope interruptible;  // Ctrl-C ends the run at a major step
   Initialize();
   while (StepOnce()) {
   }

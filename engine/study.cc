@@ -504,6 +504,8 @@ bool TuneOutcome::nothing_found() const {
 TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int threads, bool progress) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Evaluator> scenarios = Prepare(spec, registry, threads);
+  // Ctrl-C ends the search after the runs in progress, between batches too.
+  const InterruptibleScope interruptible;
   TuneOutcome outcome;
   outcome.threads = scenarios[0].runner->threads();
   const Diagram& first = *scenarios[0].loaded.diagram;

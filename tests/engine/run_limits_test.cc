@@ -2,6 +2,8 @@
 // constant sources, parameter rules), what it always writes (the row at
 // t_end), and how it stops on request (engine/interrupt.h).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <csignal>
@@ -224,6 +226,42 @@ TEST(RunLimitsTest, ABatchWithProgressReportingEndsWhenItIsInterrupted) {
   for (const RunOutcome& r : runs) interrupted += r.interrupted;
   EXPECT_GE(interrupted, 40u);
   EXPECT_GE(reports, 1);
+}
+
+// Outside a run (loading, writing) nothing looks at the record of a
+// signal, so the handler ends the program as if it had none; inside one
+// the signal is recorded for the scheduler. Each case in a child process.
+int ChildStatus(bool in_scope, int signal) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    InstallInterruptHandlers();
+    if (in_scope) {
+      InterruptibleScope scope;
+      raise(signal);
+      _exit(InterruptSignal() == signal ? 42 : 1);
+    }
+    raise(signal);
+    _exit(0);  // not reached when the signal ends the program
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(RunLimitsTest, ASignalOutsideARunEndsTheProgramAtOnce) {
+  for (int signal : {SIGINT, SIGTERM}) {
+    const int status = ChildStatus(/* in_scope = */ false, signal);
+    EXPECT_TRUE(WIFSIGNALED(status)) << signal;
+    if (WIFSIGNALED(status)) EXPECT_EQ(WTERMSIG(status), signal);
+  }
+}
+
+TEST(RunLimitsTest, ASignalInsideARunIsRecordedForTheScheduler) {
+  for (int signal : {SIGINT, SIGTERM}) {
+    const int status = ChildStatus(/* in_scope = */ true, signal);
+    ASSERT_TRUE(WIFEXITED(status)) << signal;
+    EXPECT_EQ(WEXITSTATUS(status), 42) << signal;
+  }
 }
 
 }  // namespace
