@@ -943,7 +943,10 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   // its inputs:/outputs: entry (the cause), and the wires through it are
   // not reported again at the parent's connections.
   std::set<std::string> bad_exposed;  // "block.port"
-  for (const auto& [id, exposure] : flat.subsystems) {
+  for (const auto& subsystem : flat.subsystems) {
+    // Named, not a structured binding: clang before 16 cannot capture one.
+    const std::string& id = subsystem.first;
+    const auto& exposure = subsystem.second;
     auto check = [&](const std::string& name, const Endpoint& e, bool input, const SourceLoc& loc) {
       const blockflow::Block* b = builder.FindBlock(e.block);
       if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
