@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "engine/diagnostics.h"
 #include "engine/files.h"
 #include "engine/sample_time.h"
 
@@ -93,6 +94,20 @@ int CsvTable::Find(const std::string& name) const {
   for (size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return static_cast<int>(i);
   return -1;
+}
+
+std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, const std::string& file) {
+  if (int c = table.Find(signal); c > 0) return {c};
+  std::vector<int> cols;
+  for (size_t i = 1; i < table.columns.size(); ++i)
+    if (table.columns[i].rfind(signal + "[", 0) == 0) cols.push_back(static_cast<int>(i));
+  if (cols.empty()) {
+    std::vector<std::string> names(table.columns.begin() + 1, table.columns.end());
+    std::string close = ClosestName(signal, names);
+    throw InputError(ErrorKind::kUnknownPort, SourceLoc{file},
+                     "no column '" + signal + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+  }
+  return cols;
 }
 
 namespace {

@@ -57,6 +57,13 @@ struct CsvTable {
   int Find(const std::string& name) const;
 };
 
+// The columns of `table` that `signal` names, as `blockflow stats` and
+// `blockflow plot` read them: the column of that name, or every
+// "signal[i]" (all the channels of a port); never the time column. Throws
+// InputError (kUnknownPort, citing `file`, with the closest name) when it
+// names none.
+std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, const std::string& file);
+
 // The most bytes ReadCsv reads.
 constexpr size_t kMaxCsvBytes = size_t{2} << 30;
 

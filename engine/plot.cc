@@ -28,21 +28,6 @@ std::string ReadWhole(const std::string& path) {
   return ss.str();
 }
 
-// The columns a signal names in a table: itself, or every "signal[i]".
-std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, const std::string& file) {
-  if (int c = table.Find(signal); c > 0) return {c};
-  std::vector<int> cols;
-  for (size_t i = 1; i < table.columns.size(); ++i)
-    if (table.columns[i].rfind(signal + "[", 0) == 0) cols.push_back(static_cast<int>(i));
-  if (cols.empty()) {
-    std::vector<std::string> names(table.columns.begin() + 1, table.columns.end());
-    std::string close = ClosestName(signal, names);
-    throw InputError(ErrorKind::kUnknownPort, SourceLoc{file},
-                     "no column '" + signal + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"));
-  }
-  return cols;
-}
-
 }  // namespace
 
 void Plot(const PlotRequest& r) {

@@ -154,22 +154,8 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
               << " has no line end (its writer was stopped in the middle of it); it was not read\n";
   // Expand each signal to its columns.
   std::vector<int> columns;
-  for (const std::string& s : args.signals) {
-    int c = table.Find(s);
-    if (c > 0) {
-      columns.push_back(c);
-      continue;
-    }
-    size_t before = columns.size();
-    for (size_t i = 1; i < table.columns.size(); ++i)
-      if (table.columns[i].rfind(s + "[", 0) == 0) columns.push_back(static_cast<int>(i));
-    if (columns.size() == before) {
-      std::vector<std::string> names(table.columns.begin() + 1, table.columns.end());
-      std::string close = ClosestName(s, names);
-      throw InputError(ErrorKind::kUnknownPort, where,
-                       "no column '" + s + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"));
-    }
-  }
+  for (const std::string& s : args.signals)
+    for (int c : ColumnsOf(table, s, args.csv)) columns.push_back(c);
   if (!args.minus.empty() && args.minus.size() != 1 && args.minus.size() != columns.size())
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--minus"},
                      "give one --minus, or one per column (" + std::to_string(columns.size()) + ")");
