@@ -4,7 +4,8 @@
 #   make test   installs what is missing, builds, runs the whole suite
 # and two checked builds, each in a directory of its own:
 #   make test-sanitize  the whole suite under AddressSanitizer and UBSan (build-sanitize/)
-#   make fuzz           fuzzes the loader for FUZZ_SECONDS with libFuzzer (build-fuzz/)
+#   make fuzz           runs each fuzzer for FUZZ_SECONDS with libFuzzer (build-fuzz/;
+#                       FUZZER=name runs one: loader, overlay, sweep, tune, test_file, csv)
 # and the paper's reproduction:
 #   make paper [TUNE=0] cases 1-3 and the experiments, out/paper/ and docs/RESULTS.md
 BUILD ?= build
@@ -20,6 +21,9 @@ FUZZ_PACKAGES = clang libclang-rt-14-dev
 BUILD_SANITIZE ?= build-sanitize
 BUILD_FUZZ ?= build-fuzz
 FUZZ_SECONDS ?= 60
+# The fuzzers of tests/fuzz (tests/fuzz/README.md), run one after another.
+FUZZERS = loader overlay sweep tune test_file csv
+FUZZER ?= $(FUZZERS)
 FUZZ_MAX_LEN ?= 8192
 FUZZ_TIMEOUT ?= 10
 FUZZ_RSS_MB ?= 2048
@@ -95,31 +99,20 @@ test-sanitize: deps
 	cmake --build $(BUILD_SANITIZE) -j $(JOBS)
 	cd $(BUILD_SANITIZE) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
 
-# Fuzzes the loader (tests/fuzz/loader_fuzzer.cc) for FUZZ_SECONDS. The
-# corpus grows in build-fuzz/corpus, seeded with every shipped diagram;
-# a failing input is written to build-fuzz/crashes/ and fails the target.
-# Subsystem files are looked up from diagrams/, where the fuzzer runs (with
-# no standard input, which an input could name as a subsystem file).
+# Runs each fuzzer of tests/fuzz (FUZZER=name: that one) for FUZZ_SECONDS,
+# one after another (tests/fuzz/fuzz.sh): the loader, overlays, sweep, tune
+# and test files, the CSV reader of stats and plot. Each corpus grows in
+# build-fuzz, seeded with the repository's files of its kind; a failing
+# input is written to build-fuzz/crashes/ and fails the target (after the
+# other fuzzers have run).
 fuzz: fuzz-deps
 	@test -f $(BUILD_FUZZ)/build.ninja || cmake -S . -B $(BUILD_FUZZ) -G Ninja \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DBLOCKFLOW_FUZZ=ON
-	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target loader_fuzzer
-	@mkdir -p $(BUILD_FUZZ)/corpus $(BUILD_FUZZ)/crashes $(BUILD_FUZZ)/seeds
-	@for f in $$(find diagrams examples tests -name '*.yaml') tests/fuzz/regressions/*; do \
-	  if [ -f "$$f" ]; then cp "$$f" $(BUILD_FUZZ)/seeds/$$(echo "$$f" | tr / _); fi; \
-	done
-	@echo "fuzzing for $(FUZZ_SECONDS) s; the log is $(BUILD_FUZZ)/fuzz.log"
-	@root=$$(pwd); out=$$root/$(BUILD_FUZZ); cd diagrams && \
-	$(SANITIZER_ENV) $$out/bin/loader_fuzzer $$out/corpus $$out/seeds \
-	  -dict=$$root/tests/fuzz/yaml.dict -max_total_time=$(FUZZ_SECONDS) \
-	  -max_len=$(FUZZ_MAX_LEN) -timeout=$(FUZZ_TIMEOUT) -rss_limit_mb=$(FUZZ_RSS_MB) \
-	  -artifact_prefix=$$out/crashes/ -print_final_stats=1 < /dev/null > $$out/fuzz.log 2>&1; \
-	status=$$?; \
-	if [ $$status != 0 ]; then tail -n 60 $$out/fuzz.log; fi; \
-	grep -E '^Done [0-9]+ runs' $$out/fuzz.log; \
-	sed -n 's/^stat::number_of_executed_units: */executions: /p' $$out/fuzz.log; \
-	echo "corpus: $$(ls $$out/corpus | wc -l) inputs"; \
-	exit $$status
+	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target $(addsuffix _fuzzer,$(FUZZER))
+	@status=0; for name in $(FUZZER); do \
+	  $(SANITIZER_ENV) BUILD_FUZZ=$(BUILD_FUZZ) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_MAX_LEN=$(FUZZ_MAX_LEN) \
+	    FUZZ_TIMEOUT=$(FUZZ_TIMEOUT) FUZZ_RSS_MB=$(FUZZ_RSS_MB) sh tests/fuzz/fuzz.sh $$name || status=1; \
+	done; exit $$status
 
 clean:
 	rm -rf $(BUILD) out

@@ -1,9 +1,12 @@
-// Every input in tests/fuzz/regressions/ once made the loader fuzzer fail
-// (a crash, a sanitizer report, an exception of the wrong type, a timeout
-// or running out of memory).
-// Each is replayed through the same harness as the fuzzer: it must load and
-// run briefly, or end in an InputError or a SimulationError; and loaded from
-// its file as the command line does, it must load or end in an InputError.
+// Every input in tests/fuzz/regressions/ once made a fuzzer fail (a crash,
+// a sanitizer report, an exception of the wrong type, a timeout or running
+// out of memory): the loader's in the directory itself, each other
+// fuzzer's in the subdirectory of its name (overlay/, sweep/, tune/,
+// test_file/, csv/).
+// Each is replayed through the same harness as its fuzzer: it must end in
+// one of the outcomes of fuzz_input.h, never in another exception. A loader
+// input is also loaded from its file as the command line does: it must load
+// or end in an InputError.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,11 +27,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> RegressionFiles() {
-  std::vector<std::string> files;
-  for (const fs::directory_entry& e : fs::directory_iterator(BLOCKFLOW_FUZZ_REGRESSIONS))
-    if (e.is_regular_file()) files.push_back(e.path().filename().string());
-  std::sort(files.begin(), files.end());
+// One regression input: the fuzzer that found it, and its file.
+struct Regression {
+  std::string target;
+  fs::path file;
+};
+
+void PrintTo(const Regression& r, std::ostream* os) { *os << r.target << ": " << r.file.string(); }
+
+std::vector<Regression> RegressionFiles() {
+  std::vector<Regression> files;
+  for (const Target& target : Targets()) {
+    const std::string name = target.name;
+    const fs::path dir = fs::path(BLOCKFLOW_FUZZ_REGRESSIONS) / (name == "loader" ? "" : name);
+    if (!fs::is_directory(dir)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+      if (e.is_regular_file()) files.push_back({name, e.path()});
+  }
+  std::sort(files.begin(), files.end(),
+            [](const Regression& a, const Regression& b) { return a.file < b.file; });
   return files;
 }
 
@@ -39,7 +56,7 @@ std::string ReadFile(const fs::path& path) {
   return ss.str();
 }
 
-class FuzzRegressionTest : public testing::TestWithParam<std::string> {};
+class FuzzRegressionTest : public testing::TestWithParam<Regression> {};
 
 const BlockRegistry& Registry() {
   static const BlockRegistry registry = BuiltinBlockRegistry();
@@ -48,34 +65,46 @@ const BlockRegistry& Registry() {
 
 // As the fuzzer ran it. A case that was a timeout is caught by ctest's
 // TIMEOUT.
-TEST_P(FuzzRegressionTest, LoadsAndRunsOrFailsWithAnInputOrSimulationError) {
-  const std::string text = ReadFile(fs::path(BLOCKFLOW_FUZZ_REGRESSIONS) / GetParam());
-  ASSERT_FALSE(text.empty()) << GetParam();
-  EXPECT_NO_THROW(LoadAndRun(text, Registry()));
+TEST_P(FuzzRegressionTest, EndsInAnOutcomeOfItsHarness) {
+  const std::string text = ReadFile(GetParam().file);
+  ASSERT_FALSE(text.empty()) << GetParam().file;
+  EXPECT_NO_THROW(FindTarget(GetParam().target).run(text, Registry()));
 }
 
-// As `blockflow check` reads it: from its file, whose lines the report of
-// its problems quotes.
-TEST_P(FuzzRegressionTest, LoadsFromItsFileOrFailsWithAnInputError) {
-  const std::string path = (fs::path(BLOCKFLOW_FUZZ_REGRESSIONS) / GetParam()).string();
+// As `blockflow check` reads a diagram: from its file, whose lines the
+// report of its problems quotes.
+class FuzzLoaderFileTest : public testing::TestWithParam<Regression> {};
+
+TEST_P(FuzzLoaderFileTest, LoadsFromItsFileOrFailsWithAnInputError) {
   EXPECT_NO_THROW({
     try {
-      LoadDiagram(path, Registry());
+      LoadDiagram(GetParam().file.string(), Registry());
     } catch (const InputError& e) {
       EXPECT_FALSE(e.diagnostics().empty());
     }
   });
 }
 
-std::string TestName(const testing::TestParamInfo<std::string>& info) {
-  std::string name = info.param;
+// "mux_total_width_yaml" for the loader, "sweep_grid_count_yaml" for the
+// sweep fuzzer.
+std::string TestName(const testing::TestParamInfo<Regression>& info) {
+  std::string name = info.param.file.filename().string();
+  if (info.param.target != "loader") name = info.param.target + "_" + name;
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return name;
 }
 
+std::vector<Regression> LoaderRegressionFiles() {
+  std::vector<Regression> files = RegressionFiles();
+  std::erase_if(files, [](const Regression& r) { return r.target != "loader"; });
+  return files;
+}
+
 INSTANTIATE_TEST_SUITE_P(Regressions, FuzzRegressionTest, testing::ValuesIn(RegressionFiles()),
                          TestName);
+INSTANTIATE_TEST_SUITE_P(Regressions, FuzzLoaderFileTest,
+                         testing::ValuesIn(LoaderRegressionFiles()), TestName);
 
 }  // namespace
 }  // namespace blockflow::fuzz
