@@ -4,6 +4,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -47,20 +48,78 @@ SourceLoc LocOfMark(const std::string& file, const YAML::Mark& m) {
   return m.line >= 0 ? SourceLoc{file, m.line + 1, m.column + 1} : SourceLoc{file};
 }
 
+// Where a document's root starts, and whether the document is empty.
+class DocumentRoot final : public YAML::EventHandler {
+ public:
+  bool found = false, empty = false;
+  YAML::Mark mark = YAML::Mark::null_mark();
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Root(m, true); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Root(m, false); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override { Root(m, false); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override { Root(m, false); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override { Root(m, false); }
+  void OnMapEnd() override {}
+
+ private:
+  void Root(const YAML::Mark& m, bool null) {
+    if (found) return;
+    found = true;
+    empty = null;
+    mark = m;
+  }
+};
+
+// The parser is stuck: an empty document reported where the one before it
+// began, nothing consumed in between.
+bool Stuck(const DocumentRoot& before, const DocumentRoot& next) {
+  return before.empty && next.empty && before.mark.pos == next.mark.pos;
+}
+
 // Parses YAML text; a syntax error is reported at its place in `label`.
 // A file holds one document: a second one ("---" and more) is an error, not
 // silently dropped.
+//
+// The documents are counted from the parser's events before the first is
+// loaded, because yaml-cpp 0.7's LoadAll never returns on a text where a
+// token that cannot start a value (a ',') stands where a document should
+// begin: its parser reports an empty document there without consuming the
+// token, and again, each time allocating a node (yaml-cpp issue 1040, fixed
+// in 0.9). Counted here, such an empty document reported twice at one
+// place is the syntax error it is.
 bool ParseText(const std::string& text, const std::string& label, YAML::Node* root,
                DiagnosticList& errors) {
   try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, documents[1].Mark()),
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentRoot first, second, third;
+    if (!parser.HandleNextDocument(first)) {
+      *root = YAML::Node();
+      return true;
+    }
+    if (parser.HandleNextDocument(second)) {
+      const bool stuck_at_first = Stuck(first, second);
+      if (stuck_at_first || (parser.HandleNextDocument(third) && Stuck(second, third))) {
+        const YAML::Mark& at = stuck_at_first ? first.mark : second.mark;
+        const size_t pos = static_cast<size_t>(std::max(at.pos, 0));
+        errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, at),
+                   pos < text.size() && std::isprint(static_cast<unsigned char>(text[pos]))
+                       ? std::string("YAML syntax: a value cannot start with '") + text[pos] + "'"
+                       : std::string("YAML syntax: a value cannot start here"));
+        return false;
+      }
+      errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, second.mark),
                  "a second YAML document in the file: a blockflow file is one document (remove "
                  "the '---' and what follows, or make it a file of its own)");
       return false;
     }
-    *root = documents.empty() ? YAML::Node() : documents[0];
+    *root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     // Parse again, events only, to find the innermost opening; the parser
     // stops at the same depth, so this is bounded too.

@@ -145,6 +145,21 @@ TEST(LoaderLimitsTest, ASecondDocumentInAnOverlayIsAnError) {
   EXPECT_NE(std::string(e.what()).find("a second YAML document"), std::string::npos) << e.what();
 }
 
+// yaml-cpp 0.7 reads an empty document at a ',' that stands where a value
+// should start, consumes nothing, and does so again: a load that never
+// ended, taking memory all the while (found by the test-file fuzzer).
+TEST(LoaderLimitsTest, ACommaWhereAValueShouldStartIsASyntaxErrorNotALoadThatNeverEnds) {
+  TemporaryDirectory dir("blockflow_loader_limits");
+  Spit(dir.File("first.yaml"), "  ,a:\n  - b\n");
+  Spit(dir.File("later.yaml"), "# no value before it\n, file_format: 1\n");
+  for (const auto& [file, line] : {std::pair{"first.yaml", 1}, std::pair{"later.yaml", 2}}) {
+    InputError e = LoadFails(dir.File(file));
+    ASSERT_TRUE(e.Has(ErrorKind::kYamlSyntax)) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].loc.line, line) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a value cannot start with ','"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LoaderLimitsTest, AnOverlayOfAnotherFormatOrWithKeysItCannotHonourIsAnError) {
   TemporaryDirectory dir("blockflow_loader_limits");
   Spit(dir.File("d.yaml"), "file_format: 1\nblocks:\n  one: {type: constant, value: 1}\n");
