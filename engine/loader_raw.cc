@@ -83,8 +83,8 @@ bool Stuck(const DocumentRoot& before, const DocumentRoot& next) {
 }
 
 // Parses YAML text; a syntax error is reported at its place in `label`.
-// A file holds one document: a second one ("---" and more) is an error, not
-// silently dropped.
+// A file (or a --set value: `whole` names which) holds one document: a
+// second one ("---" and more) is an error, not silently dropped.
 //
 // The documents are counted from the parser's events before the first is
 // loaded, because yaml-cpp 0.7's LoadAll never returns on a text where a
@@ -94,7 +94,7 @@ bool Stuck(const DocumentRoot& before, const DocumentRoot& next) {
 // in 0.9). Counted here, such an empty document reported twice at one
 // place is the syntax error it is.
 bool ParseText(const std::string& text, const std::string& label, YAML::Node* root,
-               DiagnosticList& errors) {
+               DiagnosticList& errors, const std::string& whole = "the file") {
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
@@ -115,8 +115,8 @@ bool ParseText(const std::string& text, const std::string& label, YAML::Node* ro
         return false;
       }
       errors.Add(ErrorKind::kYamlSyntax, LocOfMark(label, second.mark),
-                 "a second YAML document in the file: a blockflow file is one document (remove "
-                 "the '---' and what follows, or make it a file of its own)");
+                 "a second YAML document in " + whole + ": " + whole +
+                     " is one document (remove the '---' and what follows)");
       return false;
     }
     *root = YAML::Load(text);
@@ -461,15 +461,10 @@ void ApplySet(const std::string& text, RawDiagram& base, DiagnosticList& errors)
   }
   std::string path = text.substr(0, eq);
   YAML::Node value;
-  try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(text.substr(eq + 1));
-    if (documents.size() > 1) {
-      errors.Add(ErrorKind::kBadOverride, loc, "the value holds more than one YAML document ('---')");
-      return;
-    }
-    if (!documents.empty()) value = documents[0];
-  } catch (const YAML::Exception& e) {
-    errors.Add(ErrorKind::kBadOverride, loc, "the value is not YAML: " + e.msg);
+  DiagnosticList syntax;
+  if (!ParseText(text.substr(eq + 1), origin.file, &value, syntax, "the value")) {
+    for (const Diagnostic& d : syntax.items())
+      errors.Add(ErrorKind::kBadOverride, loc, "the value is not YAML: " + d.message);
     return;
   }
   YAML::Node key_node;  // undefined: positions come from the pseudo origin

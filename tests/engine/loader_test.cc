@@ -287,6 +287,23 @@ TEST_F(LoaderTest, SetOverridesABlockParameterOrADiagramParameter) {
   EXPECT_TRUE(Error(yaml, o).Has(ErrorKind::kUnknownParameter));
 }
 
+TEST_F(LoaderTest, ASetValueIsOneYamlDocumentAndNeverHangsTheParser) {
+  const std::string yaml =
+      "file_format: 1\nparameters: {kp: 2}\nblocks:\n  k: {type: gain, k: \"= kp\"}\n"
+      "  c: {type: constant}\nconnections: [c.y -> k.u]\n";
+  LoadOptions o;
+  // yaml-cpp 0.7's LoadAll never returned on a ',' where a value starts.
+  for (const std::string& bad : {"kp=,", "kp=1\n---\n2", "kp=[1"}) {
+    o.sets = {bad};
+    InputError e = Error(yaml, o);
+    EXPECT_TRUE(e.Has(ErrorKind::kBadOverride)) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the value is not YAML"), std::string::npos) << e.what();
+  }
+  o.sets = {"kp=1\n---\n2"};
+  EXPECT_NE(std::string(Error(yaml, o).what()).find("a second YAML document in the value"),
+            std::string::npos);
+}
+
 TEST_F(LoaderTest, OverridesDoNotChangeAnAliasOfTheValue) {
   // kd is written as an alias of kp's value; overriding kp leaves kd alone.
   const std::string yaml =
