@@ -156,11 +156,8 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
               << " has no line end (its writer was stopped in the middle of it); it was not read\n";
   // Expand each signal to its columns.
   std::vector<int> columns;
-  for (const std::string& s : args.signals) {
-    const std::vector<int> named = table.ColumnsOf(s);
-    if (named.empty()) table.ThrowNoColumn(s, args.csv);
-    columns.insert(columns.end(), named.begin(), named.end());
-  }
+  for (const std::string& s : args.signals)
+    for (int c : ColumnsOf(table, s, args.csv)) columns.push_back(c);
   if (!args.minus.empty() && args.minus.size() != 1 && args.minus.size() != columns.size())
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--minus"},
                      "give one --minus, or one per column (" + std::to_string(columns.size()) + ")");

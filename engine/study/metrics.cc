@@ -115,6 +115,12 @@ int CsvTable::Find(const std::string& name) const {
   return -1;
 }
 
+std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, const std::string& file) {
+  std::vector<int> cols = table.ColumnsOf(signal);
+  if (cols.empty()) table.ThrowNoColumn(signal, file);
+  return cols;
+}
+
 namespace {
 
 // A cell as a message may show it: printable characters, at most 32.

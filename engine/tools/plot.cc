@@ -28,13 +28,6 @@ std::string ReadWhole(const std::string& path) {
   return ss.str();
 }
 
-// The columns a signal names in a table: itself, or every "signal[i]".
-std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, const std::string& file) {
-  std::vector<int> cols = table.ColumnsOf(signal);
-  if (cols.empty()) table.ThrowNoColumn(signal, file);
-  return cols;
-}
-
 }  // namespace
 
 void Plot(const PlotRequest& r) {
