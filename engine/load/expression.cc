@@ -40,9 +40,7 @@ std::string Explain(const mu::ParserError& e, const Scope& scope) {
   std::string msg = e.GetMsg();
   if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN) {
     std::string token = e.GetToken();
-    std::string close = ClosestName(token, scope.Names());
-    msg = "unknown name '" + token + "' (not a diagram parameter" +
-          (close.empty() ? "" : "; did you mean '" + close + "'?") + ")";
+    msg = "unknown name '" + token + "': not a diagram parameter" + DidYouMean(token, scope.Names());
   }
   return msg;
 }
@@ -91,9 +89,8 @@ ParamValue EvaluateExpression(std::string_view expression, const Scope& scope) {
     for (const auto& [name, ptr] : parser.GetUsedVar()) {
       const ParamValue* v = scope.Find(name);
       if (!v || v->shape == ParamValue::Shape::kString) {
-        std::string close = ClosestName(name, names);
-        throw ExpressionError("unknown name '" + name + "' (not a diagram parameter" +
-                                  (close.empty() ? "" : "; did you mean '" + close + "'?") + ")",
+        throw ExpressionError("unknown name '" + name + "': not a diagram parameter" +
+                                  DidYouMean(name, names),
                               -1);
       }
       if (v->size() > 1) {
