@@ -52,7 +52,7 @@ cli_test(test_missing_path_is_bad_input 2 "no such file" -- ${CLI} test ${HERE}/
 # file goes over an input or, for goldens, outside the test file's
 # directory without --golden-dir.
 set(DIAGRAM_TESTS ${CMAKE_SOURCE_DIR}/tests/diagram_tests)
-set(LACKS ${DIAGRAM_TESTS}/cli/lacks.sh)
+set(LACKS ${CMAKE_CURRENT_SOURCE_DIR}/lacks.sh)
 cli_test(test_junit_to_a_full_disk_fails 1 "^error: could not write /dev/full: No space left on device$"
          -- ${LACKS} "wrote" -- ${CLI} test ${DIAGRAM_TESTS}/lag.test.yaml --junit /dev/full)
 cli_test(test_junit_written_says_where 0 "^wrote ${OUT}/lag\\.junit\\.xml$"
@@ -96,7 +96,6 @@ cli_test(tune_bad_file 2 "error\\[unknown-key\\]" -- ${CLI} tune ${STUDY}/grid.s
 # before the first run (exit 2, citing the entry), every failure and failed
 # write reported (exit 1, and no "wrote" for what was not written), no input
 # overwritten, and nothing from a spec run by gnuplot.
-set(NEVER ${STUDY}/never.sh)
 cli_test(sweep_value_refused_before_the_runs 2
          "bad_value\\.sweep\\.yaml:4:3: error\\[out-of-range\\]: grid noise\\.power: must be >= 0, got -1"
          -- ${CLI} sweep ${STUDY}/bad_value.sweep.yaml --out ${OUT}/bad_value.csv -q)
@@ -118,7 +117,7 @@ cli_test(sweep_every_run_failed 1 "^2 runs, 2 failed" "^wrote ${OUT}/all_fail\\.
          "^error: every run of the sweep failed \\(run 0: simulation failed"
          -- ${CLI} sweep ${STUDY}/all_fail.sweep.yaml --out ${OUT}/all_fail.csv -q)
 cli_test(tune_every_evaluation_failed 1 "^error: every run overflows, the diagram's own values too: every evaluation failed"
-         -- ${NEVER} "wrote" -- ${CLI} tune ${STUDY}/all_fail.tune.yaml --out-dir ${OUT}/all_fail -q)
+         -- ${LACKS} "wrote" -- ${CLI} tune ${STUDY}/all_fail.tune.yaml --out-dir ${OUT}/all_fail -q)
 cli_test(tune_keeps_the_diagrams_own_values 0
          "^warning: .*own_values\\.tune\\.yaml:5:3: c\\.value is 0 in the diagram, outside its bounds \\[-5, -3\\]"
          "objective 2 at the diagram's values, 2 tuned"
@@ -126,11 +125,11 @@ cli_test(tune_keeps_the_diagrams_own_values 0
          "^wrote ${OUT}/own_values/own_values\\.params\\.yaml$"
          -- ${CLI} tune ${STUDY}/own_values.tune.yaml --out-dir ${OUT}/own_values -q)
 cli_test(sweep_out_dev_full 1 "^error: could not write /dev/full: No space left on device$"
-         -- ${NEVER} "^wrote" -- ${CLI} sweep ${STUDY}/grid.sweep.yaml --runs 0:2 --out /dev/full -q)
+         -- ${LACKS} "^wrote" -- ${CLI} sweep ${STUDY}/grid.sweep.yaml --runs 0:2 --out /dev/full -q)
 cli_test(sweep_save_runs_dev_full 1 "^error: could not write ${OUT}/full_runs/run_0\\.csv: No space left on device"
          -- sh -c "rm -rf ${OUT}/full_runs && mkdir -p ${OUT}/full_runs && ln -s /dev/full ${OUT}/full_runs/run_0.csv && exec ${CLI} sweep ${STUDY}/grid.sweep.yaml --runs 0:2 --out ${OUT}/full_runs.csv --save-runs ${OUT}/full_runs -q")
 cli_test(tune_out_dir_dev_full 1 "^error: could not write ${OUT}/tune_full/pd\\.params\\.yaml: No space left on device$"
-         -- ${NEVER} "wrote" -- sh -c "rm -rf ${OUT}/tune_full && mkdir -p ${OUT}/tune_full && ln -s /dev/full ${OUT}/tune_full/pd.params.yaml && exec ${CLI} tune ${STUDY}/pd.tune.yaml --out-dir ${OUT}/tune_full --threads 2 -q")
+         -- ${LACKS} "wrote" -- sh -c "rm -rf ${OUT}/tune_full && mkdir -p ${OUT}/tune_full && ln -s /dev/full ${OUT}/tune_full/pd.params.yaml && exec ${CLI} tune ${STUDY}/pd.tune.yaml --out-dir ${OUT}/tune_full --threads 2 -q")
 cli_test(sweep_refuses_to_overwrite_its_diagram 0 "could not write ${OUT}/refuse/pd_loop\\.yaml: it is one of the inputs" "^exit 1$" "^same$"
          -- sh -c "rm -rf ${OUT}/refuse && mkdir -p ${OUT}/refuse && cp ${STUDY}/grid.sweep.yaml ${STUDY}/pd_loop.yaml ${OUT}/refuse/ && (${CLI} sweep ${OUT}/refuse/grid.sweep.yaml --out ${OUT}/refuse/pd_loop.yaml -q || echo exit $?) && cmp -s ${STUDY}/pd_loop.yaml ${OUT}/refuse/pd_loop.yaml && echo same")
 cli_test(tune_refuses_to_overwrite_its_overlay 0 "could not write ${OUT}/retune/retune\\.params\\.yaml: it is one of the inputs" "^exit 1$" "^same$"

@@ -18,6 +18,7 @@
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/block.h"
 #include "blockflow/engine/files.h"
+#include "blockflow/tests/engine/file_size_limit.h"
 #include "blockflow/engine/interrupt.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/log_sink.h"
@@ -78,27 +79,7 @@ InputError BadInputOf(const std::function<void()>& run) {
   return InputError({});
 }
 
-// Writes larger than `bytes` fail (EFBIG) while it lives, as on a full
-// disk: RLIMIT_FSIZE, with SIGXFSZ ignored so that the write returns an
-// error instead of ending the program.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    previous_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit = saved_;
-    limit.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limit);
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, previous_);
-  }
-
- private:
-  rlimit saved_;
-  void (*previous_)(int);
-};
+using testing::FileSizeLimit;
 
 // Forgets an interrupt request when the test ends, passed or not.
 struct ClearInterruptAtExit {

@@ -3,6 +3,7 @@
 // (engine/files.h, engine/external.h, engine/integers.h,
 // engine/signal_ref.h).
 #include "blockflow/engine/files.h"
+#include "blockflow/tests/engine/file_size_limit.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -35,27 +36,7 @@ std::string Slurp(const std::string& path) {
 
 void Spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-// Files beyond this size cannot be written while it lives (RLIMIT_FSIZE):
-// a full disk, in one process. SIGXFSZ is ignored, so that a write past the
-// limit fails with EFBIG instead of killing the test.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit = saved_;
-    limit.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limit);
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, old_handler_);
-  }
-
- private:
-  rlimit saved_;
-  void (*old_handler_)(int);
-};
+using testing::FileSizeLimit;
 
 TEST(ReadRegularFileTest, RefusesDirectoriesFifosAndDevicesByName) {
   TemporaryDirectory dir("blockflow_files_test");
