@@ -67,6 +67,85 @@ bool SameRate(const SampleTime& a, const SampleTime& b) {
   return SameHit(a.period, b.period) && SameHit(a.offset, b.offset);
 }
 
+// The strongly connected components of a graph given by the successors of
+// each node (Tarjan's algorithm, iterative), and in `component` the
+// component of each node.
+std::vector<std::vector<int>> StronglyConnectedComponents(const std::vector<std::vector<int>>& succ,
+                                                          std::vector<int>* component) {
+  const int n = static_cast<int>(succ.size());
+  std::vector<int> idx(n, -1), low(n, 0);
+  std::vector<int>& comp = *component;
+  comp.assign(n, -1);
+  std::vector<bool> on_stack(n, false);
+  std::vector<int> stack;
+  std::vector<std::vector<int>> components;
+  int counter = 0;
+  for (int root = 0; root < n; ++root) {
+    if (idx[root] >= 0) continue;
+    std::vector<std::pair<int, size_t>> call{{root, 0}};
+    idx[root] = low[root] = counter++;
+    stack.push_back(root);
+    on_stack[root] = true;
+    while (!call.empty()) {
+      auto& [v, next] = call.back();
+      if (next < succ[v].size()) {
+        int w = succ[v][next++];
+        if (idx[w] < 0) {
+          idx[w] = low[w] = counter++;
+          stack.push_back(w);
+          on_stack[w] = true;
+          call.push_back({w, 0});
+        } else if (on_stack[w]) {
+          low[v] = std::min(low[v], idx[w]);
+        }
+        continue;
+      }
+      if (low[v] == idx[v]) {
+        std::vector<int> c;
+        int w;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          on_stack[w] = false;
+          comp[w] = static_cast<int>(components.size());
+          c.push_back(w);
+        } while (w != v);
+        components.push_back(std::move(c));
+      }
+      int finished = v;
+      call.pop_back();
+      if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[finished]);
+    }
+  }
+  return components;
+}
+
+// A shortest cycle (breadth first) through component `ci`, whose nodes are
+// `members`, from its lowest node back to it: the nodes in the order
+// signals flow, starting there.
+std::vector<int> CycleThrough(const std::vector<std::vector<int>>& succ, const std::vector<int>& comp,
+                              int ci, const std::vector<int>& members) {
+  const int start = *std::min_element(members.begin(), members.end());
+  std::vector<int> parent(succ.size(), -1);
+  std::queue<int> q;
+  q.push(start);
+  int last = -1;
+  while (!q.empty() && last < 0) {
+    int v = q.front();
+    q.pop();
+    for (int w : succ[v]) {
+      if (comp[w] != ci) continue;
+      if (w == start) { last = v; break; }
+      if (parent[w] < 0) { parent[w] = v; q.push(w); }
+    }
+  }
+  std::vector<int> path;
+  for (int v = last; v != start && v >= 0; v = parent[v]) path.push_back(v);
+  path.push_back(start);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 }  // namespace
 
 void DiagramBuilder::Connect(std::string from_block, std::string from_port,
@@ -92,48 +171,104 @@ const Block* DiagramBuilder::FindBlock(const std::string& name) const {
   return it == index_.end() ? nullptr : blocks_[it->second].block.get();
 }
 
-std::unique_ptr<Diagram> DiagramBuilder::Build() {
-  DiagnosticList errors;
-  std::unique_ptr<Diagram> d(new Diagram());
-  const int nb = num_blocks();
-
-  // Names.
+// What Build() works out, phase by phase. Ports are numbered across the
+// diagram: input `i` of block `b` is input slot input_begin[b] + i, and its
+// output `p` is output node output_begin[b] + p.
+struct DiagramBuilder::Plan {
+  int num_blocks = 0;
+  // CheckUniqueNames: the first block of each name, and the names once each.
   std::unordered_map<std::string, int> index;
   std::vector<std::string> names;
-  for (int b = 0; b < nb; ++b) {
+  // NumberPorts.
+  std::vector<int> input_begin, output_begin;
+  int num_inputs = 0, num_outputs = 0, max_input_width = 1;
+  std::vector<PortRef> nodes;  // the output port of each output node
+  // ResolveDrivers: the output that drives each input slot and the wire
+  // that says so, and the inputs that some wire names, even a wire refused
+  // (an unknown source, a width mismatch): those are not also reported as
+  // unconnected.
+  std::vector<PortRef> drivers;
+  std::vector<const SourceLoc*> driver_loc;
+  std::vector<bool> wired;
+  // The sample-time phases: the distinct discrete rates, and each block's.
+  std::vector<SampleTime> rates;
+  std::vector<Timing> timing;
+  // SortOutputs: the nodes each node feeds through direct feedthrough, and
+  // the nodes in evaluation order (short of num_outputs when some lie on or
+  // behind an algebraic loop).
+  std::vector<std::vector<int>> succ;
+  std::vector<PortRef> sorted;
+};
+
+std::unique_ptr<Diagram> DiagramBuilder::Build() {
+  DiagnosticList errors;
+  Plan plan;
+  plan.num_blocks = num_blocks();
+  CheckUniqueNames(plan, errors);
+  NumberPorts(plan);
+  ResolveDrivers(plan, errors);
+  CheckInputsDriven(plan, errors);
+  CheckDeclaredSampleTimes(plan, errors);
+  PropagateSampleTimes(plan);
+  CheckResolvedSampleTimes(plan, errors);
+  SortOutputs(plan);
+  CheckNoAlgebraicLoops(plan, errors);
+  errors.ThrowIfAny();
+
+  std::unique_ptr<Diagram> d(new Diagram());
+  LayOutStates(plan, *d);
+  LayOutInputs(plan, *d);
+  d->sorted_outputs_ = std::move(plan.sorted);
+  ScheduleDerivatives(plan, *d);
+  for (Entry& e : blocks_) d->blocks_.push_back(std::move(e.block));
+  index_.clear();
+  d->index_ = std::move(plan.index);
+  blocks_.clear();
+  wires_.clear();
+  return d;
+}
+
+void DiagramBuilder::CheckUniqueNames(Plan& plan, DiagnosticList& errors) const {
+  for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
-    auto [it, fresh] = index.emplace(block.name(), b);
+    auto [it, fresh] = plan.index.emplace(block.name(), b);
     if (!fresh) {
       std::string first = blocks_[it->second].loc.ToString();
       errors.Add(ErrorKind::kDuplicateId, blocks_[b].loc,
                  "block id '" + block.name() + "' is used twice" +
                      (first.empty() ? "" : " (first at " + first + ")"));
     } else {
-      names.push_back(block.name());
+      plan.names.push_back(block.name());
     }
   }
+}
 
-  // Port tables.
-  std::vector<int> input_begin(nb), output_begin(nb);
-  int num_inputs = 0, num_outputs = 0, max_input_width = 1;
+void DiagramBuilder::NumberPorts(Plan& plan) const {
+  const int nb = plan.num_blocks;
+  plan.input_begin.resize(nb);
+  plan.output_begin.resize(nb);
   for (int b = 0; b < nb; ++b) {
     const Block& block = *blocks_[b].block;
-    input_begin[b] = num_inputs;
-    output_begin[b] = num_outputs;
-    num_inputs += block.num_inputs();
-    num_outputs += block.num_outputs();
+    plan.input_begin[b] = plan.num_inputs;
+    plan.output_begin[b] = plan.num_outputs;
+    plan.num_inputs += block.num_inputs();
+    plan.num_outputs += block.num_outputs();
     for (int i = 0; i < block.num_inputs(); ++i)
-      max_input_width = std::max(max_input_width, block.input(i).width);
+      plan.max_input_width = std::max(plan.max_input_width, block.input(i).width);
   }
-  std::vector<PortRef> drivers(num_inputs);
-  std::vector<const SourceLoc*> driver_loc(num_inputs, nullptr);
-  // Inputs that some wire names, even a wire refused below (an unknown
-  // source, a width mismatch): those are not also reported as unconnected.
-  std::vector<bool> wired(num_inputs, false);
+  plan.nodes.resize(plan.num_outputs);
+  for (int b = 0; b < nb; ++b)
+    for (int p = 0; p < blocks_[b].block->num_outputs(); ++p)
+      plan.nodes[plan.output_begin[b] + p] = {b, p};
+}
 
-  // Wires. What is said about an unknown name is worked out once per name:
-  // a YAML alias can repeat one wrong connection thousands of times, and
-  // each suggestion compares the name with every block or port.
+void DiagramBuilder::ResolveDrivers(Plan& plan, DiagnosticList& errors) const {
+  plan.drivers.assign(plan.num_inputs, PortRef{});
+  plan.driver_loc.assign(plan.num_inputs, nullptr);
+  plan.wired.assign(plan.num_inputs, false);
+  // What is said about an unknown name is worked out once per name: a YAML
+  // alias can repeat one wrong connection thousands of times, and each
+  // suggestion compares the name with every block or port.
   std::unordered_map<std::string, std::string> said;
   auto say = [&](const std::string& key, auto&& make) -> const std::string& {
     auto it = said.find(key);
@@ -141,11 +276,11 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     return it->second;
   };
   auto find_block = [&](const std::string& name, const SourceLoc& loc) -> int {
-    auto it = index.find(name);
-    if (it != index.end()) return it->second;
+    auto it = plan.index.find(name);
+    if (it != plan.index.end()) return it->second;
     errors.Add(ErrorKind::kUnknownBlock, loc,
                say("block " + name, [&] {
-                 return "no block named '" + name + "'" + Suggest(name, names);
+                 return "no block named '" + name + "'" + Suggest(name, plan.names);
                }));
     return -1;
   };
@@ -168,7 +303,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     if (tb >= 0) {
       tp = blocks_[tb].block->FindInput(w.to_port);
       if (tp < 0) errors.Add(ErrorKind::kUnknownPort, w.loc, no_port(tb, true, w.to_port));
-      else wired[input_begin[tb] + tp] = true;
+      else plan.wired[plan.input_begin[tb] + tp] = true;
     }
     if (fp < 0 || tp < 0) continue;
     const int out_w = blocks_[fb].block->output(fp).width;
@@ -180,48 +315,45 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
                      w.to_port + " expects width " + std::to_string(in_w));
       continue;
     }
-    const int slot = input_begin[tb] + tp;
-    if (drivers[slot].block >= 0) {
-      const Block& prev = *blocks_[drivers[slot].block].block;
-      std::string where = driver_loc[slot] ? driver_loc[slot]->ToString() : "";
+    const int slot = plan.input_begin[tb] + tp;
+    if (plan.drivers[slot].block >= 0) {
+      const Block& prev = *blocks_[plan.drivers[slot].block].block;
+      std::string where = plan.driver_loc[slot] ? plan.driver_loc[slot]->ToString() : "";
       errors.Add(ErrorKind::kDrivenTwice, w.loc,
                  "input " + w.to_block + "." + w.to_port +
                      " is already driven by " + prev.name() + "." +
-                     prev.output(drivers[slot].port).name +
+                     prev.output(plan.drivers[slot].port).name +
                      (where.empty() ? "" : " (at " + where + ")"));
       continue;
     }
-    drivers[slot] = {fb, fp};
-    driver_loc[slot] = &w.loc;
+    plan.drivers[slot] = {fb, fp};
+    plan.driver_loc[slot] = &w.loc;
   }
-  for (int b = 0; b < nb; ++b) {
+}
+
+void DiagramBuilder::CheckInputsDriven(const Plan& plan, DiagnosticList& errors) const {
+  for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
     for (int i = 0; i < block.num_inputs(); ++i) {
-      if (!wired[input_begin[b] + i] && !block.input(i).optional)
+      if (!plan.wired[plan.input_begin[b] + i] && !block.input(i).optional)
         errors.Add(ErrorKind::kNotDriven, blocks_[b].loc,
                    "input " + block.name() + "." + block.input(i).name +
                        " (width " + std::to_string(block.input(i).width) +
                        ") is not connected");
     }
   }
+}
 
-  // Sample times: explicit ones first, then inherited ones propagate from
-  // the blocks that drive them until nothing changes.
-  std::vector<SampleTime> rates;
+void DiagramBuilder::CheckDeclaredSampleTimes(Plan& plan, DiagnosticList& errors) const {
   auto rate_of = [&](const SampleTime& st) {
-    for (size_t r = 0; r < rates.size(); ++r)
-      if (SameRate(rates[r], st)) return static_cast<int>(r);
-    rates.push_back(st);
-    return static_cast<int>(rates.size()) - 1;
+    for (size_t r = 0; r < plan.rates.size(); ++r)
+      if (SameRate(plan.rates[r], st)) return static_cast<int>(r);
+    plan.rates.push_back(st);
+    return static_cast<int>(plan.rates.size()) - 1;
   };
-  std::vector<Timing> timing(nb);
-  std::vector<std::vector<int>> downstream(nb);
-  for (int b = 0; b < nb; ++b) {
+  plan.timing.assign(plan.num_blocks, Timing{});
+  for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
-    for (int i = 0; i < block.num_inputs(); ++i) {
-      int src = drivers[input_begin[b] + i].block;
-      if (src >= 0) downstream[src].push_back(b);
-    }
     const SampleTime& st = block.sample_time();
     if (st.is_discrete()) {
       if (!(st.period > 0.0) || !std::isfinite(st.period)) {
@@ -241,201 +373,153 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
                        "' has continuous states, so it cannot be discrete");
         continue;
       }
-      timing[b] = {Timing::kDiscrete, rate_of(st)};
+      plan.timing[b] = {Timing::kDiscrete, rate_of(st)};
     } else if (st.is_continuous() || block.num_continuous_states() > 0) {
       if (st.is_constant())
         errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
                    "block '" + block.name() +
                        "' has continuous states, so it cannot be constant");
-      timing[b] = {Timing::kContinuous, -1};
+      plan.timing[b] = {Timing::kContinuous, -1};
     } else if (st.is_constant()) {
-      timing[b] = {Timing::kConstant, -1};
+      plan.timing[b] = {Timing::kConstant, -1};
     }
   }
-  {
-    std::vector<int> work;
-    for (int b = 0; b < nb; ++b)
-      if (timing[b].level != Timing::kUnknown) work.push_back(b);
-    while (!work.empty()) {
-      int src = work.back();
-      work.pop_back();
-      for (int b : downstream[src]) {
-        if (!blocks_[b].block->sample_time().is_inherited() ||
-            blocks_[b].block->num_continuous_states() > 0)
-          continue;
-        Timing joined = Join(timing[b], timing[src]);
-        if (!(joined == timing[b])) {
-          timing[b] = joined;
-          work.push_back(b);
-        }
+}
+
+void DiagramBuilder::PropagateSampleTimes(Plan& plan) const {
+  const int nb = plan.num_blocks;
+  std::vector<std::vector<int>> downstream(nb);
+  for (int b = 0; b < nb; ++b) {
+    for (int i = 0; i < blocks_[b].block->num_inputs(); ++i) {
+      int src = plan.drivers[plan.input_begin[b] + i].block;
+      if (src >= 0) downstream[src].push_back(b);
+    }
+  }
+  std::vector<int> work;
+  for (int b = 0; b < nb; ++b)
+    if (plan.timing[b].level != Timing::kUnknown) work.push_back(b);
+  while (!work.empty()) {
+    int src = work.back();
+    work.pop_back();
+    for (int b : downstream[src]) {
+      if (!blocks_[b].block->sample_time().is_inherited() ||
+          blocks_[b].block->num_continuous_states() > 0)
+        continue;
+      Timing joined = Join(plan.timing[b], plan.timing[src]);
+      if (!(joined == plan.timing[b])) {
+        plan.timing[b] = joined;
+        work.push_back(b);
       }
     }
   }
-  for (int b = 0; b < nb; ++b) {
+  for (Timing& t : plan.timing)
+    if (t.level == Timing::kUnknown) t = {Timing::kConstant, -1};
+}
+
+void DiagramBuilder::CheckResolvedSampleTimes(const Plan& plan, DiagnosticList& errors) const {
+  for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
-    if (timing[b].level == Timing::kUnknown) timing[b] = {Timing::kConstant, -1};
     // A source whose output moves with time, computed once, would hold its
     // value at t = 0 for the whole run.
-    if (block.time_varying() && timing[b].level == Timing::kConstant)
+    if (block.time_varying() && plan.timing[b].level == Timing::kConstant)
       errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
                  "block '" + block.name() + "' (" + block.type_name() +
                      ") has an output that changes with time, but its sample time '" +
                      block.sample_time().ToString() +
                      "' makes it constant (nothing drives it to inherit a rate from); give it "
                      "'continuous' or a period");
-    if (block.num_discrete_states() > 0 && timing[b].level != Timing::kDiscrete) {
+    if (block.num_discrete_states() > 0 && plan.timing[b].level != Timing::kDiscrete) {
       errors.Add(ErrorKind::kSampleTime, blocks_[b].loc,
                  "block '" + block.name() + "' (" + block.type_name() +
                      ") has discrete states and needs one discrete rate, but "
                      "its inputs give it none; give it a sample_time");
     }
   }
+}
 
-  // Evaluation order of output ports: Kahn's algorithm, ties broken by
-  // declaration order so that the order is deterministic.
-  std::vector<PortRef> nodes(num_outputs);
-  for (int b = 0; b < nb; ++b)
-    for (int p = 0; p < blocks_[b].block->num_outputs(); ++p)
-      nodes[output_begin[b] + p] = {b, p};
-  std::vector<std::vector<int>> succ(num_outputs);
-  std::vector<int> indegree(num_outputs, 0);
-  for (int b = 0; b < nb; ++b) {
+void DiagramBuilder::SortOutputs(Plan& plan) const {
+  // Kahn's algorithm, ties broken by declaration order so that the order is
+  // deterministic.
+  plan.succ.assign(plan.num_outputs, {});
+  std::vector<int> indegree(plan.num_outputs, 0);
+  for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
     for (int p = 0; p < block.num_outputs(); ++p) {
       for (int in : block.output(p).feedthrough) {
-        PortRef src = drivers[input_begin[b] + in];
+        PortRef src = plan.drivers[plan.input_begin[b] + in];
         if (src.block < 0) continue;
-        succ[output_begin[src.block] + src.port].push_back(output_begin[b] + p);
-        ++indegree[output_begin[b] + p];
+        plan.succ[plan.output_begin[src.block] + src.port].push_back(plan.output_begin[b] + p);
+        ++indegree[plan.output_begin[b] + p];
       }
     }
   }
-  std::vector<PortRef> sorted;
-  sorted.reserve(num_outputs);
-  {
-    std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
-    std::vector<int> deg = indegree;
-    for (int n = 0; n < num_outputs; ++n)
-      if (deg[n] == 0) ready.push(n);
-    while (!ready.empty()) {
-      int n = ready.top();
-      ready.pop();
-      sorted.push_back(nodes[n]);
-      for (int m : succ[n])
-        if (--deg[m] == 0) ready.push(m);
-    }
+  plan.sorted.reserve(plan.num_outputs);
+  std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+  for (int n = 0; n < plan.num_outputs; ++n)
+    if (indegree[n] == 0) ready.push(n);
+  while (!ready.empty()) {
+    int n = ready.top();
+    ready.pop();
+    plan.sorted.push_back(plan.nodes[n]);
+    for (int m : plan.succ[n])
+      if (--indegree[m] == 0) ready.push(m);
   }
-  if (static_cast<int>(sorted.size()) < num_outputs) {
-    // Some ports lie on or behind a cycle. Tarjan's algorithm (iterative)
-    // finds the strongly connected components; each one with more than one
-    // port, or with a port that reads itself, is an algebraic loop.
-    std::vector<int> idx(num_outputs, -1), low(num_outputs, 0), comp(num_outputs, -1);
-    std::vector<bool> on_stack(num_outputs, false);
-    std::vector<int> stack;
-    std::vector<std::vector<int>> components;
-    int counter = 0;
-    for (int root = 0; root < num_outputs; ++root) {
-      if (idx[root] >= 0) continue;
-      std::vector<std::pair<int, size_t>> call{{root, 0}};
-      idx[root] = low[root] = counter++;
-      stack.push_back(root);
-      on_stack[root] = true;
-      while (!call.empty()) {
-        auto& [v, next] = call.back();
-        if (next < succ[v].size()) {
-          int w = succ[v][next++];
-          if (idx[w] < 0) {
-            idx[w] = low[w] = counter++;
-            stack.push_back(w);
-            on_stack[w] = true;
-            call.push_back({w, 0});
-          } else if (on_stack[w]) {
-            low[v] = std::min(low[v], idx[w]);
-          }
-          continue;
-        }
-        if (low[v] == idx[v]) {
-          std::vector<int> c;
-          int w;
-          do {
-            w = stack.back();
-            stack.pop_back();
-            on_stack[w] = false;
-            comp[w] = static_cast<int>(components.size());
-            c.push_back(w);
-          } while (w != v);
-          components.push_back(std::move(c));
-        }
-        int finished = v;
-        call.pop_back();
-        if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[finished]);
-      }
-    }
-    for (size_t ci = 0; ci < components.size(); ++ci) {
-      const std::vector<int>& c = components[ci];
-      bool self = c.size() == 1 &&
-                  std::find(succ[c[0]].begin(), succ[c[0]].end(), c[0]) != succ[c[0]].end();
-      if (c.size() < 2 && !self) continue;
-      // Walk one cycle through the component, starting at its first port in
-      // declaration order, to name its blocks in the order signals flow.
-      int start = *std::min_element(c.begin(), c.end());
-      std::vector<int> parent(num_outputs, -1);
-      std::queue<int> q;
-      q.push(start);
-      int last = -1;
-      while (!q.empty() && last < 0) {
-        int v = q.front();
-        q.pop();
-        for (int w : succ[v]) {
-          if (comp[w] != static_cast<int>(ci)) continue;
-          if (w == start) { last = v; break; }
-          if (parent[w] < 0) { parent[w] = v; q.push(w); }
-        }
-      }
-      std::vector<int> path;
-      for (int v = last; v != start && v >= 0; v = parent[v]) path.push_back(v);
-      path.push_back(start);
-      std::reverse(path.begin(), path.end());
-      std::string chain;
-      std::vector<int> cycle_blocks;
-      for (int v : path) {
-        const Block& b = *blocks_[nodes[v].block].block;
-        chain += b.name() + "." + b.output(nodes[v].port).name + " -> ";
-        if (std::find(cycle_blocks.begin(), cycle_blocks.end(), nodes[v].block) == cycle_blocks.end())
-          cycle_blocks.push_back(nodes[v].block);
-      }
-      {
-        const Block& b = *blocks_[nodes[start].block].block;
-        chain += b.name() + "." + b.output(nodes[start].port).name;
-      }
-      std::string list;
-      for (int b : cycle_blocks) list += (list.empty() ? "" : ", ") + blocks_[b].block->name();
-      errors.Add(ErrorKind::kAlgebraicLoop, blocks_[nodes[start].block].loc,
-                 "algebraic loop through blocks " + list + ": " + chain +
-                     " (every block in it has direct feedthrough; break it "
-                     "with a unit_delay, an integrator or a discrete block)");
-    }
-  }
+}
 
-  errors.ThrowIfAny();
+void DiagramBuilder::CheckNoAlgebraicLoops(const Plan& plan, DiagnosticList& errors) const {
+  if (static_cast<int>(plan.sorted.size()) == plan.num_outputs) return;
+  // Some ports lie on or behind a cycle: each strongly connected component
+  // with more than one port, or with a port that reads itself, is a loop.
+  const std::vector<std::vector<int>>& succ = plan.succ;
+  std::vector<int> comp;
+  const std::vector<std::vector<int>> components = StronglyConnectedComponents(succ, &comp);
+  for (size_t ci = 0; ci < components.size(); ++ci) {
+    const std::vector<int>& c = components[ci];
+    bool self = c.size() == 1 &&
+                std::find(succ[c[0]].begin(), succ[c[0]].end(), c[0]) != succ[c[0]].end();
+    if (c.size() < 2 && !self) continue;
+    // One cycle through the component, from its first port in declaration
+    // order, names its blocks in the order signals flow.
+    const std::vector<int> path = CycleThrough(succ, comp, static_cast<int>(ci), c);
+    const int start = path.front();
+    std::string chain;
+    std::vector<int> cycle_blocks;
+    for (int v : path) {
+      const Block& b = *blocks_[plan.nodes[v].block].block;
+      chain += b.name() + "." + b.output(plan.nodes[v].port).name + " -> ";
+      if (std::find(cycle_blocks.begin(), cycle_blocks.end(), plan.nodes[v].block) == cycle_blocks.end())
+        cycle_blocks.push_back(plan.nodes[v].block);
+    }
+    {
+      const Block& b = *blocks_[plan.nodes[start].block].block;
+      chain += b.name() + "." + b.output(plan.nodes[start].port).name;
+    }
+    std::string list;
+    for (int b : cycle_blocks) list += (list.empty() ? "" : ", ") + blocks_[b].block->name();
+    errors.Add(ErrorKind::kAlgebraicLoop, blocks_[plan.nodes[start].block].loc,
+               "algebraic loop through blocks " + list + ": " + chain +
+                   " (every block in it has direct feedthrough; break it "
+                   "with a unit_delay, an integrator or a discrete block)");
+  }
+}
 
-  // Layout.
-  d->rates_ = rates;
-  d->layouts_.resize(nb);
+void DiagramBuilder::LayOutStates(const Plan& plan, Diagram& d) const {
+  d.rates_ = plan.rates;
+  d.layouts_.resize(plan.num_blocks);
   int x_off = 0, xd_off = 0, out_off = 0, param_off = 0, param_count = 0;
-  for (int b = 0; b < nb; ++b) {
+  for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
-    BlockLayout& l = d->layouts_[b];
+    BlockLayout& l = d.layouts_[b];
     l.loc = blocks_[b].loc;
-    switch (timing[b].level) {
+    switch (plan.timing[b].level) {
       case Timing::kConstant:
         l.eval_class = EvalClass::kConstant;
         l.resolved_sample_time = SampleTime::Constant();
         break;
       case Timing::kDiscrete:
         l.eval_class = EvalClass::kDiscrete;
-        l.rate = timing[b].rate;
-        l.resolved_sample_time = rates[l.rate];
+        l.rate = plan.timing[b].rate;
+        l.resolved_sample_time = plan.rates[l.rate];
         break;
       case Timing::kHeld:
         l.eval_class = EvalClass::kHeld;
@@ -452,67 +536,64 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     l.xd_offset = xd_off;
     l.xd_size = block.num_discrete_states();
     xd_off += l.xd_size;
-    l.input_begin = input_begin[b];
+    l.input_begin = plan.input_begin[b];
     l.param_begin = param_count;
     for (int p = 0; p < block.num_outputs(); ++p) {
       l.output_offsets.push_back(out_off);
       out_off += block.output(p).width;
     }
     for (int p = 0; p < block.num_parameters(); ++p) {
-      d->param_offsets_.push_back(param_off);
+      d.param_offsets_.push_back(param_off);
       param_off += static_cast<int>(block.parameter(p).value.size());
       ++param_count;
     }
-    if (l.x_size > 0) d->continuous_state_blocks_.push_back(b);
-    if (l.xd_size > 0) d->discrete_blocks_.push_back(b);
+    if (l.x_size > 0) d.continuous_state_blocks_.push_back(b);
+    if (l.xd_size > 0) d.discrete_blocks_.push_back(b);
   }
-  d->zero_region_offset_ = out_off;
-  d->output_buffer_size_ = out_off + max_input_width;
-  d->num_continuous_states_ = x_off;
-  d->num_discrete_states_ = xd_off;
-  d->num_parameter_values_ = param_off;
-  d->drivers_ = drivers;
-  d->input_sources_.resize(num_inputs);
-  for (int b = 0; b < nb; ++b) {
+  d.zero_region_offset_ = out_off;
+  d.output_buffer_size_ = out_off + plan.max_input_width;
+  d.num_continuous_states_ = x_off;
+  d.num_discrete_states_ = xd_off;
+  d.num_parameter_values_ = param_off;
+}
+
+void DiagramBuilder::LayOutInputs(const Plan& plan, Diagram& d) const {
+  d.drivers_ = plan.drivers;
+  d.input_sources_.resize(plan.num_inputs);
+  for (int b = 0; b < plan.num_blocks; ++b) {
     for (int i = 0; i < blocks_[b].block->num_inputs(); ++i) {
-      PortRef src = drivers[input_begin[b] + i];
-      d->input_sources_[input_begin[b] + i] =
-          src.block < 0 ? d->zero_region_offset_
-                        : d->layouts_[src.block].output_offsets[src.port];
+      PortRef src = plan.drivers[plan.input_begin[b] + i];
+      d.input_sources_[plan.input_begin[b] + i] =
+          src.block < 0 ? d.zero_region_offset_
+                        : d.layouts_[src.block].output_offsets[src.port];
     }
   }
-  d->sorted_outputs_ = std::move(sorted);
-  {
-    // Mark the continuous outputs the derivatives need: every input of a
-    // block with continuous states, and, through direct feedthrough, what
-    // those outputs read in turn.
-    std::vector<char> needed(num_outputs, 0);
-    std::vector<int> work;
-    auto need_driver = [&](int b, int in) {
-      PortRef src = drivers[input_begin[b] + in];
-      if (src.block < 0 || d->layouts_[src.block].eval_class != EvalClass::kContinuous) return;
-      const int node = output_begin[src.block] + src.port;
-      if (!needed[node]) {
-        needed[node] = 1;
-        work.push_back(node);
-      }
-    };
-    for (int b : d->continuous_state_blocks_)
-      for (int in = 0; in < blocks_[b].block->num_inputs(); ++in) need_driver(b, in);
-    while (!work.empty()) {
-      const PortRef p = nodes[work.back()];
-      work.pop_back();
-      for (int in : blocks_[p.block].block->output(p.port).feedthrough) need_driver(p.block, in);
+}
+
+void DiagramBuilder::ScheduleDerivatives(const Plan& plan, Diagram& d) const {
+  // Mark the continuous outputs the derivatives need: every input of a
+  // block with continuous states, and, through direct feedthrough, what
+  // those outputs read in turn.
+  std::vector<char> needed(plan.num_outputs, 0);
+  std::vector<int> work;
+  auto need_driver = [&](int b, int in) {
+    PortRef src = plan.drivers[plan.input_begin[b] + in];
+    if (src.block < 0 || d.layouts_[src.block].eval_class != EvalClass::kContinuous) return;
+    const int node = plan.output_begin[src.block] + src.port;
+    if (!needed[node]) {
+      needed[node] = 1;
+      work.push_back(node);
     }
-    for (const PortRef& p : d->sorted_outputs_)
-      if (needed[output_begin[p.block] + p.port]) d->rhs_outputs_.push_back(p);
+  };
+  for (int b : d.continuous_state_blocks_)
+    for (int in = 0; in < blocks_[b].block->num_inputs(); ++in) need_driver(b, in);
+  while (!work.empty()) {
+    const PortRef p = plan.nodes[work.back()];
+    work.pop_back();
+    for (int in : blocks_[p.block].block->output(p.port).feedthrough) need_driver(p.block, in);
   }
-  for (Entry& e : blocks_) d->blocks_.push_back(std::move(e.block));
-  index_.clear();
-  d->index_ = std::move(index);
-  blocks_.clear();
-  wires_.clear();
-  return d;
+  for (const PortRef& p : d.sorted_outputs_)
+    if (needed[plan.output_begin[p.block] + p.port]) d.rhs_outputs_.push_back(p);
 }
 
 int Diagram::FindBlock(const std::string& name) const {

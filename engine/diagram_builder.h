@@ -63,6 +63,46 @@ class DiagramBuilder {
     SourceLoc loc;
   };
 
+  // What Build() works out, phase by phase (defined in diagram_builder.cc).
+  struct Plan;
+
+  // Build()'s phases, in order: each checks one rule, adding what breaks it
+  // to `errors` (every problem is reported at once, after the checks), or,
+  // once everything holds, lays one part of the diagram out.
+  //
+  // Every block id is used once.
+  void CheckUniqueNames(Plan& plan, DiagnosticList& errors) const;
+  // Numbers the ports: where each block's inputs and outputs begin in the
+  // diagram's flat tables.
+  void NumberPorts(Plan& plan) const;
+  // Every wire names blocks and ports that exist, joins two ports of one
+  // width and drives an input no other wire drives: the driver of each input.
+  void ResolveDrivers(Plan& plan, DiagnosticList& errors) const;
+  // Every input that is not optional is wired.
+  void CheckInputsDriven(const Plan& plan, DiagnosticList& errors) const;
+  // A declared sample time is one a block can have: a discrete period > 0
+  // with an offset in [0, period), and no continuous state in a discrete
+  // or constant block.
+  void CheckDeclaredSampleTimes(Plan& plan, DiagnosticList& errors) const;
+  // An inherited sample time comes from the blocks that drive it, until
+  // nothing changes; what nothing drives is constant.
+  void PropagateSampleTimes(Plan& plan) const;
+  // A block that changes with time is not constant, and a block with
+  // discrete states runs at one discrete rate.
+  void CheckResolvedSampleTimes(const Plan& plan, DiagnosticList& errors) const;
+  // Output ports in evaluation order: what an output reads through direct
+  // feedthrough comes first.
+  void SortOutputs(Plan& plan) const;
+  // No output reads itself through direct feedthrough (an algebraic loop),
+  // each cycle named block by block.
+  void CheckNoAlgebraicLoops(const Plan& plan, DiagnosticList& errors) const;
+  // Where each block's states, outputs and parameters lie in a Context.
+  void LayOutStates(const Plan& plan, Diagram& d) const;
+  // Where each input reads: its driver's output, or the zero region.
+  void LayOutInputs(const Plan& plan, Diagram& d) const;
+  // What a solver evaluation recomputes (Diagram::rhs_outputs()).
+  void ScheduleDerivatives(const Plan& plan, Diagram& d) const;
+
   std::vector<Entry> blocks_;
   std::unordered_map<std::string, int> index_;  // the first block of each name
   std::vector<Wire> wires_;

@@ -213,6 +213,12 @@ class Elaborator {
              const Scope& scope, std::vector<std::string>& stack, Flat& flat);
   void Subsystem(const RawBlock& rb, const RawDiagram& raw, const std::string& prefix,
                  const Scope& scope, std::vector<std::string>& stack, Flat& flat);
+  // The connections of one level: each "block.port -> block.port" (or
+  // {from:, to: [...]}) names ports in this level's scope, through the
+  // ports its subsystem instances expose, and becomes flat wires.
+  void Connections(const RawDiagram& raw, const std::string& prefix, Flat& flat);
+  // What a subsystem's file exposes (inputs:, outputs:), in flat names.
+  void Expose(const RawDiagram& raw, const std::string& prefix, const Flat& flat, Exposure& exposure);
   // Resolves a connection endpoint in the scope of one diagram level.
   bool ResolveOutput(const Endpoint& e, const std::string& prefix, const Flat& flat,
                      const SourceLoc& loc, Endpoint* out);
@@ -499,7 +505,12 @@ void Elaborator::Run(const RawDiagram& raw, const std::string& prefix,
   Scope scope;
   Parameters(raw, overrides, scope);
   for (const RawBlock& rb : raw.blocks) Block(rb, raw, prefix, scope, stack, flat);
+  Connections(raw, prefix, flat);
+  if (exposure) Expose(raw, prefix, flat, *exposure);
+  if (scope_out) *scope_out = std::move(scope);
+}
 
+void Elaborator::Connections(const RawDiagram& raw, const std::string& prefix, Flat& flat) {
   for (const RawEntry& c : raw.connections) {
     const SourceLoc loc = c.value_loc();
     std::vector<std::pair<std::string, std::string>> pairs;  // from text, to text
@@ -544,44 +555,44 @@ void Elaborator::Run(const RawDiagram& raw, const std::string& prefix,
       for (const Endpoint& d : dsts) flat.wires.push_back({src, d, loc});
     }
   }
+}
 
-  if (exposure) {
-    for (const RawEntry& in : raw.inputs) {
-      std::vector<std::string> targets;
-      if (in.value.IsScalar()) targets.push_back(in.value.Scalar());
-      else if (in.value.IsSequence())
-        for (const YAML::Node& t : in.value)
-          if (t.IsScalar()) targets.push_back(t.Scalar());
-      if (targets.empty())
+void Elaborator::Expose(const RawDiagram& raw, const std::string& prefix, const Flat& flat,
+                        Exposure& exposure) {
+  for (const RawEntry& in : raw.inputs) {
+    std::vector<std::string> targets;
+    if (in.value.IsScalar()) targets.push_back(in.value.Scalar());
+    else if (in.value.IsSequence())
+      for (const YAML::Node& t : in.value)
+        if (t.IsScalar()) targets.push_back(t.Scalar());
+    if (targets.empty())
+      errors_.Add(ErrorKind::kBadConnection, in.value_loc(),
+                  "input '" + in.key + "' must name block.port (or a list of them)");
+    for (const std::string& t : targets) {
+      Endpoint e;
+      if (!ParseEndpoint(t, &e)) {
         errors_.Add(ErrorKind::kBadConnection, in.value_loc(),
-                    "input '" + in.key + "' must name block.port (or a list of them)");
-      for (const std::string& t : targets) {
-        Endpoint e;
-        if (!ParseEndpoint(t, &e)) {
-          errors_.Add(ErrorKind::kBadConnection, in.value_loc(),
-                      "input '" + in.key + "' must name block.port, got '" + t + "'");
-          continue;
-        }
-        std::vector<Endpoint> dsts;
-        if (ResolveInputs(e, prefix, flat, in.value_loc(), &dsts))
-          for (const Endpoint& d : dsts) exposure->inputs[in.key].push_back(d);
-        exposure->input_locs[in.key] = in.value_loc();
-      }
-    }
-    for (const RawEntry& out : raw.outputs) {
-      Endpoint e, src;
-      if (!out.value.IsScalar() || !ParseEndpoint(out.value.Scalar(), &e)) {
-        errors_.Add(ErrorKind::kBadConnection, out.value_loc(),
-                    "output '" + out.key + "' must name block.port");
+                    "input '" + in.key + "' must name block.port, got '" + t + "'");
         continue;
       }
-      if (ResolveOutput(e, prefix, flat, out.value_loc(), &src)) {
-        exposure->outputs[out.key] = src;
-        exposure->output_locs[out.key] = out.value_loc();
-      }
+      std::vector<Endpoint> dsts;
+      if (ResolveInputs(e, prefix, flat, in.value_loc(), &dsts))
+        for (const Endpoint& d : dsts) exposure.inputs[in.key].push_back(d);
+      exposure.input_locs[in.key] = in.value_loc();
     }
   }
-  if (scope_out) *scope_out = std::move(scope);
+  for (const RawEntry& out : raw.outputs) {
+    Endpoint e, src;
+    if (!out.value.IsScalar() || !ParseEndpoint(out.value.Scalar(), &e)) {
+      errors_.Add(ErrorKind::kBadConnection, out.value_loc(),
+                  "output '" + out.key + "' must name block.port");
+      continue;
+    }
+    if (ResolveOutput(e, prefix, flat, out.value_loc(), &src)) {
+      exposure.outputs[out.key] = src;
+      exposure.output_locs[out.key] = out.value_loc();
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -623,9 +634,12 @@ int VectorWidth(const FlatBlock& fb) {
   return w;
 }
 
-LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const LoadOptions& options,
-                          DiagnosticList& errors, const std::string& file) {
-  // Overlays.
+// ---------------------------------------------------------------------------
+// LoadFromRaw's phases, in the order it runs them.
+
+// The overlays (--params FILE), in order, then the --set values, replace
+// what the diagram says.
+void ApplyOverlaysAndSets(const LoadOptions& options, RawDiagram& raw, DiagnosticList& errors) {
   for (const std::string& path : options.overlay_files) {
     YAML::Node root;
     if (!ReadYaml(path, options.max_file_bytes, SourceLoc{}, ErrorKind::kIncludeMissing, &root,
@@ -636,73 +650,75 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
       ApplyOverlay(overlay, raw, errors);
   }
   for (const std::string& s : options.sets) ApplySet(s, raw, errors);
+}
 
-  // Plugins, before any block type is looked up. The registry is extended
-  // in a copy: the caller's stays as it was.
+// The diagram's plugins are loaded before any block type is looked up, each
+// only with the user's consent, into a copy of the registry (the caller's
+// stays as it was): the copy, or nothing when the diagram names none. When
+// one fails, the load stops there: the blocks of its types would each be
+// reported again as of an unknown type.
+std::optional<BlockRegistry> LoadPlugins(const RawDiagram& raw, const BlockRegistry& registry,
+                                         const LoadOptions& options, DiagnosticList& errors) {
   std::optional<BlockRegistry> with_plugins;
-  if (!raw.plugins.empty()) {
-    with_plugins.emplace(registry);
-    bool loaded = true;
-    for (const RawPlugin& p : raw.plugins) {
-      try {
-        std::error_code ec;
-        const std::string canonical = fs::weakly_canonical(fs::absolute(p.path, ec), ec).string();
-        // Already loaded with the user's consent (--plugin LIB).
-        if (!ec && with_plugins->HasPlugin(canonical)) continue;
-        if (!options.allow_plugins)
-          throw InputError(ErrorKind::kPlugin, p.loc,
-                           "this names a plugin, a shared library whose code would run in this "
-                           "program: '" + (ec ? p.path : canonical) +
-                               "'; it is loaded only with your consent: pass --allow-plugins to "
-                               "load the plugins the diagram names, or --plugin " +
-                               (ec ? p.path : canonical) + " to load this one");
-        if (options.before_plugin) options.before_plugin(ec ? p.path : canonical, p.loc);
-        LoadPlugin(p.path, *with_plugins, p.loc);
-      } catch (const InputError& e) {
-        errors.Append(e);
-        loaded = false;
-      }
-    }
-    // The blocks of a missing plugin's types would each be reported again
-    // as of an unknown type.
-    if (!loaded) errors.ThrowIfAny();
-  }
-  const BlockRegistry& types = with_plugins ? *with_plugins : registry;
-
-  // Elaborate.
-  Flat flat;
-  Scope scope;
-  std::vector<std::string> stack;
-  {
-    std::error_code ec;
-    fs::path canonical = fs::weakly_canonical(file, ec);
-    stack.push_back(ec ? file : canonical.string());
-  }
-  // How large the diagram is once expanded, before anything is expanded.
-  IncludeCensus census(options, errors);
-  {
-    const size_t blocks = census.Count(raw, stack).blocks;
-    if (census.too_deep()) errors.ThrowIfAny();
-    if (blocks > options.max_blocks) {
-      errors.Add(ErrorKind::kTooManyBlocks, raw.root_loc,
-                 "the diagram holds " + (blocks == SIZE_MAX ? std::string("more than 2^64") : std::to_string(blocks)) +
-                     " blocks once its subsystems are expanded, more than the " +
-                     std::to_string(options.max_blocks) + " allowed");
-      errors.ThrowIfAny();
+  if (raw.plugins.empty()) return with_plugins;
+  with_plugins.emplace(registry);
+  bool loaded = true;
+  for (const RawPlugin& p : raw.plugins) {
+    try {
+      std::error_code ec;
+      const std::string canonical = fs::weakly_canonical(fs::absolute(p.path, ec), ec).string();
+      // Already loaded with the user's consent (--plugin LIB).
+      if (!ec && with_plugins->HasPlugin(canonical)) continue;
+      if (!options.allow_plugins)
+        throw InputError(ErrorKind::kPlugin, p.loc,
+                         "this names a plugin, a shared library whose code would run in this "
+                         "program: '" + (ec ? p.path : canonical) +
+                             "'; it is loaded only with your consent: pass --allow-plugins to "
+                             "load the plugins the diagram names, or --plugin " +
+                             (ec ? p.path : canonical) + " to load this one");
+      if (options.before_plugin) options.before_plugin(ec ? p.path : canonical, p.loc);
+      LoadPlugin(p.path, *with_plugins, p.loc);
+    } catch (const InputError& e) {
+      errors.Append(e);
+      loaded = false;
     }
   }
-  Elaborator elaborator(types, options, census, errors);
-  elaborator.Run(raw, "", {}, stack, flat, nullptr, &scope);
+  if (!loaded) errors.ThrowIfAny();
+  return with_plugins;
+}
 
-  LoadedDiagram out;
+// The diagram, once its subsystems are expanded, holds at most
+// options.max_blocks blocks and nests at most max_subsystem_depth deep;
+// both are counted on the files alone, before anything is expanded, and
+// the load stops at once when either is exceeded.
+void ThrowIfExpansionTooLarge(const RawDiagram& raw, const LoadOptions& options,
+                              IncludeCensus& census, std::vector<std::string>& stack,
+                              DiagnosticList& errors) {
+  const size_t blocks = census.Count(raw, stack).blocks;
+  if (census.too_deep()) errors.ThrowIfAny();
+  if (blocks > options.max_blocks) {
+    errors.Add(ErrorKind::kTooManyBlocks, raw.root_loc,
+               "the diagram holds " + (blocks == SIZE_MAX ? std::string("more than 2^64") : std::to_string(blocks)) +
+                   " blocks once its subsystems are expanded, more than the " +
+                   std::to_string(options.max_blocks) + " allowed");
+    errors.ThrowIfAny();
+  }
+}
+
+// The file's own name and description, and its subsystem instances.
+void DescribeDiagram(const RawDiagram& raw, const Flat& flat, const std::string& file,
+                     LoadedDiagram& out) {
   out.file = file;
   for (const auto& [id, exposure] : flat.subsystems) out.subsystems.push_back({id, exposure.file});
   if (raw.name && raw.name->value.IsScalar()) out.name = raw.name->value.Scalar();
   if (raw.description && raw.description->value.IsScalar())
     out.description = raw.description->value.Scalar();
+}
 
-  // Settings.
-  SimulationOptions& sim = out.options;
+// t_end (--t-end over the diagram's) and the solver section, evaluated in
+// the diagram's scope.
+void ReadSettings(const RawDiagram& raw, const LoadOptions& options, const Scope& scope,
+                  SimulationOptions& sim, DiagnosticList& errors) {
   if (raw.t_end) sim.t_end = TimeValue(*raw.t_end, scope, "t_end", false, errors, sim.t_end);
   if (options.t_end) {
     if (!(std::isfinite(*options.t_end) && *options.t_end > 0.0))
@@ -711,13 +727,26 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   }
   if (raw.solver) ParseSolver(*raw.solver, sim, scope, errors);
   for (const RawEntry& set : raw.solver_sets) ParseSolverOption(set, sim, scope, errors);
-  // Where log_dt is written, for what the run would make of it.
-  SourceLoc log_dt_loc = raw.log ? raw.log->value_loc() : raw.root_loc;
+}
+
+// What is to be logged: the signals by name, each where it is named, and
+// where log_dt is written (for what the run would make of it).
+struct LogRequest {
+  std::vector<std::pair<std::string, SourceLoc>> signals;
+  SourceLoc log_dt_loc;
+};
+
+// log_dt, and log: as a list of block.port or {signals: [...], log_dt: T};
+// `--log SIGNAL` names the signals in place of the diagram's list (its
+// log_dt stays).
+LogRequest ReadLog(const RawDiagram& raw, const LoadOptions& options, const Scope& scope,
+                   SimulationOptions& sim, DiagnosticList& errors) {
+  LogRequest log;
+  log.log_dt_loc = raw.log ? raw.log->value_loc() : raw.root_loc;
   if (raw.log_dt) {
     sim.log_dt = TimeValue(*raw.log_dt, scope, "log_dt", false, errors, 0.0);
-    log_dt_loc = raw.log_dt->value_loc();
+    log.log_dt_loc = raw.log_dt->value_loc();
   }
-  std::vector<std::pair<std::string, SourceLoc>> log_names;
   if (raw.log) {
     // Nodes are rebound with reset(): assigning one would overwrite the node
     // it refers to, in the diagram's tree.
@@ -731,7 +760,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
           list_loc = p.value_loc();
         } else if (p.key == "log_dt") {
           sim.log_dt = TimeValue(p, scope, "log_dt", false, errors, 0.0);
-          log_dt_loc = p.value_loc();
+          log.log_dt_loc = p.value_loc();
         } else {
           errors.Add(ErrorKind::kUnknownKey, p.loc(),
                      "unknown key '" + p.key + "' in log: (expected signals and log_dt)");
@@ -741,34 +770,34 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     }
     if (list.IsSequence()) {
       for (const YAML::Node& s : list) {
-        if (s.IsScalar()) log_names.push_back({s.Scalar(), LocOf(s, raw.log->origin)});
+        if (s.IsScalar()) log.signals.push_back({s.Scalar(), LocOf(s, raw.log->origin)});
         else errors.Add(ErrorKind::kBadValue, LocOf(s, raw.log->origin), "a logged signal is block.port");
       }
     } else if (list.IsScalar()) {
-      log_names.push_back({list.Scalar(), list_loc});
+      log.signals.push_back({list.Scalar(), list_loc});
     } else if (list.IsDefined() && !list.IsNull()) {
       errors.Add(ErrorKind::kBadValue, list_loc,
                  "log: must be a list of block.port, or {signals: [...], log_dt: T}");
     }
   }
-
-  // `--log SIGNAL`: the signals to log, in place of the diagram's list (its
-  // log_dt stays).
   if (!options.log.empty()) {
-    log_names.clear();
-    for (const std::string& name : options.log) log_names.push_back({name, SourceLoc{"--log " + name}});
+    log.signals.clear();
+    for (const std::string& name : options.log) log.signals.push_back({name, SourceLoc{"--log " + name}});
   }
+  return log;
+}
 
-  // Widths and construction, in passes: a block that takes its width from
-  // its input waits for the block that drives it.
-  std::map<std::string, const FlatWire*> driver_of;  // "block.port" of an input
-  for (const FlatWire& w : flat.wires) driver_of.emplace(w.to.block + "." + w.to.port, &w);
-  std::map<std::string, std::vector<const FlatWire*>> wires_into;
-  for (const FlatWire& w : flat.wires) wires_into[w.to.block].push_back(&w);
-
-  std::map<std::string, std::unique_ptr<blockflow::Block>> built;
+// The blocks made by their factories, by id, and the ids whose factory
+// failed (reported).
+struct Constructed {
+  std::map<std::string, std::unique_ptr<blockflow::Block>> blocks;
   std::set<std::string> failed;
-  std::vector<FlatBlock*> pending;
+};
+
+// A block's width is what the diagram gives (width:, a per-channel or
+// vector value), 1 for a block without widths or of channels, or else it
+// is inferred from the signal that drives it (`infer`).
+void AssignWidths(Flat& flat) {
   for (FlatBlock& fb : flat.blocks) {
     const BlockDescriptor& d = fb.type->descriptor;
     if (d.width_rule == WidthRule::kNone) {
@@ -782,41 +811,55 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     } else {
       fb.infer = true;
     }
-    pending.push_back(&fb);
   }
-  auto construct = [&](FlatBlock& fb) {
-    try {
-      BlockArgs args(fb.id, &fb.type->descriptor, fb.width, fb.values, fb.loc);
-      std::unique_ptr<blockflow::Block> b = fb.type->factory(args);
-      b->AdoptParameterRules(fb.type->descriptor);
-      if (b->name() != fb.id)
-        throw std::logic_error("factory of '" + fb.type->descriptor.type + "' named its block '" +
-                               b->name() + "'");
-      built[fb.id] = std::move(b);
-    } catch (const InputError& e) {
-      errors.Append(e);
-      failed.insert(fb.id);
-    } catch (const std::invalid_argument& e) {
-      errors.Add(ErrorKind::kBadValue, fb.loc, "block '" + fb.id + "': " + e.what());
-      failed.insert(fb.id);
-    } catch (const std::exception& e) {
-      // A factory of a plugin may fail in any way; it is reported, not fatal.
-      errors.Add(ErrorKind::kBadValue, fb.loc,
-                 "block '" + fb.id + "' (" + fb.type->descriptor.type + "): its factory failed: " +
-                     e.what());
-      failed.insert(fb.id);
-    } catch (...) {
-      errors.Add(ErrorKind::kBadValue, fb.loc,
-                 "block '" + fb.id + "' (" + fb.type->descriptor.type +
-                     "): its factory threw something that is not a std::exception");
-      failed.insert(fb.id);
-    }
-  };
+}
+
+// Makes one block through its type's factory; a factory that fails, in any
+// way, is reported at the block, not fatal.
+void Construct(const FlatBlock& fb, Constructed& made, DiagnosticList& errors) {
+  try {
+    BlockArgs args(fb.id, &fb.type->descriptor, fb.width, fb.values, fb.loc);
+    std::unique_ptr<blockflow::Block> b = fb.type->factory(args);
+    b->AdoptParameterRules(fb.type->descriptor);
+    if (b->name() != fb.id)
+      throw std::logic_error("factory of '" + fb.type->descriptor.type + "' named its block '" +
+                             b->name() + "'");
+    made.blocks[fb.id] = std::move(b);
+  } catch (const InputError& e) {
+    errors.Append(e);
+    made.failed.insert(fb.id);
+  } catch (const std::invalid_argument& e) {
+    errors.Add(ErrorKind::kBadValue, fb.loc, "block '" + fb.id + "': " + e.what());
+    made.failed.insert(fb.id);
+  } catch (const std::exception& e) {
+    errors.Add(ErrorKind::kBadValue, fb.loc,
+               "block '" + fb.id + "' (" + fb.type->descriptor.type + "): its factory failed: " +
+                   e.what());
+    made.failed.insert(fb.id);
+  } catch (...) {
+    errors.Add(ErrorKind::kBadValue, fb.loc,
+               "block '" + fb.id + "' (" + fb.type->descriptor.type +
+                   "): its factory threw something that is not a std::exception");
+    made.failed.insert(fb.id);
+  }
+}
+
+// Widths are inferred and blocks made in passes: a block that takes its
+// width from its input waits for the block that drives it. When every
+// remaining block waits on another (a loop of blocks that all take their
+// width from their input), the first one is scalar, as in Simulink, and
+// the rest follow from it.
+Constructed InferWidthsAndConstruct(Flat& flat, DiagnosticList& errors) {
+  AssignWidths(flat);
+  std::map<std::string, std::vector<const FlatWire*>> wires_into;
+  for (const FlatWire& w : flat.wires) wires_into[w.to.block].push_back(&w);
+  Constructed made;
+  std::vector<FlatBlock*> pending;
   std::set<std::string> pending_ids;
-  for (const FlatBlock* fb : pending) pending_ids.insert(fb->id);
-  // When every remaining block waits on another (a loop of blocks that all
-  // take their width from their input), the first one is scalar, as in
-  // Simulink, and the rest follow from it.
+  for (FlatBlock& fb : flat.blocks) {
+    pending.push_back(&fb);
+    pending_ids.insert(fb.id);
+  }
   bool progress = true, stuck = false;
   while (!pending.empty()) {
     if (!progress) stuck = true;
@@ -827,8 +870,8 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         int w = 0;
         bool waiting = false;
         for (const FlatWire* wire : wires_into[fb->id]) {
-          auto src = built.find(wire->from.block);
-          if (src == built.end()) {
+          auto src = made.blocks.find(wire->from.block);
+          if (src == made.blocks.end()) {
             if (pending_ids.count(wire->from.block)) waiting = true;
             continue;
           }
@@ -846,31 +889,35 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
         fb->width = w > 0 ? w : 1;
         fb->infer = false;
       }
-      construct(*fb);
+      Construct(*fb, made, errors);
       pending_ids.erase(fb->id);
       progress = true;
     }
     pending.swap(still);
   }
+  return made;
+}
 
-  // Build.
-  DiagramBuilder builder;
-  std::map<std::string, SourceLoc> locs;
-  for (FlatBlock& fb : flat.blocks) {
-    auto it = built.find(fb.id);
-    if (it != built.end()) builder.AddBlock(std::move(it->second), fb.loc);
-  }
-  // A subsystem that exposes a port its block does not have is reported at
-  // its inputs:/outputs: entry (the cause), and the wires through it are
-  // not reported again at the parent's connections.
-  std::set<std::string> bad_exposed;  // "block.port"
+// The names of a block's inputs or its outputs, for a suggestion.
+std::vector<std::string> PortNames(const blockflow::Block& b, bool input) {
+  std::vector<std::string> ports;
+  const int n = input ? b.num_inputs() : b.num_outputs();
+  for (int i = 0; i < n; ++i) ports.push_back(input ? b.input(i).name : b.output(i).name);
+  return ports;
+}
+
+// Every port a subsystem exposes is a port of the block it maps to. A
+// wrong one is reported at its inputs:/outputs: entry (the cause), and the
+// wires through it are not reported again at the parent's connections:
+// the "block.port" of each wrong one.
+std::set<std::string> CheckExposedPorts(const Flat& flat, const DiagramBuilder& builder,
+                                        DiagnosticList& errors) {
+  std::set<std::string> bad_exposed;
   for (const auto& [id, exposure] : flat.subsystems) {
     auto check = [&](const std::string& name, const Endpoint& e, bool input, const SourceLoc& loc) {
       const blockflow::Block* b = builder.FindBlock(e.block);
       if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
-      std::vector<std::string> ports;
-      const int n = input ? b->num_inputs() : b->num_outputs();
-      for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
+      const std::vector<std::string> ports = PortNames(*b, input);
       const std::string local = e.block.substr(id.size() + 1);
       errors.Add(ErrorKind::kUnknownPort, loc,
                  std::string(input ? "input '" : "output '") + name + "' of this subsystem maps to '" + local +
@@ -884,22 +931,25 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     for (const auto& [name, endpoints] : exposure.inputs)
       for (const Endpoint& e : endpoints) check(name, e, true, exposure.input_locs.at(name));
   }
+  return bad_exposed;
+}
+
+// Every wire goes to the builder, except those already reported: through a
+// wrongly exposed port, or to a block that was declared but could not be
+// made (whose other end's port name is still checked here).
+void ConnectWires(const Flat& flat, const std::set<std::string>& bad_exposed, DiagramBuilder& builder,
+                  DiagnosticList& errors) {
   for (const FlatWire& w : flat.wires) {
     if (bad_exposed.count(w.from.block + "." + w.from.port) || bad_exposed.count(w.to.block + "." + w.to.port))
       continue;
     const bool from_missing = !builder.FindBlock(w.from.block);
     const bool to_missing = !builder.FindBlock(w.to.block);
-    // A wire to a block that was declared but could not be made has
-    // already been reported through that block.
     if ((from_missing && flat.declared.count(w.from.block)) ||
         (to_missing && flat.declared.count(w.to.block))) {
-      // Still check the port names on the end that exists.
       auto check = [&](const Endpoint& e, bool input) {
         const blockflow::Block* b = builder.FindBlock(e.block);
         if (!b || (input ? b->FindInput(e.port) : b->FindOutput(e.port)) >= 0) return;
-        std::vector<std::string> ports;
-        int n = input ? b->num_inputs() : b->num_outputs();
-        for (int i = 0; i < n; ++i) ports.push_back(input ? b->input(i).name : b->output(i).name);
+        const std::vector<std::string> ports = PortNames(*b, input);
         errors.Add(ErrorKind::kUnknownPort, w.loc,
                    "block '" + e.block + "' (" + b->type_name() + ") has no " +
                        (input ? "input '" : "output '") + e.port + "'" +
@@ -912,87 +962,138 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
     }
     builder.Connect(w.from.block, w.from.port, w.to.block, w.to.port, w.loc);
   }
-  const bool complete = failed.empty() && errors.empty();
+}
+
+// What DiagramBuilder::Build() checks, its problems added to the loader's;
+// the unconnected inputs of a diagram already known to be incomplete are
+// noise. Nothing when the build fails.
+std::unique_ptr<Diagram> BuildDiagram(DiagramBuilder& builder, bool complete, DiagnosticList& errors) {
   try {
-    out.diagram = builder.Build();
+    return builder.Build();
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.diagnostics()) {
-      // Unconnected inputs of an incomplete diagram are noise.
       if (!complete && d.kind == ErrorKind::kNotDriven) continue;
       errors.Add(d.kind, d.loc, d.message);
     }
   }
+  return nullptr;
+}
 
-  // Logged signals.
-  if (out.diagram) {
-    // The closest id to an unknown one, worked out once per id: a YAML alias
-    // can repeat one wrong signal thousands of times.
-    std::map<std::string, std::string> closest_id;
-    for (const auto& [name, loc] : log_names) {
-      Endpoint e;
-      if (!ParseEndpoint(name, &e)) {
-        errors.Add(ErrorKind::kBadValue, loc, "a logged signal is block.port, got '" + name + "'");
-        continue;
-      }
-      auto sub = flat.subsystems.find(e.block);
-      if (sub != flat.subsystems.end()) {
-        auto it = sub->second.outputs.find(e.port);
-        if (it == sub->second.outputs.end()) {
-          errors.Add(ErrorKind::kUnknownPort, loc, "subsystem '" + e.block + "' has no output '" + e.port + "'");
-          continue;
-        }
-        e = it->second;
-      }
-      int b = out.diagram->FindBlock(e.block);
-      if (b < 0 && flat.declared.count(e.block)) continue;  // reported with the block
-      if (b < 0) {
-        auto [known, fresh] = closest_id.try_emplace(e.block);
-        if (fresh) {
-          std::vector<std::string> ids;
-          for (int i = 0; i < out.diagram->num_blocks(); ++i)
-            ids.push_back(out.diagram->block(i).name());
-          known->second = ClosestName(e.block, ids);
-        }
-        const std::string& close = known->second;
-        errors.Add(ErrorKind::kUnknownBlock, loc,
-                   "cannot log '" + name + "': no block '" + e.block + "'" +
-                       (close.empty() ? "" : " (did you mean '" + close + "'?)"));
-        continue;
-      }
-      const blockflow::Block& blk = out.diagram->block(b);
-      int p = blk.FindOutput(e.port);
-      if (p < 0) {
-        std::vector<std::string> ports;
-        for (int i = 0; i < blk.num_outputs(); ++i) ports.push_back(blk.output(i).name);
-        errors.Add(ErrorKind::kUnknownPort, loc,
-                   "cannot log '" + name + "': block '" + e.block + "' (" + blk.type_name() +
-                       ") has no output '" + e.port + "'" +
-                       DidYouMean(e.port, ports));
-        continue;
-      }
-      out.log_signals.push_back({b, p});
+// Every logged signal is an output of the diagram (a subsystem's exposed
+// output stands for the port it maps to).
+std::vector<PortRef> ResolveLog(const LogRequest& log, const Flat& flat, const Diagram& diagram,
+                                DiagnosticList& errors) {
+  std::vector<PortRef> signals;
+  // The closest id to an unknown one, worked out once per id: a YAML alias
+  // can repeat one wrong signal thousands of times.
+  std::map<std::string, std::string> closest_id;
+  for (const auto& [name, loc] : log.signals) {
+    Endpoint e;
+    if (!ParseEndpoint(name, &e)) {
+      errors.Add(ErrorKind::kBadValue, loc, "a logged signal is block.port, got '" + name + "'");
+      continue;
     }
+    auto sub = flat.subsystems.find(e.block);
+    if (sub != flat.subsystems.end()) {
+      auto it = sub->second.outputs.find(e.port);
+      if (it == sub->second.outputs.end()) {
+        errors.Add(ErrorKind::kUnknownPort, loc, "subsystem '" + e.block + "' has no output '" + e.port + "'");
+        continue;
+      }
+      e = it->second;
+    }
+    int b = diagram.FindBlock(e.block);
+    if (b < 0 && flat.declared.count(e.block)) continue;  // reported with the block
+    if (b < 0) {
+      auto [known, fresh] = closest_id.try_emplace(e.block);
+      if (fresh) {
+        std::vector<std::string> ids;
+        for (int i = 0; i < diagram.num_blocks(); ++i) ids.push_back(diagram.block(i).name());
+        known->second = ClosestName(e.block, ids);
+      }
+      const std::string& close = known->second;
+      errors.Add(ErrorKind::kUnknownBlock, loc,
+                 "cannot log '" + name + "': no block '" + e.block + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+      continue;
+    }
+    const blockflow::Block& blk = diagram.block(b);
+    int p = blk.FindOutput(e.port);
+    if (p < 0) {
+      errors.Add(ErrorKind::kUnknownPort, loc,
+                 "cannot log '" + name + "': block '" + e.block + "' (" + blk.type_name() +
+                     ") has no output '" + e.port + "'" +
+                     DidYouMean(e.port, PortNames(blk, false)));
+      continue;
+    }
+    signals.push_back({b, p});
   }
+  return signals;
+}
+
+// The options hold together (SimulationOptions::Validate()), and, for a
+// diagram without other problems, what the run would need (major steps,
+// solver memory) is within bounds, before it starts; each problem cites the
+// block, log_dt or the solver section.
+void CheckRun(const RawDiagram& raw, const LoadedDiagram& out, const SourceLoc& log_dt_loc,
+              DiagnosticList& errors) {
   try {
-    sim.Validate();
+    out.options.Validate();
   } catch (const std::invalid_argument& e) {
     errors.Add(ErrorKind::kOutOfRange, raw.root_loc, e.what());
   }
-  // What the run would need (major steps, solver memory), before it starts.
-  if (out.diagram && errors.empty()) {
-    const SourceLoc& log_dt = log_dt_loc;
-    const SourceLoc solver = raw.solver ? raw.solver->value_loc() : raw.root_loc;
-    for (const SimulationProblem& p : CheckSimulation(*out.diagram, sim)) {
-      switch (p.setting) {
-        case SimulationProblem::Setting::kRate:
-          errors.Add(ErrorKind::kSampleTime, out.diagram->layout(p.block).loc,
-                     "block '" + out.diagram->block(p.block).name() + "': " + p.message);
-          break;
-        case SimulationProblem::Setting::kLogDt: errors.Add(ErrorKind::kOutOfRange, log_dt, p.message); break;
-        case SimulationProblem::Setting::kSolver: errors.Add(ErrorKind::kOutOfRange, solver, p.message); break;
-      }
+  if (!out.diagram || !errors.empty()) return;
+  const SourceLoc solver = raw.solver ? raw.solver->value_loc() : raw.root_loc;
+  for (const SimulationProblem& p : CheckSimulation(*out.diagram, out.options)) {
+    switch (p.setting) {
+      case SimulationProblem::Setting::kRate:
+        errors.Add(ErrorKind::kSampleTime, out.diagram->layout(p.block).loc,
+                   "block '" + out.diagram->block(p.block).name() + "': " + p.message);
+        break;
+      case SimulationProblem::Setting::kLogDt: errors.Add(ErrorKind::kOutOfRange, log_dt_loc, p.message); break;
+      case SimulationProblem::Setting::kSolver: errors.Add(ErrorKind::kOutOfRange, solver, p.message); break;
     }
   }
+}
+
+// The load, phase by phase (the header's stages); every phase adds its
+// problems to `errors`, and all are thrown at once at the end (a phase
+// whose failure would only repeat itself later throws at once).
+LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const LoadOptions& options,
+                          DiagnosticList& errors, const std::string& file) {
+  ApplyOverlaysAndSets(options, raw, errors);
+  const std::optional<BlockRegistry> with_plugins = LoadPlugins(raw, registry, options, errors);
+  const BlockRegistry& types = with_plugins ? *with_plugins : registry;
+
+  // The files being included, from this one, for cycles.
+  std::vector<std::string> stack;
+  {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(file, ec);
+    stack.push_back(ec ? file : canonical.string());
+  }
+  IncludeCensus census(options, errors);
+  ThrowIfExpansionTooLarge(raw, options, census, stack, errors);
+  Flat flat;
+  Scope scope;
+  Elaborator(types, options, census, errors).Run(raw, "", {}, stack, flat, nullptr, &scope);
+
+  LoadedDiagram out;
+  DescribeDiagram(raw, flat, file, out);
+  ReadSettings(raw, options, scope, out.options, errors);
+  const LogRequest log = ReadLog(raw, options, scope, out.options, errors);
+
+  Constructed made = InferWidthsAndConstruct(flat, errors);
+  DiagramBuilder builder;
+  for (const FlatBlock& fb : flat.blocks) {
+    auto it = made.blocks.find(fb.id);
+    if (it != made.blocks.end()) builder.AddBlock(std::move(it->second), fb.loc);
+  }
+  ConnectWires(flat, CheckExposedPorts(flat, builder, errors), builder, errors);
+  out.diagram = BuildDiagram(builder, /* complete = */ made.failed.empty() && errors.empty(), errors);
+
+  if (out.diagram) out.log_signals = ResolveLog(log, flat, *out.diagram, errors);
+  CheckRun(raw, out, log.log_dt_loc, errors);
   errors.ThrowIfAny();
   return out;
 }
