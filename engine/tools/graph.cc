@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
 
 #include "blockflow/engine/diagnostics.h"
@@ -79,70 +78,56 @@ struct WireGraph {
   std::vector<bool> driven;    // blocks with a connected input
 };
 
-// A wire feeds back when it closes a loop (its blocks are in one strongly
-// connected component) and goes against the reading order: the distance
-// from the diagram's first source (breadth first, so that a block is
-// placed by its shortest way in, not by a loop back to it), then the
-// diagram's order. Blocks the first source does not reach are measured from
-// the next source, and so on. Iterative throughout: a chain of 10^5 blocks
-// is a diagram too.
-WireGraph Wires(const Diagram& d) {
-  const int n = d.num_blocks();
-  WireGraph g;
-  std::vector<Wire>& wires = g.wires;
-  g.driven.assign(n, false);
-  for (int b = 0; b < n; ++b) {
-    for (int p = 0; p < d.block(b).num_inputs(); ++p) {
-      const PortRef from = d.Driver(b, p);
-      if (from.block < 0) continue;
-      g.driven[b] = true;
-      wires.push_back({from, {b, p}, d.block(from.block).output(from.port).width, false});
-    }
-  }
-  std::vector<std::vector<int>> next(n);  // the blocks each block drives
-  for (const Wire& w : wires) next[w.from.block].push_back(w.to.block);
-
-  // Tarjan's strongly connected components.
-  g.component.assign(n, -1);
-  {
-    std::vector<int> index(n, -1), low(n, 0), stack;
-    std::vector<bool> on_stack(n, false);
-    std::vector<std::pair<int, size_t>> calls;  // block, next successor
-    int counter = 0, components = 0;
-    for (int root = 0; root < n; ++root) {
-      if (index[root] >= 0) continue;
-      calls.push_back({root, 0});
-      while (!calls.empty()) {
-        auto [b, i] = calls.back();
-        if (i == 0) {
-          index[b] = low[b] = counter++;
-          stack.push_back(b);
-          on_stack[b] = true;
-        }
-        if (i < next[b].size()) {
-          calls.back().second = i + 1;
-          const int to = next[b][i];
-          if (index[to] < 0) calls.push_back({to, 0});
-          else if (on_stack[to]) low[b] = std::min(low[b], index[to]);
-          continue;
-        }
-        calls.pop_back();
-        if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[b]);
-        if (low[b] == index[b]) {
-          int member;
-          do {
-            member = stack.back();
-            stack.pop_back();
-            on_stack[member] = false;
-            g.component[member] = components;
-          } while (member != b);
-          ++components;
-        }
+// The strongly connected component of each block, given the blocks each
+// block drives (Tarjan's algorithm, iterative: a chain of 10^5 blocks is a
+// diagram too).
+std::vector<int> Components(const std::vector<std::vector<int>>& next) {
+  const int n = static_cast<int>(next.size());
+  std::vector<int> component(n, -1);
+  std::vector<int> index(n, -1), low(n, 0), stack;
+  std::vector<bool> on_stack(n, false);
+  std::vector<std::pair<int, size_t>> calls;  // block, next successor
+  int counter = 0, components = 0;
+  for (int root = 0; root < n; ++root) {
+    if (index[root] >= 0) continue;
+    calls.push_back({root, 0});
+    while (!calls.empty()) {
+      auto [b, i] = calls.back();
+      if (i == 0) {
+        index[b] = low[b] = counter++;
+        stack.push_back(b);
+        on_stack[b] = true;
+      }
+      if (i < next[b].size()) {
+        calls.back().second = i + 1;
+        const int to = next[b][i];
+        if (index[to] < 0) calls.push_back({to, 0});
+        else if (on_stack[to]) low[b] = std::min(low[b], index[to]);
+        continue;
+      }
+      calls.pop_back();
+      if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[b]);
+      if (low[b] == index[b]) {
+        int member;
+        do {
+          member = stack.back();
+          stack.pop_back();
+          on_stack[member] = false;
+          component[member] = components;
+        } while (member != b);
+        ++components;
       }
     }
   }
+  return component;
+}
 
-  // Breadth-first distances, from the sources in the diagram's order.
+// Breadth-first distances, from the blocks nothing drives in the diagram's
+// order (so that a block is placed by its shortest way in, not by a loop
+// back to it); blocks no source reaches are measured from the first of
+// them, and so on.
+std::vector<int> Distances(const std::vector<std::vector<int>>& next, const std::vector<bool>& driven) {
+  const int n = static_cast<int>(next.size());
   std::vector<int> distance(n, -1);
   auto measure_from = [&](int source) {
     if (distance[source] >= 0) return;
@@ -156,15 +141,57 @@ WireGraph Wires(const Diagram& d) {
         }
   };
   for (int b = 0; b < n; ++b)
-    if (!g.driven[b]) measure_from(b);
+    if (!driven[b]) measure_from(b);
   for (int b = 0; b < n; ++b) measure_from(b);
-  for (Wire& w : wires) {
-    const int from = w.from.block, to = w.to.block;
-    w.reversed = g.component[from] == g.component[to] &&
-                 std::make_pair(distance[to], to) <= std::make_pair(distance[from], from);
-  }
+  return distance;
+}
 
-  // Kahn's order of the forward wires.
+// A wire of a loop (its blocks in one component) feeds back when it runs
+// to a block nearer the sources, or to its own block. Around any other
+// loop the distance never falls, so it stays level: among the wires
+// between blocks at one distance, only those that close such a loop (the
+// back wires of a depth-first walk) feed back. A plant that an observer
+// reads at the plant's own distance is thus drawn forward, whichever of
+// the two a file declares first.
+void MarkFeedback(WireGraph& g, const std::vector<int>& distance) {
+  const int n = static_cast<int>(distance.size());
+  std::vector<std::vector<int>> level(n);  // the level wires out of each block
+  for (int i = 0; i < static_cast<int>(g.wires.size()); ++i) {
+    Wire& w = g.wires[i];
+    const int from = w.from.block, to = w.to.block;
+    if (g.component[from] != g.component[to]) continue;
+    if (from == to || distance[to] < distance[from]) w.reversed = true;
+    else if (distance[to] == distance[from]) level[from].push_back(i);
+  }
+  enum { kUnseen, kOpen, kDone };
+  std::vector<int> state(n, kUnseen);
+  std::vector<std::pair<int, size_t>> calls;  // block, next level wire
+  for (int root = 0; root < n; ++root) {
+    if (state[root] != kUnseen) continue;
+    calls.push_back({root, 0});
+    state[root] = kOpen;
+    while (!calls.empty()) {
+      auto& [b, i] = calls.back();
+      if (i == level[b].size()) {
+        state[b] = kDone;
+        calls.pop_back();
+        continue;
+      }
+      Wire& w = g.wires[level[b][i++]];
+      const int to = w.to.block;
+      if (state[to] == kOpen) {
+        w.reversed = true;
+      } else if (state[to] == kUnseen) {
+        state[to] = kOpen;
+        calls.push_back({to, 0});
+      }
+    }
+  }
+}
+
+// Kahn's order of the forward wires.
+std::vector<int> ForwardOrder(const std::vector<Wire>& wires, int n) {
+  std::vector<int> order;
   std::vector<int> pending(n, 0);
   std::vector<std::vector<int>> forward(n);
   for (const Wire& w : wires)
@@ -173,70 +200,82 @@ WireGraph Wires(const Diagram& d) {
       ++pending[w.to.block];
     }
   for (int b = 0; b < n; ++b)
-    if (pending[b] == 0) g.order.push_back(b);
-  for (size_t i = 0; i < g.order.size(); ++i)
-    for (int to : forward[g.order[i]])
-      if (--pending[to] == 0) g.order.push_back(to);
+    if (pending[b] == 0) order.push_back(b);
+  for (size_t i = 0; i < order.size(); ++i)
+    for (int to : forward[order[i]])
+      if (--pending[to] == 0) order.push_back(to);
+  return order;
+}
+
+WireGraph Wires(const Diagram& d) {
+  const int n = d.num_blocks();
+  WireGraph g;
+  g.driven.assign(n, false);
+  for (int b = 0; b < n; ++b) {
+    for (int p = 0; p < d.block(b).num_inputs(); ++p) {
+      const PortRef from = d.Driver(b, p);
+      if (from.block < 0) continue;
+      g.driven[b] = true;
+      g.wires.push_back({from, {b, p}, d.block(from.block).output(from.port).width, false});
+    }
+  }
+  std::vector<std::vector<int>> next(n);  // the blocks each block drives
+  for (const Wire& w : g.wires) next[w.from.block].push_back(w.to.block);
+  g.component = Components(next);
+  MarkFeedback(g, Distances(next, g.driven));
+  g.order = ForwardOrder(g.wires, n);
   return g;
 }
 
-}  // namespace
-
-std::string DiagramDot(const LoadedDiagram& loaded) {
-  const Diagram& d = *loaded.diagram;
-  const int n = d.num_blocks();
-  WireGraph graph = Wires(d);
-  std::vector<Wire>& wires = graph.wires;
-
-  // Blocks whose outputs all feed back (an observer) are flipped; the wires
-  // into them from their own loop are reversed too, so that they sit
-  // between the blocks they read and the block they feed.
+// Blocks whose outputs all feed back (an observer) are flipped; the wires
+// into them from their own loop are reversed too, so that they sit between
+// the blocks they read and the block they feed.
+std::vector<bool> FlipFeedbackReaders(WireGraph& g, int n) {
   std::vector<bool> flipped(n, false);
-  {
-    std::vector<int> outs(n, 0), back(n, 0);
-    for (const Wire& w : wires) {
-      ++outs[w.from.block];
-      back[w.from.block] += w.reversed;
-    }
-    for (int b = 0; b < n; ++b) flipped[b] = outs[b] > 0 && back[b] == outs[b];
-    for (Wire& w : wires)
-      if (flipped[w.to.block] && graph.component[w.from.block] == graph.component[w.to.block])
-        w.reversed = true;
+  std::vector<int> outs(n, 0), back(n, 0);
+  for (const Wire& w : g.wires) {
+    ++outs[w.from.block];
+    back[w.from.block] += w.reversed;
   }
+  for (int b = 0; b < n; ++b) flipped[b] = outs[b] > 0 && back[b] == outs[b];
+  for (Wire& w : g.wires)
+    if (flipped[w.to.block] && g.component[w.from.block] == g.component[w.to.block])
+      w.reversed = true;
+  return flipped;
+}
 
-  // The forward path: the longest chain of forward wires from the first
-  // block nothing drives. Its blocks share a group, which keeps it straight.
+// The forward path: the longest chain of forward wires from the first
+// block nothing drives. Its blocks share a group, which keeps it straight.
+std::vector<bool> ForwardPath(const WireGraph& g, int n) {
   std::vector<bool> on_path(n, false);
-  {
-    const int start =
-        static_cast<int>(std::find(graph.driven.begin(), graph.driven.end(), false) - graph.driven.begin());
-    std::vector<std::vector<const Wire*>> from(n);
-    for (const Wire& w : wires)
-      if (!w.reversed) from[w.from.block].push_back(&w);
-    std::vector<int> length(n, -1), previous(n, -1);
-    if (start < n) {
-      length[start] = 0;
-      int end = start;
-      for (int b : graph.order) {
-        if (length[b] < 0) continue;
-        if (length[b] > length[end]) end = b;
-        for (const Wire* w : from[b])
-          if (length[b] + 1 > length[w->to.block]) {
-            length[w->to.block] = length[b] + 1;
-            previous[w->to.block] = b;
-          }
+  const int start = static_cast<int>(std::find(g.driven.begin(), g.driven.end(), false) - g.driven.begin());
+  if (start == n) return on_path;
+  std::vector<std::vector<const Wire*>> from(n);
+  for (const Wire& w : g.wires)
+    if (!w.reversed) from[w.from.block].push_back(&w);
+  std::vector<int> length(n, -1), previous(n, -1);
+  length[start] = 0;
+  int end = start;
+  for (int b : g.order) {
+    if (length[b] < 0) continue;
+    if (length[b] > length[end]) end = b;
+    for (const Wire* w : from[b])
+      if (length[b] + 1 > length[w->to.block]) {
+        length[w->to.block] = length[b] + 1;
+        previous[w->to.block] = b;
       }
-      for (int b = end; b >= 0; b = previous[b]) on_path[b] = true;
-    }
   }
+  for (int b = end; b >= 0; b = previous[b]) on_path[b] = true;
+  return on_path;
+}
 
-  // Discrete rates, fastest first, for their colours.
-  std::vector<double> periods;
-  for (const SampleTime& r : d.rates()) periods.push_back(r.period);
-  std::sort(periods.begin(), periods.end());
-  periods.erase(std::unique(periods.begin(), periods.end()), periods.end());
+// The subsystem instance each block belongs to, and each instance's own
+// enclosing instance (-1: none), the innermost by its id's prefix.
+struct Owners {
+  std::vector<int> block, subsystem;
+};
 
-  // Subsystem instances, and the instance each block belongs to.
+Owners SubsystemOwners(const LoadedDiagram& loaded) {
   const std::vector<SubsystemInstance>& subsystems = loaded.subsystems;
   auto owner_of = [&](const std::string& id) {
     int owner = -1;
@@ -249,70 +288,99 @@ std::string DiagramDot(const LoadedDiagram& loaded) {
     }
     return owner;
   };
-  std::vector<int> block_owner(n), subsystem_owner(subsystems.size());
-  for (int b = 0; b < n; ++b) block_owner[b] = owner_of(d.block(b).name());
-  for (size_t s = 0; s < subsystems.size(); ++s) subsystem_owner[s] = owner_of(subsystems[s].id);
+  const Diagram& d = *loaded.diagram;
+  Owners owners;
+  for (int b = 0; b < d.num_blocks(); ++b) owners.block.push_back(owner_of(d.block(b).name()));
+  for (const SubsystemInstance& s : subsystems) owners.subsystem.push_back(owner_of(s.id));
+  return owners;
+}
 
-  auto node = [&](int b) {
-    const Block& block = d.block(b);
-    const BlockLayout& layout = d.layout(b);
-    // What the label says of when it runs, the SVG class, the style.
-    struct Look {
-      std::string when, cls, style, fill = "#ffffff", border = "#000000";
-    } look;
-    switch (layout.eval_class) {
-      case EvalClass::kContinuous:
-        look = {"continuous", "continuous", "filled"};
-        break;
-      case EvalClass::kDiscrete: {
-        const SampleTime& st = layout.resolved_sample_time;
-        const int rate = static_cast<int>(
-            std::lower_bound(periods.begin(), periods.end(), st.period) - periods.begin());
-        look = {"Ts = " + Number(st.period) + " s" +
-                    (st.offset != 0.0 ? ", offset " + Number(st.offset) + " s" : ""),
-                "discrete", "filled,rounded,bold", kRateFill[rate % kNumRateColours],
-                kRateBorder[rate % kNumRateColours]};
-        break;
-      }
-      case EvalClass::kHeld:
-        look = {"held (several rates)", "held", "filled,dotted", "#f4f4f4"};
-        break;
-      case EvalClass::kConstant:
-        look = {"constant", "constant", "filled,dashed", "#eeeeee", "#777777"};
-        break;
+// Everything the picture is drawn from.
+struct Picture {
+  const LoadedDiagram& loaded;
+  const Diagram& d;
+  WireGraph graph;
+  std::vector<bool> flipped, on_path;
+  std::vector<double> periods;  // the discrete rates, fastest first, for their colours
+  Owners owners;
+};
+
+Picture PlanPicture(const LoadedDiagram& loaded) {
+  const Diagram& d = *loaded.diagram;
+  Picture p{loaded, d, Wires(d), {}, {}, {}, SubsystemOwners(loaded)};
+  p.flipped = FlipFeedbackReaders(p.graph, d.num_blocks());
+  p.on_path = ForwardPath(p.graph, d.num_blocks());
+  for (const SampleTime& r : d.rates()) p.periods.push_back(r.period);
+  std::sort(p.periods.begin(), p.periods.end());
+  p.periods.erase(std::unique(p.periods.begin(), p.periods.end()), p.periods.end());
+  return p;
+}
+
+// What a block's label says of when it runs, its SVG class and its style.
+struct Look {
+  std::string when, cls, style, fill = "#ffffff", border = "#000000";
+};
+
+Look LookOf(const Picture& p, int b) {
+  const BlockLayout& layout = p.d.layout(b);
+  switch (layout.eval_class) {
+    case EvalClass::kContinuous:
+      return {"continuous", "continuous", "filled"};
+    case EvalClass::kDiscrete: {
+      const SampleTime& st = layout.resolved_sample_time;
+      const int rate = static_cast<int>(
+          std::lower_bound(p.periods.begin(), p.periods.end(), st.period) - p.periods.begin());
+      return {"Ts = " + Number(st.period) + " s" +
+                  (st.offset != 0.0 ? ", offset " + Number(st.offset) + " s" : ""),
+              "discrete", "filled,rounded,bold", kRateFill[rate % kNumRateColours],
+              kRateBorder[rate % kNumRateColours]};
     }
-    const std::string& when = look.when;
-    std::string name = block.name();
-    if (block_owner[b] >= 0) name = name.substr(subsystems[block_owner[b]].id.size() + 1);
-    auto ports = [&](bool inputs) {
-      const int count = inputs ? block.num_inputs() : block.num_outputs();
-      if (count == 0) return std::string();
-      std::string cell = "<TD BORDER=\"0\"><TABLE BORDER=\"0\" CELLBORDER=\"1\" CELLSPACING=\"0\" "
-                         "CELLPADDING=\"2\" BGCOLOR=\"#ffffff\">";
-      for (int p = 0; p < count; ++p) {
-        const std::string& port = inputs ? block.input(p).name : block.output(p).name;
-        cell += std::string("<TR><TD PORT=\"") + (inputs ? "in_" : "out_") + Html(port) + "\">" +
-                Html(port) + "</TD></TR>";
-      }
-      return cell + "</TABLE></TD>";
-    };
-    const std::string title = "<TD BORDER=\"0\" CELLPADDING=\"4\"><B>" + Html(name) + "</B><BR/>" +
-                              Html(block.type_name()) + "<BR/><FONT POINT-SIZE=\"9\">" +
-                              Html(when) + "</FONT></TD>";
-    // A flipped block reads right to left: outputs first.
-    const std::string row = flipped[b] ? ports(false) + title + ports(true)
-                                       : ports(true) + title + ports(false);
-    std::string line = Quoted(block.name()) + " [class=" + Quoted(look.cls) +
-                       " style=" + Quoted(look.style) + " fillcolor=" + Quoted(look.fill) +
-                       " color=" + Quoted(look.border) +
-                       " tooltip=" + Quoted(block.name() + " (" + block.type_name() + ", " + when + ")");
-    if (on_path[b]) line += " group=\"forward\"";
-    line += " label=<<TABLE BORDER=\"0\" CELLBORDER=\"0\" CELLSPACING=\"0\"><TR>" + row +
-            "</TR></TABLE>>];\n";
-    return line;
-  };
+    case EvalClass::kHeld:
+      return {"held (several rates)", "held", "filled,dotted", "#f4f4f4"};
+    case EvalClass::kConstant:
+      return {"constant", "constant", "filled,dashed", "#eeeeee", "#777777"};
+  }
+  return {};
+}
 
-  std::ostringstream dot;
+// The cell of a block's inputs or outputs, one row a port.
+std::string PortCell(const Block& block, bool inputs) {
+  const int count = inputs ? block.num_inputs() : block.num_outputs();
+  if (count == 0) return std::string();
+  std::string cell = "<TD BORDER=\"0\"><TABLE BORDER=\"0\" CELLBORDER=\"1\" CELLSPACING=\"0\" "
+                     "CELLPADDING=\"2\" BGCOLOR=\"#ffffff\">";
+  for (int i = 0; i < count; ++i) {
+    const std::string& port = inputs ? block.input(i).name : block.output(i).name;
+    cell += std::string("<TR><TD PORT=\"") + (inputs ? "in_" : "out_") + Html(port) + "\">" +
+            Html(port) + "</TD></TR>";
+  }
+  return cell + "</TABLE></TD>";
+}
+
+// The DOT statement of block `b`: its name (in its instance), type and
+// rate between its inputs and its outputs, a flipped block's reading right
+// to left.
+std::string NodeStatement(const Picture& p, int b) {
+  const Block& block = p.d.block(b);
+  const Look look = LookOf(p, b);
+  std::string name = block.name();
+  if (p.owners.block[b] >= 0) name = name.substr(p.loaded.subsystems[p.owners.block[b]].id.size() + 1);
+  const std::string title = "<TD BORDER=\"0\" CELLPADDING=\"4\"><B>" + Html(name) + "</B><BR/>" +
+                            Html(block.type_name()) + "<BR/><FONT POINT-SIZE=\"9\">" +
+                            Html(look.when) + "</FONT></TD>";
+  const std::string row = p.flipped[b] ? PortCell(block, false) + title + PortCell(block, true)
+                                       : PortCell(block, true) + title + PortCell(block, false);
+  std::string line = Quoted(block.name()) + " [class=" + Quoted(look.cls) +
+                     " style=" + Quoted(look.style) + " fillcolor=" + Quoted(look.fill) +
+                     " color=" + Quoted(look.border) +
+                     " tooltip=" + Quoted(block.name() + " (" + block.type_name() + ", " + look.when + ")");
+  if (p.on_path[b]) line += " group=\"forward\"";
+  return line + " label=<<TABLE BORDER=\"0\" CELLBORDER=\"0\" CELLSPACING=\"0\"><TR>" + row +
+         "</TR></TABLE>>];\n";
+}
+
+// The graph's title (the diagram's name and description) and defaults.
+void WriteHeader(const LoadedDiagram& loaded, std::ostream& dot) {
   std::string title = loaded.name.empty() ? fs::path(loaded.file).stem().string() : loaded.name;
   if (!loaded.description.empty()) {
     std::string description = loaded.description;
@@ -326,39 +394,64 @@ std::string DiagramDot(const LoadedDiagram& loaded) {
          "fontsize=16 nodesep=0.35 ranksep=0.45 newrank=true];\n"
       << "  node [shape=box margin=0.05 fontname=\"Helvetica\" fontsize=11 penwidth=1.2];\n"
       << "  edge [fontname=\"Helvetica\" fontsize=10 arrowsize=0.7];\n";
+}
 
-  // Clusters, nested as the instances are, then the blocks outside them.
-  std::function<void(int, int)> cluster = [&](int s, int depth) {
-    const std::string indent(2 * depth, ' ');
-    dot << indent << "subgraph " << Quoted("cluster_" + subsystems[s].id) << " {\n"
-        << indent << "  graph [label=" << Quoted(subsystems[s].id + " (" +
-                                                 fs::path(subsystems[s].file).filename().string() + ")")
-        << " style=\"rounded,dashed\" color=\"#555555\" fontsize=12 labeljust=l];\n";
-    for (int b = 0; b < n; ++b)
-      if (block_owner[b] == s) dot << indent << "  " << node(b);
-    for (int c = 0; c < static_cast<int>(subsystems.size()); ++c)
-      if (subsystem_owner[c] == s) cluster(c, depth + 1);
-    dot << indent << "}\n";
-  };
-  for (int s = 0; s < static_cast<int>(subsystems.size()); ++s)
-    if (subsystem_owner[s] < 0) cluster(s, 1);
-  for (int b = 0; b < n; ++b)
-    if (block_owner[b] < 0) dot << "  " << node(b);
+// Subsystem instance `s` as a cluster of its blocks, with the instances in
+// it nested inside.
+void WriteCluster(const Picture& p, int s, int depth, std::ostream& dot) {
+  const std::vector<SubsystemInstance>& subsystems = p.loaded.subsystems;
+  const std::string indent(2 * depth, ' ');
+  dot << indent << "subgraph " << Quoted("cluster_" + subsystems[s].id) << " {\n"
+      << indent << "  graph [label=" << Quoted(subsystems[s].id + " (" +
+                                               fs::path(subsystems[s].file).filename().string() + ")")
+      << " style=\"rounded,dashed\" color=\"#555555\" fontsize=12 labeljust=l];\n";
+  for (int b = 0; b < p.d.num_blocks(); ++b)
+    if (p.owners.block[b] == s) dot << indent << "  " << NodeStatement(p, b);
+  for (int c = 0; c < static_cast<int>(subsystems.size()); ++c)
+    if (p.owners.subsystem[c] == s) WriteCluster(p, c, depth + 1, dot);
+  dot << indent << "}\n";
+}
 
-  for (const Wire& w : wires) {
-    const Block& from = d.block(w.from.block);
-    const Block& to = d.block(w.to.block);
-    const std::string tail = Quoted(from.name()) + ":" + Quoted("out_" + from.output(w.from.port).name) +
-                             (flipped[w.from.block] ? ":w" : ":e");
-    const std::string head = Quoted(to.name()) + ":" + Quoted("in_" + to.input(w.to.port).name) +
-                             (flipped[w.to.block] ? ":e" : ":w");
-    std::string attributes = "label=" + Quoted(std::to_string(w.width)) +
-                             " tooltip=" + Quoted(from.name() + "." + from.output(w.from.port).name +
-                                                  " -> " + to.name() + "." + to.input(w.to.port).name);
-    if (w.width > 1) attributes += " penwidth=2";
-    if (w.reversed) dot << "  " << head << " -> " << tail << " [dir=back " << attributes << "];\n";
-    else dot << "  " << tail << " -> " << head << " [" << attributes << "];\n";
-  }
+// The DOT statement of one wire, from its output's side of the block to
+// its input's (the sides a flipped block has swapped), a feedback wire
+// reversed for the layout. Its width is written beside an end where it
+// runs straight out of its port, turned off its line (labelangle,
+// labeldistance), not in its middle, where other wires cross it: at its
+// input, which one wire drives; but a feedback wire into an upright
+// block's input turns round there, so its width is written at its output.
+std::string WireStatement(const Picture& p, const Wire& w) {
+  const Block& from = p.d.block(w.from.block);
+  const Block& to = p.d.block(w.to.block);
+  const std::string tail = Quoted(from.name()) + ":" + Quoted("out_" + from.output(w.from.port).name) +
+                           (p.flipped[w.from.block] ? ":w" : ":e");
+  const std::string head = Quoted(to.name()) + ":" + Quoted("in_" + to.input(w.to.port).name) +
+                           (p.flipped[w.to.block] ? ":e" : ":w");
+  const bool at_output = w.reversed && !p.flipped[w.to.block];
+  // DOT's head is the input of a forward wire and the output of a reversed one.
+  const bool at_dot_head = at_output == w.reversed;
+  std::string attributes = std::string(at_dot_head ? "headlabel=" : "taillabel=") +
+                           Quoted(std::to_string(w.width)) + " labelangle=-35 labeldistance=1.6" +
+                           " tooltip=" + Quoted(from.name() + "." + from.output(w.from.port).name +
+                                                " -> " + to.name() + "." + to.input(w.to.port).name);
+  if (w.width > 1) attributes += " penwidth=2";
+  if (w.reversed) return "  " + head + " -> " + tail + " [dir=back " + attributes + "];\n";
+  return "  " + tail + " -> " + head + " [" + attributes + "];\n";
+}
+
+}  // namespace
+
+// The phases, in order: the wires and which feed back, the blocks flipped
+// and the forward path (PlanPicture); the header; the clusters of the
+// subsystem instances, then the blocks outside them; the wires.
+std::string DiagramDot(const LoadedDiagram& loaded) {
+  const Picture p = PlanPicture(loaded);
+  std::ostringstream dot;
+  WriteHeader(loaded, dot);
+  for (int s = 0; s < static_cast<int>(loaded.subsystems.size()); ++s)
+    if (p.owners.subsystem[s] < 0) WriteCluster(p, s, 1, dot);
+  for (int b = 0; b < p.d.num_blocks(); ++b)
+    if (p.owners.block[b] < 0) dot << "  " << NodeStatement(p, b);
+  for (const Wire& w : p.graph.wires) dot << WireStatement(p, w);
   dot << "}\n";
   return dot.str();
 }

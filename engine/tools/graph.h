@@ -9,13 +9,19 @@
 //   filled with the colour of their rate and show their period
 //   ("Ts = 0.02 s"); constant blocks are grey and dashed; blocks that hold
 //   an output inherited from several rates are dotted;
-// - a wire is labelled with its width;
-// - wires that close a loop are feedback: they are found by a depth-first
-//   walk from the sources in the diagram's order, and reversed for the
+// - wires that close a loop are feedback: a wire of a loop that runs to a
+//   block nearer the sources (breadth first, from the sources in the
+//   diagram's order) feeds back, and between two blocks at one distance
+//   only what must to break a loop, so that the order in which a file
+//   declares its blocks does not decide. Feedback is reversed for the
 //   layout (`dir=back`), so that the forward path keeps its left-to-right
-//   order. A block whose outputs all feed back (an observer) is flipped,
-//   inputs on the right and outputs on the left, and sits under the forward
-//   path, between the blocks it reads and the block it feeds;
+//   order, upright, plant included. A block whose outputs all feed back
+//   (an observer) is flipped, inputs on the right and outputs on the left,
+//   and sits on the return path, between the blocks it reads and the block
+//   it feeds;
+// - a wire's width is written beside an end where it runs straight out of
+//   its port (its input's, or, for a feedback wire that turns round into
+//   its input, its output's), turned off its line, so no wire strikes it;
 // - the blocks of a subsystem instance are a cluster, labelled with the
 //   instance and its file.
 #pragma once

@@ -157,7 +157,7 @@ cli_test(plot_bad_extension 2 "must be \\.png or \\.svg" -- ${CLI} plot ${HERE}/
 # installed); without dot an .svg is bad input, a .dot still works.
 set(SHOW ${CMAKE_CURRENT_SOURCE_DIR}/run_and_show.sh)
 cli_test(graph_writes_dot 0 "^wrote ${OUT}/fig3\\.dot$" "^digraph \"fig3_smc_leso: " "rankdir=LR"
-         "\"ctrl\":\"out_u\":e -> \"mux\":\"in_u1\":w .label=\"3\""
+         "\"ctrl\":\"out_u\":e -> \"mux\":\"in_u1\":w .headlabel=\"3\""
          -- ${SHOW} ${OUT}/fig3.dot ${CLI} graph ${DIAGRAMS}/fig3_smc_leso.yaml --out ${OUT}/fig3.dot)
 find_program(DOT dot)
 if(DOT)
