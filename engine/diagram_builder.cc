@@ -2,34 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <queue>
 #include <unordered_map>
 
 #include "blockflow/engine/context.h"
+#include "blockflow/engine/signal_ref.h"
 
 namespace blockflow {
 
 namespace {
 
-// Splits "block.port" at its last dot (block ids may contain '/').
-bool SplitPortPath(const std::string& path, std::string* block,
-                   std::string* port) {
-  size_t dot = path.rfind('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 == path.size())
-    return false;
-  *block = path.substr(0, dot);
-  *port = path.substr(dot + 1);
-  return true;
-}
-
-std::string PortList(const Block& b, bool inputs) {
-  std::string out;
-  int n = inputs ? b.num_inputs() : b.num_outputs();
-  for (int i = 0; i < n; ++i) {
-    if (!out.empty()) out += ", ";
-    out += inputs ? b.input(i).name : b.output(i).name;
-  }
-  return out.empty() ? "none" : out;
+// A connection's end, "block.port", read by ParseSignalRef (docs/format.md,
+// Connections): split at its last '.'; a wire joins whole ports, so an
+// index is no end of one.
+std::optional<SignalRef> WireEnd(const std::string& text) {
+  std::optional<SignalRef> ref = ParseSignalRef(text);
+  if (ref && ref->index >= 0) return std::nullopt;
+  return ref;
 }
 
 std::vector<std::string> PortNames(const Block& b, bool inputs) {
@@ -38,11 +28,6 @@ std::vector<std::string> PortNames(const Block& b, bool inputs) {
   for (int i = 0; i < n; ++i)
     names.push_back(inputs ? b.input(i).name : b.output(i).name);
   return names;
-}
-
-std::string Suggest(const std::string& name, const std::vector<std::string>& known) {
-  std::string close = ClosestName(name, known);
-  return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
 }
 
 // The resolved timing of a block while sample times propagate: a lattice
@@ -157,13 +142,14 @@ void DiagramBuilder::Connect(std::string from_block, std::string from_port,
 
 void DiagramBuilder::Connect(const std::string& from, const std::string& to,
                              SourceLoc loc) {
-  std::string fb, fp, tb, tp;
-  if (!SplitPortPath(from, &fb, &fp) || !SplitPortPath(to, &tb, &tp)) {
+  std::optional<SignalRef> out = WireEnd(from), in = WireEnd(to);
+  if (!out || !in) {
     throw InputError(ErrorKind::kBadConnection, loc,
                      "a connection is 'block.port -> block.port', got '" +
                          from + " -> " + to + "'");
   }
-  Connect(fb, fp, tb, tp, std::move(loc));
+  Connect(std::move(out->block), std::move(out->port), std::move(in->block), std::move(in->port),
+          std::move(loc));
 }
 
 const Block* DiagramBuilder::FindBlock(const std::string& name) const {
@@ -280,7 +266,7 @@ void DiagramBuilder::ResolveDrivers(Plan& plan, DiagnosticList& errors) const {
     if (it != plan.index.end()) return it->second;
     errors.Add(ErrorKind::kUnknownBlock, loc,
                say("block " + name, [&] {
-                 return "no block named '" + name + "'" + Suggest(name, plan.names);
+                 return "no block named '" + name + "'" + DidYouMean(name, plan.names);
                }));
     return -1;
   };
@@ -288,8 +274,8 @@ void DiagramBuilder::ResolveDrivers(Plan& plan, DiagnosticList& errors) const {
     return say(std::to_string(block) + (input ? " input " : " output ") + port, [&] {
       const Block& b = *blocks_[block].block;
       return "block '" + b.name() + "' (" + b.type_name() + ") has no " +
-             (input ? "input '" : "output '") + port + "'" + Suggest(port, PortNames(b, input)) +
-             "; its " + (input ? "inputs" : "outputs") + " are: " + PortList(b, input);
+             (input ? "input '" : "output '") + port + "'" + DidYouMean(port, PortNames(b, input)) +
+             "; its " + (input ? "inputs" : "outputs") + " are: " + JoinNames(PortNames(b, input));
     });
   };
   for (const Wire& w : wires_) {
@@ -494,10 +480,10 @@ void DiagramBuilder::CheckNoAlgebraicLoops(const Plan& plan, DiagnosticList& err
       const Block& b = *blocks_[plan.nodes[start].block].block;
       chain += b.name() + "." + b.output(plan.nodes[start].port).name;
     }
-    std::string list;
-    for (int b : cycle_blocks) list += (list.empty() ? "" : ", ") + blocks_[b].block->name();
+    std::vector<std::string> names;
+    for (int b : cycle_blocks) names.push_back(blocks_[b].block->name());
     errors.Add(ErrorKind::kAlgebraicLoop, blocks_[plan.nodes[start].block].loc,
-               "algebraic loop through blocks " + list + ": " + chain +
+               "algebraic loop through blocks " + JoinNames(names) + ": " + chain +
                    " (every block in it has direct feedthrough; break it "
                    "with a unit_delay, an integrator or a discrete block)");
   }

@@ -457,15 +457,11 @@ bool Elaborator::ResolveOutput(const Endpoint& e, const std::string& prefix, con
   auto it = sub->second.outputs.find(e.port);
   if (it == sub->second.outputs.end()) {
     std::vector<std::string> names;
-    std::string list;
-    for (const auto& [n, ep] : sub->second.outputs) {
-      names.push_back(n);
-      list += (list.empty() ? "" : ", ") + n;
-    }
+    for (const auto& [n, ep] : sub->second.outputs) names.push_back(n);
     errors_.Add(ErrorKind::kUnknownPort, loc,
                 "subsystem '" + e.block + "' has no output '" + e.port + "'" +
                     DidYouMean(e.port, names) +
-                    "; its outputs are: " + (list.empty() ? "none" : list));
+                    "; its outputs are: " + JoinNames(names));
     return false;
   }
   *out = it->second;
@@ -483,15 +479,11 @@ bool Elaborator::ResolveInputs(const Endpoint& e, const std::string& prefix, con
   auto it = sub->second.inputs.find(e.port);
   if (it == sub->second.inputs.end()) {
     std::vector<std::string> names;
-    std::string list;
-    for (const auto& [n, eps] : sub->second.inputs) {
-      names.push_back(n);
-      list += (list.empty() ? "" : ", ") + n;
-    }
+    for (const auto& [n, eps] : sub->second.inputs) names.push_back(n);
     errors_.Add(ErrorKind::kUnknownPort, loc,
                 "subsystem '" + e.block + "' has no input '" + e.port + "'" +
                     DidYouMean(e.port, names) +
-                    "; its inputs are: " + (list.empty() ? "none" : list));
+                    "; its inputs are: " + JoinNames(names));
     return false;
   }
   out->insert(out->end(), it->second.begin(), it->second.end());
@@ -984,9 +976,9 @@ std::unique_ptr<Diagram> BuildDiagram(DiagramBuilder& builder, bool complete, Di
 std::vector<PortRef> ResolveLog(const LogRequest& log, const Flat& flat, const Diagram& diagram,
                                 DiagnosticList& errors) {
   std::vector<PortRef> signals;
-  // The closest id to an unknown one, worked out once per id: a YAML alias
-  // can repeat one wrong signal thousands of times.
-  std::map<std::string, std::string> closest_id;
+  // What is suggested for an unknown id, worked out once per id: a YAML
+  // alias can repeat one wrong signal thousands of times.
+  std::map<std::string, std::string> did_you_mean;
   for (const auto& [name, loc] : log.signals) {
     Endpoint e;
     if (!ParseEndpoint(name, &e)) {
@@ -1005,16 +997,14 @@ std::vector<PortRef> ResolveLog(const LogRequest& log, const Flat& flat, const D
     int b = diagram.FindBlock(e.block);
     if (b < 0 && flat.declared.count(e.block)) continue;  // reported with the block
     if (b < 0) {
-      auto [known, fresh] = closest_id.try_emplace(e.block);
+      auto [known, fresh] = did_you_mean.try_emplace(e.block);
       if (fresh) {
         std::vector<std::string> ids;
         for (int i = 0; i < diagram.num_blocks(); ++i) ids.push_back(diagram.block(i).name());
-        known->second = ClosestName(e.block, ids);
+        known->second = DidYouMean(e.block, ids);
       }
-      const std::string& close = known->second;
       errors.Add(ErrorKind::kUnknownBlock, loc,
-                 "cannot log '" + name + "': no block '" + e.block + "'" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+                 "cannot log '" + name + "': no block '" + e.block + "'" + known->second);
       continue;
     }
     const blockflow::Block& blk = diagram.block(b);

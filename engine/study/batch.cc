@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "blockflow/engine/diagnostics.h"
 #include "blockflow/engine/interrupt.h"
 #include "blockflow/engine/signal_ref.h"
 
@@ -29,10 +30,10 @@ ParameterRef FindParameterRef(const Diagram& diagram, const std::string& name) {
   const Block& b = diagram.block(ref.block);
   ref.param = b.FindParameter(parsed->port);
   if (ref.param < 0) {
-    std::string list;
-    for (int p = 0; p < b.num_parameters(); ++p) list += (list.empty() ? "" : ", ") + b.parameter(p).name;
+    std::vector<std::string> names;
+    for (int p = 0; p < b.num_parameters(); ++p) names.push_back(b.parameter(p).name);
     throw std::invalid_argument("block '" + b.name() + "' keeps no parameter '" + parsed->port +
-                                "' in its context (it has: " + list + ")");
+                                "' in its context (it has: " + JoinNames(names) + ")");
   }
   const int n = static_cast<int>(b.parameter(ref.param).value.size());
   if (ref.index >= n)

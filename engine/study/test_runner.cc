@@ -77,11 +77,6 @@ struct TestFile {
   std::vector<Expectation> expectations;
 };
 
-std::string Suggestion(const std::string& name, const std::vector<std::string>& known) {
-  std::string close = ClosestName(name, known);
-  return close.empty() ? "" : " (did you mean '" + close + "'?)";
-}
-
 TestFile ParseTestFile(const std::string& path) {
   DiagnosticList errors;
   YAML::Node root = ReadStudyFile(path, errors);
@@ -116,7 +111,7 @@ TestFile ParseTestFile(const std::string& path) {
         auto kind = Kinds().find(x.kind);
         if (kind == Kinds().end()) {
           errors.Add(ErrorKind::kUnknownKey, x.loc,
-                     "unknown expectation '" + x.kind + "'" + Suggestion(x.kind, KindNames()) +
+                     "unknown expectation '" + x.kind + "'" + DidYouMean(x.kind, KindNames()) +
                          "; an expectation starts with one of: " + JoinNames(KindNames()));
           continue;
         }
@@ -134,7 +129,7 @@ TestFile ParseTestFile(const std::string& path) {
           const RawEntry& f = entries[i];
           if (std::find(allowed.begin(), allowed.end(), f.key) == allowed.end()) {
             errors.Add(ErrorKind::kUnknownKey, f.loc(),
-                       "'" + x.kind + "' has no field '" + f.key + "'" + Suggestion(f.key, allowed) +
+                       "'" + x.kind + "' has no field '" + f.key + "'" + DidYouMean(f.key, allowed) +
                            "; its fields are: " + JoinNames(allowed));
             continue;
           }
@@ -150,7 +145,7 @@ TestFile ParseTestFile(const std::string& path) {
       }
     } else {
       errors.Add(ErrorKind::kUnknownKey, e.loc(),
-                 "unknown key '" + e.key + "'" + Suggestion(e.key, keys) +
+                 "unknown key '" + e.key + "'" + DidYouMean(e.key, keys) +
                      "; a test file has: file_format, name, description, diagram, set, params, "
                      "t_end, expect");
     }
@@ -263,7 +258,7 @@ void CheckMetricName(const Expectation& x, const Fields& f, DiagnosticList& erro
   if (of != "itae" && of != "ame" && of != "std" && of != "rms")
     errors.Add(ErrorKind::kBadValue, f.Loc("of"),
                "metric of: is one of itae, ame, std, rms; got '" + of + "'" +
-                   Suggestion(of, {"itae", "ame", "std", "rms"}));
+                   DidYouMean(of, {"itae", "ame", "std", "rms"}));
 }
 
 // Tolerances, bounds and percentages that no measurement could meet, or
@@ -335,7 +330,7 @@ void CheckGoldenColumns(const Fields& f, const std::vector<std::string>* golden_
         std::find(golden_columns->begin(), golden_columns->end(), c.key) == golden_columns->end())
       errors.Add(ErrorKind::kUnknownPort, c.loc(),
                  "golden columns: the golden file has no column '" + c.key + "'" +
-                     Suggestion(c.key, *golden_columns));
+                     DidYouMean(c.key, *golden_columns));
     const double tol = NumberOf(c, "golden columns " + c.key, errors);
     if (tol < 0)
       errors.Add(ErrorKind::kOutOfRange, c.value_loc(),

@@ -621,3 +621,32 @@ TEST_F(StudyTest, TheHistoryPlotScriptQuotesEveryText) {
 
 }  // namespace
 }  // namespace blockflow
+
+namespace blockflow {
+namespace {
+
+// The parameters a block keeps are listed by JoinNames: a block that keeps
+// none says so (docs/format.md, Sweep files).
+TEST(FindParameterRefTest, AnUnknownParameterListsTheBlocksOwnOrSaysNone) {
+  const std::string yaml =
+      "file_format: 1\n"
+      "blocks:\n"
+      "  one: {type: constant, value: 1}\n"
+      "  k: {type: gain, k: 2}\n"
+      "  add: {type: sum, signs: \"++\"}\n"
+      "connections: [one.y -> k.u, one.y -> add.u0, k.y -> add.u1]\n";
+  const LoadedDiagram d = LoadDiagramFromString(yaml, "inline.yaml", BuiltinBlockRegistry());
+  auto message = [&](const std::string& name) {
+    try {
+      FindParameterRef(*d.diagram, name);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("found");
+  };
+  EXPECT_EQ(message("k.gain"), "block 'k' keeps no parameter 'gain' in its context (it has: k)");
+  EXPECT_EQ(message("add.k"), "block 'add' keeps no parameter 'k' in its context (it has: none)");
+}
+
+}  // namespace
+}  // namespace blockflow
