@@ -293,7 +293,7 @@ TEST_F(LoaderTest, ASetValueIsOneYamlDocumentAndNeverHangsTheParser) {
       "  c: {type: constant}\nconnections: [c.y -> k.u]\n";
   LoadOptions o;
   // yaml-cpp 0.7's LoadAll never returned on a ',' where a value starts.
-  for (const std::string& bad : {"kp=,", "kp=1\n---\n2", "kp=[1"}) {
+  for (const char* bad : {"kp=,", "kp=1\n---\n2", "kp=[1"}) {
     o.sets = {bad};
     InputError e = Error(yaml, o);
     EXPECT_TRUE(e.Has(ErrorKind::kBadOverride)) << e.what();
