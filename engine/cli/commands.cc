@@ -1,5 +1,6 @@
 #include "blockflow/engine/cli/commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -106,6 +107,27 @@ int GraphCommand(const GraphArgs& args, const BlockRegistry& registry) {
   return 0;
 }
 
+void SetPlotPanels(PlotRequest& request, const std::vector<std::string>& panels) {
+  if (panels.empty()) return;
+  request.panels.clear();
+  if (!request.signals.empty()) request.panels.push_back({request.signals, request.ylabel, request.references});
+  for (const std::string& spec : panels) {
+    PlotPanel panel;
+    for (size_t start = 0, comma = 0; comma != std::string::npos; start = comma + 1) {
+      comma = spec.find(',', start);
+      panel.signals.push_back(spec.substr(start, comma == std::string::npos ? comma : comma - start));
+    }
+    if (std::find(panel.signals.begin(), panel.signals.end(), "") != panel.signals.end())
+      throw InputError(ErrorKind::kBadValue, SourceLoc{"--panel " + spec},
+                       "a panel is SIGNAL[,SIGNAL...], with no empty signal");
+    request.panels.push_back(std::move(panel));
+  }
+  if (request.signals.empty()) {
+    request.panels[0].ylabel = request.ylabel;
+    request.panels[0].references = request.references;
+  }
+}
+
 int PlotCommand(const PlotRequest& request) {
   RefuseToOverwriteInput(request.out, request.csv);
   try {
@@ -190,7 +212,10 @@ int StatsCommand(const StatsArgs& args, std::ostream& os) {
   };
   if (args.as_csv) os << "signal";
   else os << std::left << std::setw(24) << "signal" << std::right;
-  for (const char* h : {"samples", "AME", "STD", "RMS"}) cell(h, std::string(h) == "samples" ? 9 : 15);
+  // The statistics are in --unit when it is given, and their heads say so.
+  const std::string in_unit = args.unit.empty() ? "" : " (" + args.unit + ")";
+  cell("samples", 9);
+  for (const char* h : {"AME", "STD", "RMS"}) cell(h + in_unit, 15);
   if (step)
     for (const char* h : {"rise_s", "settling_s", "overshoot_%"}) cell(h, 13);
   os << "\n";

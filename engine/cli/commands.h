@@ -55,6 +55,12 @@ struct StatsArgs {
 
 int StatsCommand(const StatsArgs& args, std::ostream& os);
 
+// Sets the request's stacked panels from `--panel SIGNAL[,SIGNAL...]`
+// entries, in order, after the panel of its --signal entries when there
+// are any; the first panel keeps --ylabel and --reference. Nothing when
+// there is no --panel. Throws InputError for an empty signal ("a,,b").
+void SetPlotPanels(PlotRequest& request, const std::vector<std::string>& panels);
+
 // Draws the plot; 0 when it is written, 1 when gnuplot is missing or fails.
 int PlotCommand(const PlotRequest& request);
 

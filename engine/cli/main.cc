@@ -9,7 +9,9 @@
 //   blockflow test PATH... [--junit FILE.xml] [--update-golden [--golden-dir DIR]]
 //   blockflow tune FILE.tune.yaml [--threads N] [--out-dir DIR]
 //   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv]
-//   blockflow plot FILE.csv --signal NAME ... [--vs FILE2.csv] --out FIG.png|svg
+//   blockflow plot FILE.csv --signal NAME ... [--panel NAME,NAME ...] [--reference NAME]
+//                           [--legend TEXT ...] [--steps NAME] [--logx] [--logy]
+//                           [--vs FILE2.csv] --out FIG.png|svg
 //   blockflow stats FILE.csv --signal NAME [--from T0] [--to T1] [--minus X] [--unit U]
 //
 // run, check, graph, blocks, test, tune and sweep take --plugin LIB.so
@@ -52,6 +54,7 @@ struct Arguments {
   PlotRequest plot;
   std::string plot_csv;
   std::vector<std::string> plot_vs;
+  std::vector<std::string> plot_panels;
   std::string block_type;
   bool markdown = false;
   std::vector<std::string> plugins;
@@ -148,13 +151,23 @@ CLI::App* DeclarePlot(CLI::App& app, Arguments& a) {
   PlotRequest& plot = a.plot;
   CLI::App* cmd = app.add_subcommand("plot", "Plot logged signals over time through gnuplot");
   cmd->add_option("csv", a.plot_csv, "a CSV written by blockflow run")->required();
-  cmd->add_option("--signal", plot.signals, "a column, or a port for all its columns (repeatable)")->required();
+  cmd->add_option("--signal", plot.signals, "a column, or a port for all its columns (repeatable)");
+  cmd->add_option("--panel", a.plot_panels,
+                  "a stacked panel of signals, SIGNAL[,SIGNAL...], under the --signal panel if any (repeatable)");
+  cmd->add_option("--reference", plot.references,
+                  "a column or port drawn dashed in the first panel, the reference (repeatable)");
+  cmd->add_option("--legend", plot.legend,
+                  "the key's name of each line of the first run, in order (repeatable; default: the columns)");
+  cmd->add_option("--steps", plot.steps,
+                  "draw this signal as steps (held columns are found in the data; repeatable)");
+  cmd->add_flag("--logx", plot.logx, "a log time axis");
+  cmd->add_flag("--logy", plot.logy, "log value axes");
   cmd->add_option("--vs", a.plot_vs, "the same signals from another run (repeatable)");
   cmd->add_option("--label", plot.labels, "a legend label per run, in order (repeatable)");
   cmd->add_option("--out", plot.out, "the figure, .png or .svg")->required();
   cmd->add_option("--title", plot.title, "the title");
-  cmd->add_option("--ylabel", plot.ylabel, "the value axis label");
-  cmd->add_option("--unit", plot.unit, "show values in this unit, e.g. deg");
+  cmd->add_option("--ylabel", plot.ylabel, "the value axis label (of the first panel)");
+  cmd->add_option("--unit", plot.unit, "show values in this unit, e.g. deg (every panel)");
   cmd->add_option("--from", plot.from, "start time in s");
   cmd->add_option("--to", plot.to, "end time in s");
   return cmd;
@@ -210,6 +223,7 @@ int RunChosen(const Subcommands& c, Arguments& a) {
   if (*c.sweep) return SweepCommand(a.sweep, registry, std::cout);
   a.plot.csv = {a.plot_csv};
   a.plot.csv.insert(a.plot.csv.end(), a.plot_vs.begin(), a.plot_vs.end());
+  SetPlotPanels(a.plot, a.plot_panels);
   return PlotCommand(a.plot);
 }
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -36,6 +38,17 @@ std::string Num(double v) {
   os << v;
   return os.str();
 }
+
+// An SI value shown in `unit` as the test file writes it ("57 deg"), or
+// as a plain number when the unit is "".
+std::string InUnit(double si, const std::string& unit) {
+  if (unit.empty()) return Num(si);
+  const std::optional<UnitFactor> u = ParseUnit(unit, nullptr);
+  return Num(u ? si / u->factor : si) + " " + unit;
+}
+
+// A time shown in its field's unit, in s by default.
+std::string InTimeUnit(double seconds, const std::string& unit) { return InUnit(seconds, unit.empty() ? "s" : unit); }
 
 // One expectation as written, with its fields by name.
 struct Expectation {
@@ -195,6 +208,20 @@ class Fields {
   std::string Text(const std::string& name) const {
     auto it = x_.fields.find(name);
     return it != x_.fields.end() && it->second.value.IsScalar() ? it->second.value.Scalar() : "";
+  }
+  // The unit a field's value is written in ("deg" of "57 deg"); "" for a
+  // plain number (SI), an expression or a signal.
+  std::string Unit(const std::string& name) const {
+    double number;
+    std::string unit;
+    if (!SplitQuantity(Text(name), &number, &unit) || unit.empty() || !ParseUnit(unit, nullptr)) return "";
+    return unit;
+  }
+  // The unit of the first of `names` written with one, or "".
+  std::string FirstUnit(std::initializer_list<const char*> names) const {
+    for (const char* name : names)
+      if (std::string unit = Unit(name); !unit.empty()) return unit;
+    return "";
   }
   const RawEntry* Entry(const std::string& name) const {
     auto it = x_.fields.find(name);
@@ -579,8 +606,8 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
   if (x.kind == "final") {
     const double value = f.Number("value"), tol = f.Number("tol");
     e.outcome = verdict(std::fabs(y.back() - value) <= tol);
-    e.measured = Num(y.back());
-    e.bound = Num(value) + " +- " + Num(tol);
+    e.measured = InUnit(y.back(), f.Unit("value"));
+    e.bound = InUnit(value, f.Unit("value")) + " ± " + InUnit(tol, f.Unit("tol"));
   } else if (x.kind == "band") {
     std::vector<double> around = value_or_signal("around");
     const double within = f.Number("within"), after = f.Number("after", t.front());
@@ -593,8 +620,8 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
       }
     if (samples == 0) return BadInput(NoSampleIn(t, after, t.back()), f.Loc("after"));
     e.outcome = verdict(worst <= within);
-    e.measured = "max |y - " + f.Text("around") + "| = " + Num(worst);
-    e.bound = "<= " + Num(within) + " for t >= " + Num(after);
+    e.measured = "max |y - " + f.Text("around") + "| = " + InUnit(worst, f.FirstUnit({"within", "around"}));
+    e.bound = "<= " + InUnit(within, f.Unit("within")) + " for t >= " + InTimeUnit(after, f.Unit("after"));
   } else if (x.kind == "overshoot" || x.kind == "settling_time" || x.kind == "rise_time") {
     const double target = f.Number("target");
     const double initial = f.Number("initial", y.front());
@@ -613,17 +640,17 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
       e.bound = "<= " + Num(max_percent) + " %";
     } else if (x.kind == "settling_time") {
       const double max = f.Number("max");
-      e.bound = "<= " + Num(max) + " s (band " + Num(so.band_percent) + " %)";
+      e.bound = "<= " + InTimeUnit(max, f.Unit("max")) + " (band " + Num(so.band_percent) + " %)";
       e.outcome = verdict(info.settling_time <= max);
       e.measured = std::isnan(info.settling_time) ? "never settles (outside the band at the end)"
-                                                  : Num(info.settling_time) + " s";
+                                                  : InTimeUnit(info.settling_time, f.Unit("max"));
     } else {
       const double max = f.Number("max");
-      e.bound = "<= " + Num(max) + " s (" + Num(so.rise_from_percent) + " % to " +
+      e.bound = "<= " + InTimeUnit(max, f.Unit("max")) + " (" + Num(so.rise_from_percent) + " % to " +
                 Num(so.rise_to_percent) + " %)";
       e.outcome = verdict(info.rise_time <= max);
       e.measured = std::isnan(info.rise_time) ? "never rises to " + Num(so.rise_to_percent) + " %"
-                                              : Num(info.rise_time) + " s";
+                                              : InTimeUnit(info.rise_time, f.Unit("max"));
     }
   } else if (x.kind == "bound") {
     const double max_abs = f.Number("max_abs");
@@ -633,8 +660,8 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
     double worst = 0;
     for (double v : wy) worst = std::max(worst, std::fabs(v));
     e.outcome = verdict(worst <= max_abs);
-    e.measured = "max |y| = " + Num(worst);
-    e.bound = "<= " + Num(max_abs);
+    e.measured = "max |y| = " + InUnit(worst, f.Unit("max_abs"));
+    e.bound = "<= " + InUnit(max_abs, f.Unit("max_abs"));
   } else if (x.kind == "metric") {
     const std::string of = f.Text("of");
     std::vector<double> minus = value_or_signal("minus");
@@ -652,10 +679,11 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
     }
     const double lo = f.Number("min", -INFINITY), hi = f.Number("max", INFINITY);
     e.outcome = verdict(value >= lo && value <= hi);
-    e.measured = of + " = " + Num(value);
-    e.bound = f.Has("min") && f.Has("max") ? "in [" + Num(lo) + ", " + Num(hi) + "]"
-              : f.Has("min")               ? ">= " + Num(lo)
-                                           : "<= " + Num(hi);
+    e.measured = of + " = " + InUnit(value, f.FirstUnit({"max", "min", "minus"}));
+    const std::string shown_lo = InUnit(lo, f.Unit("min")), shown_hi = InUnit(hi, f.Unit("max"));
+    e.bound = f.Has("min") && f.Has("max") ? "in [" + shown_lo + ", " + shown_hi + "]"
+              : f.Has("min")               ? ">= " + shown_lo
+                                           : "<= " + shown_hi;
   }
   return e;
 }

@@ -1,6 +1,9 @@
 // Diagram unit tests: a `*.test.yaml` file names a diagram, may override
 // it, and lists expectations on its logged signals; `blockflow test` runs
-// them. Values take units ("2 deg") like diagram parameters.
+// them. Values take units ("2 deg") like diagram parameters, and are
+// printed in the unit they are written in: a measured value in the unit of
+// the bound it is compared with ("measured 56.8 deg, expected 57 deg ± 2
+// deg"), times in s unless their bound is written otherwise ("300 ms").
 //
 //   file_format: 1
 //   name: SMC-LESO tracks its steps
@@ -79,7 +82,7 @@ struct ExpectationResult {
   // that starts at its target): bad input, neither passed nor failed.
   bool bad_input = false;
   std::string measured;  // "1.0024", "12.3 %", "never settles"; or why it is bad input
-  std::string bound;     // "0.99484 +- 0.0349", "<= 10 %"
+  std::string bound;     // "57 deg ± 2 deg", "<= 10 %"
   SourceLoc loc;         // the expectation; for bad input, the field at fault
 };
 

@@ -41,7 +41,7 @@ cli_test(stats_unknown_signal 2 "did you mean 'a\\.y\\[0\\]'" -- ${CLI} stats ${
 # its measured value (exit 1); a malformed test file is bad input (exit 2).
 cli_test(test_shipped_diagrams_pass 0 "^[0-9]+ test files, [0-9]+ expectations, 0 failed$"
          -- ${CLI} test ${DIAGRAMS} --junit ${OUT}/diagrams.junit.xml)
-cli_test(test_broken_expectation_fails 1 "FAIL  final lag\\.y  measured 0\\.999955, expected 2 \\+- 0\\.01"
+cli_test(test_broken_expectation_fails 1 "FAIL  final lag\\.y  measured 0\\.999955, expected 2 ± 0\\.01"
          "PASS  final lag\\.y" "1 failed" -- ${CLI} test ${CMAKE_SOURCE_DIR}/tests/diagram_tests/broken_expectation.test.yaml)
 cli_test(test_bad_field_is_bad_input 2 "bad_field\\.test\\.yaml:6:5: error\\[unknown-key\\]"
          -- ${CLI} test ${CMAKE_SOURCE_DIR}/tests/diagram_tests/bad_field.test.yaml)
@@ -82,6 +82,8 @@ cli_test(test_impossible_expectations_are_bad_input 2
 cli_test(test_bad_index_is_bad_input 2
          "bad_index\\.yaml:7:12: error\\[bad-value\\]: final: expected a signal such as plant\\.angles\\[0\\]; 'lag\\.y\\[-1\\]': the index must be a whole number >= 0, got '-1'"
          -- ${CLI} test ${DIAGRAM_TESTS}/cli/bad_index.yaml)
+cli_test(test_prints_values_in_their_units 0 "PASS  final lag\\.y  measured 57\\.2932 deg, expected 57 deg ± 2 deg"
+         -- ${CLI} test ${DIAGRAM_TESTS}/cli/units.yaml)
 # blockflow tune and sweep on small studies.
 set(STUDY ${CMAKE_SOURCE_DIR}/tests/data/study)
 cli_test(tune_writes_overlay_history 0 "objective [0-9.e+-]+ at the diagram's values, [0-9.e+-]+ tuned; [0-9]+ evaluations"
@@ -151,6 +153,18 @@ if(GNUPLOT)
   cli_test(plot_writes_svg 0 "wrote ${OUT}/stats\\.svg"
            -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y[0] --vs ${HERE}/stats_fixture.csv --out ${OUT}/stats.svg)
 endif()
+# Stacked panels, a dashed reference, names in the key, steps and log axes
+# from the command line.
+if(GNUPLOT)
+  cli_test(plot_panels_reference_legend_steps_and_log_axes 0 "^wrote ${OUT}/options\\.png$" "PNG"
+           -- ${CMAKE_CURRENT_SOURCE_DIR}/run_and_show.sh ${OUT}/options.png ${CLI} plot ${HERE}/stats_fixture.csv --panel a.y[0] --panel a.y[1]
+              --reference a.y[1] --legend first --legend second --steps a.y[0] --logy --logx --from 1
+              --out ${OUT}/options.png)
+endif()
+cli_test(plot_an_empty_signal_in_a_panel 2 "--panel a\\.y\\[0\\],,a\\.y\\[1\\]: error\\[bad-value\\]: a panel is SIGNAL\\[,SIGNAL\\.\\.\\.\\], with no empty signal"
+         -- ${CLI} plot ${HERE}/stats_fixture.csv --panel a.y[0],,a.y[1] --out ${OUT}/x.png)
+cli_test(plot_a_legend_per_line 2 "--legend: error\\[bad-value\\]: give one --legend per line of the first run: the figure has 2 \\(a\\.y\\[0\\], a\\.y\\[1\\]\\), got 1"
+         -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y --legend roll --out ${OUT}/x.png)
 cli_test(plot_unknown_column 2 "no column 'a\\.z'" -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.z --out ${OUT}/x.png)
 cli_test(plot_bad_extension 2 "must be \\.png or \\.svg" -- ${CLI} plot ${HERE}/stats_fixture.csv --signal a.y --out ${OUT}/x.pdf)
 # blockflow graph: DOT written here, laid out by Graphviz's dot (when it is
@@ -267,6 +281,11 @@ cli_test(run_log_chooses_the_signals 0 "^t,angle\\.y\\[0\\],law\\.y\\[0\\]$"
          -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet --log angle.y --log law.y)
 cli_test(run_log_of_an_unknown_port 2 "--log angle\\.z: error\\[unknown-port\\]: cannot log 'angle\\.z': block 'angle' \\(integrator\\) has no output 'z' \\(did you mean 'y'\\?\\)"
          -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --log angle.z)
+# stats --unit: the heads of the statistics say their unit.
+cli_test(stats_unit_in_the_header 0 "^signal +samples +AME \\(deg\\) +STD \\(deg\\) +RMS \\(deg\\)$" "a\\.y\\[0\\] +3 +95\\.493"
+         -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0] --from 1 --to 3 --unit deg)
+cli_test(stats_unit_in_the_csv_header 0 "^signal,samples,AME \\(deg\\),STD \\(deg\\),RMS \\(deg\\)$"
+         -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0] --unit deg --csv)
 # A column that does not exist: those that do are listed.
 cli_test(stats_lists_the_columns 2 "no column 'a\\.z'; the columns are: a\\.y\\[0\\], a\\.y\\[1\\]"
          -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.z)

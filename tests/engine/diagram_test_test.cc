@@ -132,6 +132,56 @@ expect:
   EXPECT_NEAR(Measured(r.expectations[3]), tau * tau * (1 - 11 * std::exp(-10.0)), 1e-6);
 }
 
+TEST_F(DiagramTestTest, ValuesArePrintedInTheUnitTheyAreWrittenIn) {
+  // The lag ends at 1 - exp(-10) rad = 57.2932 deg; it settles into 2 %
+  // at tau ln(50) = 1956.01 ms.
+  DiagramTestResult r = RunText(R"(
+file_format: 1
+diagram: lag.yaml
+expect:
+  - final: lag.y
+    value: "57 deg"
+    tol: "2 deg"
+  - band: lag.y
+    around: "57.2958 deg"
+    within: "3 deg"
+    after: "3000 ms"
+  - settling_time: lag.y
+    target: 1
+    max: "2500 ms"
+  - bound: lag.y
+    max_abs: "60 deg"
+  - metric: lag.y
+    of: rms
+    minus: "57.2958 deg"
+    from: 4
+    max: "0.05 deg"
+    min: 0
+  - final: lag.y
+    value: 1
+    tol: "2 deg"
+)");
+  ASSERT_TRUE(r.passed()) << r.failure;
+  ASSERT_EQ(r.expectations.size(), 6u);
+  EXPECT_EQ(r.expectations[0].measured, "57.2932 deg");
+  EXPECT_EQ(r.expectations[0].bound, "57 deg ± 2 deg");
+  EXPECT_EQ(r.expectations[1].bound, "<= 3 deg for t >= 3000 ms");
+  EXPECT_EQ(r.expectations[1].measured.substr(r.expectations[1].measured.size() - 4), " deg");
+  EXPECT_EQ(r.expectations[2].measured, "1956.01 ms");
+  EXPECT_EQ(r.expectations[2].bound, "<= 2500 ms (band 2 %)");
+  EXPECT_EQ(r.expectations[3].measured, "max |y| = 57.2932 deg");
+  EXPECT_EQ(r.expectations[3].bound, "<= 60 deg");
+  EXPECT_EQ(r.expectations[4].bound, "in [0, 0.05 deg]");
+  // A value without a unit is SI, and the measured value too.
+  EXPECT_EQ(r.expectations[5].measured, "0.999955");
+  EXPECT_EQ(r.expectations[5].bound, "1 ± 2 deg");
+  std::ostringstream os;
+  PrintDiagramTestResult(r, os);
+  EXPECT_NE(os.str().find("PASS  final lag.y          measured 57.2932 deg, expected 57 deg ± 2 deg"),
+            std::string::npos)
+      << os.str();
+}
+
 TEST_F(DiagramTestTest, OvershootOfASecondOrderSystemIsExpOfMinusZetaPiOverRoot) {
   DiagramTestResult r = RunText(R"(
 file_format: 1
@@ -158,7 +208,7 @@ TEST_F(DiagramTestTest, ABrokenExpectationFailsAndReportsItsMeasuredValue) {
   EXPECT_FALSE(r.expectations[0].passed);
   EXPECT_TRUE(r.expectations[1].passed);
   EXPECT_NEAR(Measured(r.expectations[0]), 1 - std::exp(-10.0), 1e-6);
-  EXPECT_EQ(r.expectations[0].bound, "2 +- 0.01");
+  EXPECT_EQ(r.expectations[0].bound, "2 ± 0.01");
   std::ostringstream os;
   PrintDiagramTestResult(r, os);
   EXPECT_NE(os.str().find("FAIL  final lag.y  measured 0.999955"), std::string::npos) << os.str();
@@ -231,7 +281,7 @@ TEST_F(DiagramTestTest, JUnitReportCountsTheFailures) {
   const std::string xml = ss.str();
   EXPECT_NE(xml.find("<testsuites name=\"blockflow\" tests=\"10\" failures=\"1\">"), std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("<failure message=\"measured 0.999955, expected 2 +- 0.01\">"), std::string::npos)
+  EXPECT_NE(xml.find("<failure message=\"measured 0.999955, expected 2 ± 0.01\">"), std::string::npos)
       << xml;
 }
 
