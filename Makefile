@@ -66,7 +66,7 @@ demo: build
 	$(BUILD)/bin/blockflow run $(DEMO) --out $(DEMO_OUT).csv
 	$(BUILD)/bin/blockflow graph $(DEMO) --out $(DEMO_OUT).svg
 	$(BUILD)/bin/blockflow plot $(DEMO_OUT).csv --signal plant.angles --unit deg \
-	  --ylabel "attitude (deg)" --title "roll, pitch and yaw" \
+	  --legend roll --legend pitch --legend yaw --ylabel "attitude (deg)" --title "roll, pitch and yaw" \
 	  --out $(DEMO_OUT).png
 	@echo "the run:     $(DEMO_OUT).csv"
 	@echo "the diagram: $(DEMO_OUT).svg"
@@ -75,8 +75,13 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# One table (bench/bench_table.h): name, time, the hand-written loop's time
+# and the ratio when measured side by side, and what else each row measured.
+# BENCH_ARGS passes Google Benchmark's flags: --benchmark_filter=Fig3, or
+# --benchmark_out=out/bench.json --benchmark_out_format=json for a record.
+BENCH_ARGS ?=
 bench: build
-	$(BUILD)/bin/blockflow_bench --benchmark_counters_tabular=true
+	$(BUILD)/bin/blockflow_bench $(BENCH_ARGS)
 
 # The paper's reproduction: cases 1-3 and the experiment analogues
 # (diagrams/paper/), CSVs and figures in out/paper/, and docs/RESULTS.md with

@@ -1,7 +1,7 @@
-# Benchmarks (Google Benchmark, Debian's libbenchmark-dev): `make bench`.
+# Benchmarks (Google Benchmark, Debian's libbenchmark-dev): `make bench`,
+# which prints one table of its own (bench_table.h, main.cc).
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-add_executable(blockflow_bench ${bench_sources})
-target_link_libraries(blockflow_bench PRIVATE blockflow_engine blockflow_hand_written
-                      benchmark::benchmark benchmark::benchmark_main)
+add_executable(blockflow_bench ${bench_sources} main.cc bench_table.cc)
+target_link_libraries(blockflow_bench PRIVATE blockflow_engine blockflow_hand_written benchmark::benchmark)
 target_compile_definitions(blockflow_bench PRIVATE BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,6 +1,6 @@
 // Evaluations per second of the Figure 3 diagram (10 s, CVODE) through the
 // batch runner, with 1 and 2 worker threads: what tuning and Monte Carlo
-// studies cost. Compare the two rows' items_per_second in one run.
+// studies cost. Compare the two rows' runs per second in one run.
 #include <benchmark/benchmark.h>
 
 #include "blockflow/bench/bench_util.h"
@@ -29,9 +29,9 @@ void BM_Fig3Evaluations(benchmark::State& state) {
     benchmark::DoNotOptimize(runs);
     next += batch;
   }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * batch));
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * batch), benchmark::Counter::kIsRate);
   state.counters["threads"] = static_cast<double>(o.threads);
-  bench::FillCommonCounters(state);  // the columns of the one table
 }
 BENCHMARK(BM_Fig3Evaluations)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 

@@ -1,6 +1,5 @@
-// What the benchmarks share: one set of counter columns, so that `make bench`
-// (--benchmark_counters_tabular=true) prints a single table, a wall clock,
-// and the process's resident memory.
+// What the benchmarks share: the names of their counters, a wall clock, and
+// the process's resident memory.
 #pragma once
 
 #include <benchmark/benchmark.h>
@@ -13,9 +12,8 @@
 
 namespace blockflow::bench {
 
-// Every column of the table. Google Benchmark starts a new table whenever
-// the set of counter names changes, so each benchmark reports all of them,
-// "nan" where one does not apply:
+// The counters a benchmark may report; each reports those that apply to
+// it, and the table of `make bench` (bench_table.h) says them in words:
 //   ratio        engine wall time / hand-written wall time, measured side by side
 //   hand_ms      the hand-written run's wall time
 //   rt_factor    simulated seconds per wall second (the engine's run)
@@ -23,15 +21,7 @@ namespace blockflow::bench {
 //   blocks       blocks in the diagram
 //   ns_blk_step  engine wall time per block per integration step, in ns
 //   rss_MB, peak_MB  resident memory before the run, and its peak during it
-//   threads, items_per_second  the batch runner (batch_bench.cc)
-inline constexpr const char* kColumns[] = {
-    "ratio", "hand_ms", "rt_factor", "steps",  "rhs",     "jac",     "blocks",
-    "ns_blk_step", "rss_MB", "peak_MB", "threads", "items_per_second"};
-
-inline void FillCommonCounters(benchmark::State& state) {
-  for (const char* c : kColumns)
-    if (state.counters.find(c) == state.counters.end()) state.counters[c] = NAN;
-}
+//   threads, runs_per_s  the batch runner (batch_bench.cc)
 
 using Clock = std::chrono::steady_clock;
 inline double Seconds(Clock::time_point a, Clock::time_point b) {

@@ -117,7 +117,6 @@ void BM_Chain(benchmark::State& state) {
   state.counters["blocks"] = diagram->num_blocks();
   state.counters["ns_blk_step"] =
       1e9 * engine_total / runs / (static_cast<double>(n) * static_cast<double>(stats.steps));
-  FillCommonCounters(state);
 }
 
 BENCHMARK(BM_Chain)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1.0);

@@ -85,7 +85,6 @@ void Fig3EngineVersusHand(benchmark::State& state, bool ode4) {
   state.counters["rhs"] = static_cast<double>(stats.rhs_evaluations);
   state.counters["jac"] = static_cast<double>(stats.jacobian_evaluations);
   state.counters["blocks"] = d.diagram->num_blocks();
-  FillCommonCounters(state);
 }
 
 void BM_Fig3Cvode(benchmark::State& state) { Fig3EngineVersusHand(state, false); }

@@ -30,7 +30,6 @@ void BM_LoadYaml10kBlocks(benchmark::State& state) {
     state.ResumeTiming();
   }
   state.counters["blocks"] = blocks;
-  FillCommonCounters(state);
 }
 BENCHMARK(BM_LoadYaml10kBlocks)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -45,7 +44,6 @@ void BM_BuildInCpp10kBlocks(benchmark::State& state) {
     state.ResumeTiming();
   }
   state.counters["blocks"] = blocks;
-  FillCommonCounters(state);
 }
 BENCHMARK(BM_BuildInCpp10kBlocks)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 

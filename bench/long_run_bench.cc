@@ -73,7 +73,6 @@ void BM_Fig3LongRunToCsv(benchmark::State& state) {
   std::snprintf(label, sizeof label, "ode4; %lld rows, CSV %.0f MB; peak - rss = %.2f MB", rows,
                 file_mb, peak - rss);
   state.SetLabel(label);
-  FillCommonCounters(state);
 }
 BENCHMARK(BM_Fig3LongRunToCsv)->Arg(10000)->Arg(100000)->Iterations(1)->Unit(benchmark::kSecond);
 

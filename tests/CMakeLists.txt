@@ -23,6 +23,8 @@ blockflow_test_program(diagram_tests diagrams)
 blockflow_test_program(bench_tests bench)
 if(TARGET bench_tests)
   target_link_libraries(bench_tests PRIVATE blockflow_hand_written)
+  # The table of `make bench` (it needs no Google Benchmark).
+  target_sources(bench_tests PRIVATE ${CMAKE_SOURCE_DIR}/bench/bench_table.cc)
 endif()
 
 # Counting allocations replaces the global operator new, so this test has a
