@@ -34,6 +34,8 @@ target_link_libraries(allocation_test PRIVATE blockflow_engine GTest::gtest)
 target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME allocation_test COMMAND allocation_test)
 add_subdirectory(cli)
+# The commands of docs/tutorial.md and README.md.
+add_subdirectory(docs)
 add_subdirectory(plugins)
 # Installing, and building against the installed package.
 if(NOT BLOCKFLOW_FUZZ)
