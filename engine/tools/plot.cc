@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -35,6 +36,12 @@ std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, con
   if (cols.empty()) table.ThrowNoColumn(signal, file);
   return cols;
 }
+
+// The dash types of a panel's lines, in turn: solid, dotted, dash-dot,
+// dash-dot-dot. Dashed (2) is the reference's alone, so that a line on top
+// of its reference stays apart from it.
+constexpr int kLineDashes[] = {1, 3, 4, 5};
+constexpr int kReferenceDash = 2;
 
 // The factor from SI to the unit the values are shown in.
 double ScaleOf(const PlotRequest& r) {
@@ -135,13 +142,13 @@ PlotFigure PlotFigureOf(const PlotRequest& r, const std::vector<CsvTable>& table
         if (reference) {
           line.title = table.columns[column] + " (reference)";
           line.color = reference_color;
-          line.dash = 2;
+          line.dash = kReferenceDash;
           line.width = 1.5;
         } else {
           if (k == 0) first_run_columns.push_back(table.columns[column]);
           line.title = TitleOf(r, table.columns[column], k, legend_base + color);
           line.color = ++color;
-          line.dash = 1 + dash++ % 5;
+          line.dash = kLineDashes[dash++ % std::size(kLineDashes)];
           line.width = k == 0 ? 2.0 : 1.0;
         }
         for (size_t row = 0; row < table.data[0].size(); ++row)

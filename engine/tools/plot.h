@@ -12,10 +12,12 @@
 //     rows in a row) is drawn as steps, the value held until the next row
 //     that changes it; `--steps SIGNAL` draws a signal so whatever its rows
 //     (a discrete output logged only at its own hits changes on every row);
-//   - every line of a panel has its own dash type and, within a run, its
-//     own colour, so that lines on top of each other stay apart; the lines
+//   - every line of a panel has its own dash type (solid, dotted,
+//     dash-dot, dash-dot-dot in turn) and, within a run, its own colour, so
+//     that lines on top of each other stay apart; the lines
 //     of a `--vs` run take the colours of the first run's and are thinner;
-//   - a reference (`--reference COLUMN`, the first panel's) is dashed: black
+//   - a reference (`--reference COLUMN`, the first panel's) is dashed, as
+//     no other line is: black
 //     when it is one column, coloured like the panel's lines in order when
 //     it is several (ref.y[i] beside plant.angles[i]);
 //   - the key names a line by its column, or by `--legend` (one name per
@@ -73,7 +75,7 @@ struct PlotLine {
   bool steps = false;      // held between rows: drawn as steps
   bool reference = false;  // a reference: dashed
   int color = 1;           // gnuplot's line colour index; 0 for black
-  int dash = 1;            // gnuplot's dash type (1 solid, 2 dashed, 3 dotted, ...)
+  int dash = 1;            // gnuplot's dash type: 1 solid, 3 dotted, 4, 5; 2 (dashed) for a reference
   double width = 2.0;
 };
 

@@ -364,7 +364,7 @@ void Reproduction::Case1() {
     best.push_back({c.title, b});
   }
   WriteColumns(Out("case1_abc.csv"), "cycle", cycles, best);
-  PlotPanel abc_panel{{}, "best objective (eq. 29)"};
+  PlotPanel abc_panel{{}, "best objective (eq. 29)", {}};
   for (const Controller& c : kControllers) abc_panel.signals.push_back(c.title);
   const std::string fig7 = Figure("case1_abc", Out("case1_abc.csv"), {abc_panel},
                                   "ABC convergence of the three controllers (paper Fig. 7)", "", "ABC cycle");
@@ -610,7 +610,7 @@ void Reproduction::Experiment1() {
     roll.push_back({"error " + c.title, e});
   }
   WriteColumns(Out("exp1_roll.csv"), "t", time, roll);
-  std::vector<PlotPanel> panels = {{{"roll reference"}, "roll (deg)"}, {{}, "roll error (deg)"}};
+  std::vector<PlotPanel> panels = {{{"roll reference"}, "roll (deg)", {}}, {{}, "roll error (deg)", {}}};
   for (const Controller& c : kControllers) {
     panels[0].signals.push_back("roll " + c.title);
     panels[1].signals.push_back("error " + c.title);

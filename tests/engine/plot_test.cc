@@ -51,7 +51,7 @@ class PlotTest : public ::testing::Test {
 TEST_F(PlotTest, StacksOnePanelPerEntryWithItsOwnLabels) {
   PlotRequest r;
   r.csv = {csv_};
-  r.panels = {{{"a"}, "first panel"}, {{"b"}, "second panel"}};
+  r.panels = {{{"a"}, "first panel", {}}, {{"b"}, "second panel", {}}};
   r.xlabel = "cycle";
   r.out = (dir_ / "fig.svg").string();
   Plot(r);
@@ -80,7 +80,7 @@ TEST_F(PlotTest, OnePanelByDefaultAndPngByExtension) {
 TEST_F(PlotTest, AnUnknownColumnIsAnInputErrorWithASuggestion) {
   PlotRequest r;
   r.csv = {csv_};
-  r.panels = {{{"a"}, ""}, {{"bb"}, ""}};
+  r.panels = {{{"a"}, "", {}}, {{"bb"}, "", {}}};
   r.out = (dir_ / "fig.svg").string();
   try {
     Plot(r);
@@ -178,8 +178,8 @@ TEST_F(PlotScriptTest, EveryLineOfAPanelHasItsOwnDashTypeAndColour) {
   const std::vector<std::string> clauses = Clauses(Script(r));
   ASSERT_EQ(clauses.size(), 3u);
   EXPECT_NE(clauses[0].find(" dt 1 lc 1 "), std::string::npos) << clauses[0];
-  EXPECT_NE(clauses[1].find(" dt 2 lc 2 "), std::string::npos) << clauses[1];
-  EXPECT_NE(clauses[2].find(" dt 3 lc 3 "), std::string::npos) << clauses[2];
+  EXPECT_NE(clauses[1].find(" dt 3 lc 2 "), std::string::npos) << clauses[1];
+  EXPECT_NE(clauses[2].find(" dt 4 lc 3 "), std::string::npos) << clauses[2];
 }
 
 TEST_F(PlotScriptTest, TheLegendNamesTheLinesOfEveryRun) {
@@ -193,8 +193,10 @@ TEST_F(PlotScriptTest, TheLegendNamesTheLinesOfEveryRun) {
   EXPECT_NE(clauses[0].find(R"x(title "roll (before)" noenhanced)x"), std::string::npos) << clauses[0];
   EXPECT_NE(clauses[2].find(R"x(title "yaw (before)" noenhanced)x"), std::string::npos) << clauses[2];
   EXPECT_NE(clauses[4].find(R"x(title "pitch (after)" noenhanced)x"), std::string::npos) << clauses[4];
-  // The other run: the same colours, thinner.
-  EXPECT_NE(clauses[4].find(" lw 1 dt 5 lc 2 "), std::string::npos) << clauses[4];
+  // The other run: the same colours, thinner, the dashes in turn (the
+  // fifth line of the panel is solid again).
+  EXPECT_NE(clauses[4].find(" lw 1 dt 1 lc 2 "), std::string::npos) << clauses[4];
+  for (const std::string& clause : clauses) EXPECT_EQ(clause.find(" dt 2 "), std::string::npos) << clause;
 }
 
 TEST_F(PlotScriptTest, ALegendOfTheWrongLengthSaysHowManyLinesThereAre) {
@@ -224,6 +226,8 @@ TEST_F(PlotScriptTest, AReferenceIsDashedInTheFirstPanel) {
             std::string::npos)
       << first[1];
   EXPECT_EQ(plots[1].find("reference"), std::string::npos) << plots[1];
+  // Dashed is the reference's alone: the line it stands beside is solid.
+  EXPECT_NE(first[0].find(" dt 1 "), std::string::npos) << first[0];
 }
 
 TEST_F(PlotScriptTest, LogAxesLabelPowersOfTenOverDecadesAndNumbersOverLess) {
