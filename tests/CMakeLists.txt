@@ -23,6 +23,8 @@ blockflow_test_program(diagram_tests diagrams)
 blockflow_test_program(bench_tests bench)
 if(TARGET bench_tests)
   target_link_libraries(bench_tests PRIVATE blockflow_hand_written)
+  # The table of `make bench` (it needs no Google Benchmark).
+  target_sources(bench_tests PRIVATE ${CMAKE_SOURCE_DIR}/bench/bench_table.cc)
 endif()
 
 # Counting allocations replaces the global operator new, so this test has a
@@ -32,6 +34,8 @@ target_link_libraries(allocation_test PRIVATE blockflow_engine GTest::gtest)
 target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME allocation_test COMMAND allocation_test)
 add_subdirectory(cli)
+# The commands of docs/tutorial.md and README.md.
+add_subdirectory(docs)
 add_subdirectory(plugins)
 # Installing, and building against the installed package.
 if(NOT BLOCKFLOW_FUZZ)
