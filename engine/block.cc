@@ -3,6 +3,7 @@
 #include "blockflow/engine/descriptor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -133,12 +134,55 @@ int Block::DeclareParameter(std::string name, std::vector<double> value) {
   return num_parameters() - 1;
 }
 
+std::vector<double> Block::CheckedParameter(const ParamSpec& spec, std::vector<double> value,
+                                            int size, std::string_view size_name) const {
+  const ValueRule rule = spec.rule();
+  for (size_t i = 0; i < value.size(); ++i) {
+    if (std::string problem = rule.Check(value[i]); !problem.empty()) {
+      if (value.size() > 1) problem += " (index " + std::to_string(i) + ")";
+      // As the loader's checks: a whole number is a kind of value, the
+      // rest a range (engine/load/values.cc).
+      const bool whole =
+          rule.integer && std::isfinite(value[i]) && value[i] != std::floor(value[i]);
+      FailParameter(spec, whole ? ErrorKind::kBadValue : ErrorKind::kOutOfRange, problem);
+    }
+  }
+  if (size > 0) {
+    if (value.size() == 1) value.assign(size, value[0]);
+    if (value.size() != static_cast<size_t>(size)) {
+      const std::string n = std::to_string(size);
+      const std::string expected = size_name.empty()         ? n
+                                   : size_name.front() == '(' ? n + " " + std::string(size_name)
+                                                              : std::string(size_name) + " = " + n;
+      FailParameter(spec, ErrorKind::kWidthMismatch,
+                    "has " + std::to_string(value.size()) + " values, expected 1 or " + expected);
+    }
+  }
+  return value;
+}
+
+int Block::DeclareParameter(const ParamSpec& spec, std::vector<double> value, int size,
+                            std::string_view size_name) {
+  value = CheckedParameter(spec, std::move(value), size, size_name);
+  decl_->parameters.push_back({spec.name, std::move(value), spec.rule()});
+  return num_parameters() - 1;
+}
+
+void Block::FailParameter(const ParamSpec& spec, ErrorKind kind,
+                          const std::string& problem) const {
+  FailParameter(spec.name, kind, problem);
+}
+
+void Block::FailParameter(const std::string& parameter, ErrorKind kind,
+                          const std::string& problem) const {
+  throw ParameterError(name(), type_name(), parameter, kind, problem);
+}
+
 void Block::AdoptParameterRules(const BlockDescriptor& descriptor) {
   for (ParameterDecl& p : decl_->parameters) {
     const ParamSpec* spec = descriptor.FindParam(p.name);
     if (!spec) continue;
-    p.rule.constraint = spec->constraint;
-    p.rule.integer = spec->type == ParamType::kInt;
+    p.rule = spec->rule();
   }
 }
 

@@ -18,9 +18,12 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "blockflow/engine/constraint.h"
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/param_spec.h"
 #include "blockflow/engine/sample_time.h"
 
 namespace blockflow {
@@ -55,8 +58,9 @@ struct OutputPortDecl {
 struct ParameterDecl {
   std::string name;
   std::vector<double> value;  // the value the block was built with
-  // What a value set in a context must satisfy: the constraint of the
-  // descriptor's parameter of the same name (see AdoptParameterRules).
+  // What a value set in a context must satisfy: the rule of the spec it
+  // was declared with, or of the descriptor's parameter of the same name
+  // (see AdoptParameterRules).
   ValueRule rule;
 };
 
@@ -172,7 +176,33 @@ class Block {
   void DeclareTimeVarying() { decl_->time_varying = true; }
   // A numeric parameter that lives in the context, so that a run may
   // override it without rebuilding the diagram. Returns its index.
+  //
+  // Declared by its spec (engine/param_spec.h), the parameter keeps the
+  // spec's rule, which Context::SetParameter enforces, and the value is
+  // checked here: every number against the rule, and, when `size` > 0,
+  // its length: one value is broadcast to `size`, another count than 1 or
+  // `size` is refused. `size_name` says what `size` is in that message:
+  // "width" gives "has 2 values, expected 1 or width = 3", "3*width" gives
+  // "... or 3*width = 6", a note in parentheses gives "... or 4 (rotors)".
+  // A refusal is a ParameterError.
+  int DeclareParameter(const ParamSpec& spec, std::vector<double> value, int size = 0,
+                       std::string_view size_name = "width");
+  int DeclareParameter(const ParamSpec& spec, double value) {
+    return DeclareParameter(spec, std::vector<double>{value});
+  }
+  // The check of DeclareParameter alone, for a value the block keeps out of
+  // the context (a motor lag of 0 has no state): the value, broadcast.
+  std::vector<double> CheckedParameter(const ParamSpec& spec, std::vector<double> value,
+                                       int size = 0, std::string_view size_name = "width") const;
+  // Declared by name only (a plugin written before specs): no rule but
+  // finiteness until the loader adopts its descriptor's.
   int DeclareParameter(std::string name, std::vector<double> value);
+  // Refuses a parameter for a reason no rule states (den[0] == 0, lower
+  // above upper): throws ParameterError(name(), type_name(), ...).
+  [[noreturn]] void FailParameter(const ParamSpec& spec, ErrorKind kind,
+                                  const std::string& problem) const;
+  [[noreturn]] void FailParameter(const std::string& parameter, ErrorKind kind,
+                                  const std::string& problem) const;
 
  private:
   // What a block declares is read when a diagram is built, not while it

@@ -1,6 +1,7 @@
 // What values a numeric parameter admits: its constraint (> 0, >= 0, a
 // range) and whether it is a whole number. Stated once, in the parameter's
-// declaration (BlockDescriptor); the loader, Context::SetParameter and the
+// declaration (its ParamSpec, engine/param_spec.h); the loader, the block's
+// constructor (Block::DeclareParameter), Context::SetParameter and the
 // studies check values against it.
 #pragma once
 

@@ -147,14 +147,12 @@ std::vector<std::vector<double>> BlockArgs::Table(const std::string& name) const
 }
 
 ParamSpec SampleTimeParam(std::string default_value, std::string doc) {
-  ParamSpec p;
-  p.name = "sample_time";
-  p.type = ParamType::kSampleTime;
-  p.unit = "s";
-  p.default_value = std::move(default_value);
-  p.doc = doc.empty() ? "period in s, [period, offset], or continuous/inherited/constant"
-                      : std::move(doc);
-  return p;
+  return {.name = "sample_time",
+          .type = ParamType::kSampleTime,
+          .unit = "s",
+          .default_value = std::move(default_value),
+          .doc = doc.empty() ? "period in s, [period, offset], or continuous/inherited/constant"
+                             : std::move(doc)};
 }
 
 }  // namespace blockflow

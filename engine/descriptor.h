@@ -1,7 +1,8 @@
 // Block types are data: a descriptor lists a type's parameters (name, type,
-// unit, default, constraint) and its ports (name, width). The loader
-// validates a diagram against it, `blockflow blocks` prints it, and the
-// block reference is generated from it.
+// unit, default, constraint; each a ParamSpec, engine/param_spec.h) and its
+// ports (name, width). The loader validates a diagram against it,
+// `blockflow blocks` prints it, and the block reference docs/blocks.md is
+// generated from it (`blockflow blocks --markdown`).
 //
 // A factory receives BlockArgs: the parameters of one block, already
 // validated and converted to SI, and its resolved width.
@@ -17,43 +18,18 @@
 #include "blockflow/engine/block.h"
 #include "blockflow/engine/constraint.h"
 #include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/param_spec.h"
 #include "blockflow/engine/sample_time.h"
 
 namespace blockflow {
 
-enum class ParamType {
-  kReal,        // one number
-  kChannels,    // one number per channel, or one for every channel
-  kVector,      // a list of numbers of any length (or one number)
-  kMatrix,      // a list of lists, row-major (a list is one row)
-  kInt,         // an integer
-  kChoice,      // one of `choices`
-  kBool,        // true or false
-  kSampleTime,  // a period > 0, [period, offset], or continuous/inherited/constant
-  kTable,       // a list of rows [t, value...], e.g. [[0, 1], [2, 0.5]]
-  kString,      // any text ("+-" for a sum's signs)
-};
-
-struct ParamSpec {
-  std::string name;
-  ParamType type = ParamType::kReal;
-  // The SI unit the value is in: "" for a plain number (a unit is an
-  // error), "any" for a signal value that may carry any unit, else e.g.
-  // "s", "rad", "rad/s", "kg*m^2", "N*m".
-  std::string unit;
-  // The default as YAML text ("0", "[1, 0]", "sign"); empty for none.
-  std::string default_value;
-  bool required = false;
-  Constraint constraint;
-  std::vector<std::string> choices;  // kChoice
-  std::string doc;
-};
-
+// Written with designated initializers:
+//   {.name = "z", .width = "3*width", .doc = "[z1, z2, z3] per channel"}
 struct PortSpec {
-  std::string name;
-  std::string width;  // as documented: "width", "3*width", "4", "sum(widths)"
+  std::string name{};
+  std::string width{};  // as documented: "width", "3*width", "4", "sum(widths)"
   bool optional = false;
-  std::string doc;
+  std::string doc{};
 };
 
 // How a block's `width` is found.
@@ -64,14 +40,16 @@ enum class WidthRule {
                // width of the signal that drives it, else 1
 };
 
+// Written with designated initializers, in this order, as a block's
+// Describe() does (docs/adding.md#adding-a-block).
 struct BlockDescriptor {
-  std::string type;
-  std::string summary;   // one line
-  std::string equations; // the maths, for `blockflow blocks TYPE`
+  std::string type{};
+  std::string summary{};   // one line
+  std::string equations{}; // the maths, for `blockflow blocks TYPE`
   WidthRule width_rule = WidthRule::kNone;
-  std::vector<ParamSpec> params;
-  std::vector<PortSpec> inputs;
-  std::vector<PortSpec> outputs;
+  std::vector<ParamSpec> params{};
+  std::vector<PortSpec> inputs{};
+  std::vector<PortSpec> outputs{};
 
   const ParamSpec* FindParam(const std::string& name) const;
   std::vector<std::string> ParamNames() const;

@@ -15,12 +15,11 @@ void BlockRegistry::Register(BlockDescriptor descriptor, BlockFactory factory) {
   if (types_.count(name)) throw std::invalid_argument("block type '" + name + "' is already registered");
   if (!factory) throw std::invalid_argument("block type '" + name + "' has no factory");
   if (descriptor.width_rule != WidthRule::kNone && !descriptor.FindParam("width")) {
-    ParamSpec width;
-    width.name = "width";
-    width.type = ParamType::kInt;
-    width.constraint = Constraint::Range(1, kMaxPortWidth);
-    width.doc = "number of channels";
-    descriptor.params.insert(descriptor.params.begin(), width);
+    descriptor.params.insert(descriptor.params.begin(),
+                             {.name = "width",
+                              .type = ParamType::kInt,
+                              .constraint = Constraint::Range(1, kMaxPortWidth),
+                              .doc = "number of channels"});
   }
   for (const ParamSpec& p : descriptor.params) {
     if (!p.default_value.empty()) {
@@ -39,7 +38,14 @@ void BlockRegistry::Register(BlockDescriptor descriptor, BlockFactory factory) {
     if (p.required && !p.default_value.empty())
       throw std::invalid_argument(name + "." + p.name + ": a required parameter has no default");
   }
-  types_.emplace(name, BlockType{std::move(descriptor), std::move(factory), {}});
+  BlockFactory checked = [factory = std::move(factory)](const BlockArgs& args) {
+    try {
+      return factory(args);
+    } catch (const ParameterError& e) {
+      args.Fail(e.parameter(), e.kind(), e.problem());
+    }
+  };
+  types_.emplace(name, BlockType{std::move(descriptor), std::move(checked), {}});
 }
 
 const BlockType* BlockRegistry::Find(const std::string& type) const {

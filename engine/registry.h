@@ -20,7 +20,10 @@ struct BlockType {
 class BlockRegistry {
  public:
   // Adds a type; throws std::invalid_argument if the name is taken or the
-  // descriptor is malformed (a default that is not valid YAML, say).
+  // descriptor is malformed (a default that is not valid YAML, say). The
+  // registered factory turns a ParameterError of the block it makes into
+  // an InputError of the error's kind at the parameter's place in the
+  // diagram file (BlockArgs::Fail).
   void Register(BlockDescriptor descriptor, BlockFactory factory);
   // The type, or nullptr.
   const BlockType* Find(const std::string& type) const;

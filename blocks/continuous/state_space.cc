@@ -57,11 +57,18 @@ std::vector<double> RowMajor(const Eigen::MatrixXd& m) {
 
 std::vector<ParamSpec> Params() {
   return {
-      {"A", ParamType::kMatrix, "", "", true, {}, {}, "n x n state matrix (a list of rows)"},
-      {"B", ParamType::kMatrix, "", "", true, {}, {}, "n x m input matrix"},
-      {"C", ParamType::kMatrix, "", "", true, {}, {}, "p x n output matrix"},
-      {"D", ParamType::kMatrix, "", "", false, {}, {}, "p x m feedthrough (zero when absent)"},
-      {"initial", ParamType::kVector, "any", "0", false, {}, {}, "initial state (n values or 1)"},
+      {.name = "A",
+       .type = ParamType::kMatrix,
+       .required = true,
+       .doc = "n x n state matrix (a list of rows)"},
+      {.name = "B", .type = ParamType::kMatrix, .required = true, .doc = "n x m input matrix"},
+      {.name = "C", .type = ParamType::kMatrix, .required = true, .doc = "p x n output matrix"},
+      {.name = "D", .type = ParamType::kMatrix, .doc = "p x m feedthrough (zero when absent)"},
+      {.name = "initial",
+       .type = ParamType::kVector,
+       .unit = "any",
+       .default_value = "0",
+       .doc = "initial state (n values or 1)"},
   };
 }
 
@@ -94,8 +101,10 @@ BlockDescriptor StateSpace::Describe() {
   d.equations = "x' = A x + B u,  y = C x + D u,  x(0) = initial";
   d.width_rule = WidthRule::kNone;
   d.params = state_space::Params();
-  d.inputs = {{"u", "columns of B", false, ""}};
-  d.outputs = {{"y", "rows of C", false, "feeds through from u only when D is nonzero"}};
+  d.inputs = {{.name = "u", .width = "columns of B"}};
+  d.outputs = {{.name = "y",
+                .width = "rows of C",
+                .doc = "feeds through from u only when D is nonzero"}};
   return d;
 }
 

@@ -4,21 +4,35 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kNum{.name = "num",
+                     .type = ParamType::kVector,
+                     .default_value = "1",
+                     .doc = "numerator, highest power first"};
+const ParamSpec kDen{.name = "den",
+                     .type = ParamType::kVector,
+                     .required = true,
+                     .doc = "denominator, highest power first; den[0] != 0"};
+
+}  // namespace
+
 TransferFunction::TransferFunction(std::string name, std::vector<double> num,
                                    std::vector<double> den, int width)
     : Block(std::move(name), "transfer_function"), width_(width) {
   if (den.empty() || den[0] == 0.0)
-    throw std::invalid_argument("den[0] (the highest power) must be nonzero");
+    FailParameter(kDen, ErrorKind::kOutOfRange, "den[0] (the highest power) must be nonzero");
   while (num.size() > 1 && num[0] == 0.0) num.erase(num.begin());
   if (num.empty()) num = {0.0};
   if (num.size() > den.size())
-    throw std::invalid_argument("improper: the numerator's degree (" +
-                                std::to_string(num.size() - 1) + ") exceeds the denominator's (" +
-                                std::to_string(den.size() - 1) + ")");
+    FailParameter(kNum, ErrorKind::kOutOfRange,
+                  "the transfer function is improper: num has degree " +
+                      std::to_string(num.size() - 1) + ", above den's " +
+                      std::to_string(den.size() - 1) + "; only proper ones can be realised");
   order_ = static_cast<int>(den.size()) - 1;
   num_offset_ = static_cast<int>(den.size() - num.size());
-  num_ = DeclareParameter("num", std::move(num));
-  den_ = DeclareParameter("den", std::move(den));
+  num_ = DeclareParameter(kNum, std::move(num));
+  den_ = DeclareParameter(kDen, std::move(den));
   const int u = DeclareInputPort("u", width);
   DeclareOutputPort("y", width, num_offset_ == 0 ? std::vector<int>{u} : std::vector<int>{});
   DeclareContinuousState(order_ * width);
@@ -33,29 +47,19 @@ BlockDescriptor TransferFunction::Describe() {
       "Y(s)/U(s) = (num[0] s^m + ... + num[m]) / (den[0] s^n + ... + den[n]),  m <= n";
   d.width_rule = WidthRule::kFromInput;
   d.params = {
-      {"num", ParamType::kVector, "", "1", false, {}, {}, "numerator, highest power first"},
-      {"den", ParamType::kVector, "", "", true, {}, {},
-       "denominator, highest power first; den[0] != 0"},
+      kNum,
+      kDen,
   };
-  d.inputs = {{"u", "width", false, ""}};
-  d.outputs = {{"y", "width", false, "feeds through from u only when deg num = deg den"}};
+  d.inputs = {{.name = "u", .width = "width"}};
+  d.outputs = {{.name = "y",
+                .width = "width",
+                .doc = "feeds through from u only when deg num = deg den"}};
   return d;
 }
 
 std::unique_ptr<Block> TransferFunction::Make(const BlockArgs& args) {
-  std::vector<double> num = args.Vector("num");
-  std::vector<double> den = args.Vector("den");
-  if (den[0] == 0.0)
-    args.Fail("den", ErrorKind::kOutOfRange, "den[0] (the highest power) must be nonzero");
-  size_t leading = 0;
-  while (leading + 1 < num.size() && num[leading] == 0.0) ++leading;
-  if (num.size() - leading > den.size())
-    args.Fail("num", ErrorKind::kOutOfRange,
-              "the transfer function is improper: num has degree " +
-                  std::to_string(num.size() - leading - 1) + ", above den's " +
-                  std::to_string(den.size() - 1) + "; only proper ones can be realised");
-  return std::make_unique<TransferFunction>(args.id(), std::move(num), std::move(den),
-                                            args.width());
+  return std::make_unique<TransferFunction>(args.id(), args.Vector(kNum.name),
+                                            args.Vector(kDen.name), args.width());
 }
 
 double TransferFunction::NumeratorTerm(const double* num, double inv_den0, int k) const {

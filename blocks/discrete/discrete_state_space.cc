@@ -35,8 +35,10 @@ BlockDescriptor DiscreteStateSpace::Describe() {
   ParamSpec st = SampleTimeParam("", "the period in s, or [period, offset]");
   st.required = true;
   d.params.push_back(st);
-  d.inputs = {{"u", "columns of B", false, ""}};
-  d.outputs = {{"y", "rows of C", false, "feeds through from u only when D is nonzero"}};
+  d.inputs = {{.name = "u", .width = "columns of B"}};
+  d.outputs = {{.name = "y",
+                .width = "rows of C",
+                .doc = "feeds through from u only when D is nonzero"}};
   return d;
 }
 

@@ -5,15 +5,24 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kInitial{.name = "initial",
+                         .type = ParamType::kChannels,
+                         .unit = "any",
+                         .default_value = "0",
+                         .doc = "output before the first sample"};
+
+}  // namespace
+
 UnitDelay::UnitDelay(std::string name, std::vector<double> initial, int width,
                      SampleTime sample_time)
     : Block(std::move(name), "unit_delay"), width_(width) {
-  if (initial.size() == 1) initial.assign(width, initial[0]);
-  if (static_cast<int>(initial.size()) != width)
-    throw std::invalid_argument("initial must have 1 or " + std::to_string(width) + " values");
   if (sample_time.is_continuous() || sample_time.is_constant())
-    throw std::invalid_argument("a unit_delay is discrete: give it a period or 'inherited'");
-  initial_ = DeclareParameter("initial", std::move(initial));
+    FailParameter("sample_time", ErrorKind::kSampleTime,
+                  "a unit_delay is discrete: give it a period in s or 'inherited', not '" +
+                      sample_time.ToString() + "'");
+  initial_ = DeclareParameter(kInitial, std::move(initial), width);
   DeclareInputPort("u", width);
   DeclareOutputPort("y", width, /* feedthrough = */ {});
   DeclareDiscreteState(width, initial_);
@@ -29,22 +38,17 @@ BlockDescriptor UnitDelay::Describe() {
   ParamSpec st = SampleTimeParam("", "the period in s, [period, offset], or inherited");
   st.required = true;
   d.params = {
-      {"initial", ParamType::kChannels, "any", "0", false, {}, {},
-       "output before the first sample"},
+      kInitial,
       st,
   };
-  d.inputs = {{"u", "width", false, ""}};
-  d.outputs = {{"y", "width", false, "the input one sample ago (no feedthrough)"}};
+  d.inputs = {{.name = "u", .width = "width"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "the input one sample ago (no feedthrough)"}};
   return d;
 }
 
 std::unique_ptr<Block> UnitDelay::Make(const BlockArgs& args) {
-  SampleTime st = args.sample_time();
-  if (st.is_continuous() || st.is_constant())
-    args.Fail("sample_time", ErrorKind::kSampleTime,
-              "a unit_delay is discrete: give it a period in s or 'inherited', not '" +
-                  st.ToString() + "'");
-  return std::make_unique<UnitDelay>(args.id(), args.Channels("initial"), args.width(), st);
+  return std::make_unique<UnitDelay>(args.id(), args.Channels(kInitial.name), args.width(),
+                                     args.sample_time());
 }
 
 void UnitDelay::CalcOutput(const BlockContext& c, int, double* y) const {

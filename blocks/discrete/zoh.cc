@@ -6,6 +6,8 @@ namespace blockflow {
 
 Zoh::Zoh(std::string name, int width, SampleTime sample_time)
     : Block(std::move(name), "zoh"), width_(width) {
+  if (!sample_time.is_discrete())
+    FailParameter("sample_time", ErrorKind::kSampleTime, "a zoh needs a sample period > 0");
   int u = DeclareInputPort("u", width);
   DeclareOutputPort("y", width, {u});
   DeclareSampleTime(sample_time);
@@ -20,16 +22,13 @@ BlockDescriptor Zoh::Describe() {
   ParamSpec st = SampleTimeParam("", "the sampling period in s, or [period, offset]");
   st.required = true;
   d.params = {st};
-  d.inputs = {{"u", "width", false, ""}};
-  d.outputs = {{"y", "width", false, "the held sample"}};
+  d.inputs = {{.name = "u", .width = "width"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "the held sample"}};
   return d;
 }
 
 std::unique_ptr<Block> Zoh::Make(const BlockArgs& args) {
-  SampleTime st = args.sample_time();
-  if (!st.is_discrete())
-    args.Fail("sample_time", ErrorKind::kSampleTime, "a zoh needs a sample period > 0");
-  return std::make_unique<Zoh>(args.id(), args.width(), st);
+  return std::make_unique<Zoh>(args.id(), args.width(), args.sample_time());
 }
 
 void Zoh::CalcOutput(const BlockContext& c, int, double* y) const {

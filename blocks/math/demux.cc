@@ -29,10 +29,15 @@ BlockDescriptor Demux::Describe() {
   d.summary = "Split a vector into consecutive pieces";
   d.equations = "[y0; y1; ...] = u";
   d.width_rule = WidthRule::kNone;
-  d.params = {{"widths", ParamType::kVector, "", "[1, 1]", false,
-               Constraint::Range(1, kMaxPortWidth), {}, "the width of each output, e.g. [1, 3]"}};
-  d.inputs = {{"u", "sum(widths)", false, ""}};
-  d.outputs = {{"y0, y1, ...", "widths[i]", false, "one output per entry of widths"}};
+  d.params = {{.name = "widths",
+               .type = ParamType::kVector,
+               .default_value = "[1, 1]",
+               .constraint = Constraint::Range(1, kMaxPortWidth),
+               .doc = "the width of each output, e.g. [1, 3]"}};
+  d.inputs = {{.name = "u", .width = "sum(widths)"}};
+  d.outputs = {{.name = "y0, y1, ...",
+                .width = "widths[i]",
+                .doc = "one output per entry of widths"}};
   return d;
 }
 

@@ -2,10 +2,19 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kGain{.name = "k",
+                      .type = ParamType::kMatrix,
+                      .unit = "any",
+                      .default_value = "1",
+                      .doc = "the gain"};
+
+}  // namespace
+
 Gain::Gain(std::string name, std::vector<double> k, int width)
     : Block(std::move(name), "gain"), matrix_(false), rows_(width), cols_(width) {
-  if (k.size() == 1) k.assign(width, k[0]);
-  k_ = DeclareParameter("k", std::move(k));
+  k_ = DeclareParameter(kGain, std::move(k), width);
   int u = DeclareInputPort("u", width);
   DeclareOutputPort("y", width, {u});
 }
@@ -16,7 +25,7 @@ Gain::Gain(std::string name, const Eigen::MatrixXd& k)
   std::vector<double> row_major;
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) row_major.push_back(k(r, c));
-  k_ = DeclareParameter("k", std::move(row_major));
+  k_ = DeclareParameter(kGain, std::move(row_major));
   int u = DeclareInputPort("u", cols_);
   DeclareOutputPort("y", rows_, {u});
 }
@@ -27,17 +36,17 @@ BlockDescriptor Gain::Describe() {
   d.summary = "Multiply by a scalar, per-channel or matrix gain";
   d.equations = "y = k u   (elementwise; or the matrix product when k is a list of rows)";
   d.width_rule = WidthRule::kFromInput;
-  d.params = {{"k", ParamType::kMatrix, "any", "1", false, {}, {}, "the gain"}};
-  d.inputs = {{"u", "width (columns of k)", false, ""}};
-  d.outputs = {{"y", "width (rows of k)", false, ""}};
+  d.params = {kGain};
+  d.inputs = {{.name = "u", .width = "width (columns of k)"}};
+  d.outputs = {{.name = "y", .width = "width (rows of k)"}};
   return d;
 }
 
 std::unique_ptr<Block> Gain::Make(const BlockArgs& args) {
-  const ParamValue& k = args.Get("k");
+  const ParamValue& k = args.Get(kGain.name);
   if (k.shape == ParamValue::Shape::kMatrix)
-    return std::make_unique<Gain>(args.id(), args.Matrix("k"));
-  return std::make_unique<Gain>(args.id(), args.Channels("k"), args.width());
+    return std::make_unique<Gain>(args.id(), args.Matrix(kGain.name));
+  return std::make_unique<Gain>(args.id(), args.Channels(kGain.name), args.width());
 }
 
 void Gain::CalcOutput(const BlockContext& c, int, double* y) const {

@@ -25,11 +25,15 @@ BlockDescriptor Mux::Describe() {
   d.summary = "Concatenate signals into one vector";
   d.equations = "y = [u0; u1; ...]";
   d.width_rule = WidthRule::kNone;
-  d.params = {{"widths", ParamType::kVector, "", "[1, 1]", false,
-               Constraint::Range(1, kMaxPortWidth), {},
-               "the width of each input, e.g. [1, 3]"}};
-  d.inputs = {{"u0, u1, ...", "widths[i]", false, "one input per entry of widths"}};
-  d.outputs = {{"y", "sum(widths)", false, "the inputs, one after the other"}};
+  d.params = {{.name = "widths",
+               .type = ParamType::kVector,
+               .default_value = "[1, 1]",
+               .constraint = Constraint::Range(1, kMaxPortWidth),
+               .doc = "the width of each input, e.g. [1, 3]"}};
+  d.inputs = {{.name = "u0, u1, ...",
+               .width = "widths[i]",
+               .doc = "one input per entry of widths"}};
+  d.outputs = {{.name = "y", .width = "sum(widths)", .doc = "the inputs, one after the other"}};
   return d;
 }
 

@@ -26,10 +26,12 @@ BlockDescriptor Product::Describe() {
   d.equations =
       "y = 1 op0 u0 op1 u1 ...  (ops \"**\": y = u0 u1; \"*/\": y = u0 / u1; \"/\": y = 1 / u0)";
   d.width_rule = WidthRule::kFromInput;
-  d.params = {{"ops", ParamType::kString, "", "\"**\"", false, {}, {},
-               "one '*' (multiply) or '/' (divide) per input; quote it in YAML"}};
-  d.inputs = {{"u0, u1, ...", "width", false, "one input per operation"}};
-  d.outputs = {{"y", "width", false, ""}};
+  d.params = {{.name = "ops",
+               .type = ParamType::kString,
+               .default_value = "\"**\"",
+               .doc = "one '*' (multiply) or '/' (divide) per input; quote it in YAML"}};
+  d.inputs = {{.name = "u0, u1, ...", .width = "width", .doc = "one input per operation"}};
+  d.outputs = {{.name = "y", .width = "width"}};
   return d;
 }
 

@@ -24,13 +24,18 @@ BlockDescriptor Selector::Describe() {
   d.equations = "y[j] = u[indices[j]]";
   d.width_rule = WidthRule::kFromInput;
   d.params = {
-      {"width", ParamType::kInt, "", "", false, Constraint::Range(1, kMaxPortWidth), {},
-       "the width of the input u (else the width of the signal that drives it)"},
-      {"indices", ParamType::kVector, "", "", true, Constraint::NonNegative(), {},
-       "0-based indices into u, e.g. [2, 0]"},
+      {.name = "width",
+       .type = ParamType::kInt,
+       .constraint = Constraint::Range(1, kMaxPortWidth),
+       .doc = "the width of the input u (else the width of the signal that drives it)"},
+      {.name = "indices",
+       .type = ParamType::kVector,
+       .required = true,
+       .constraint = Constraint::NonNegative(),
+       .doc = "0-based indices into u, e.g. [2, 0]"},
   };
-  d.inputs = {{"u", "width", false, "the vector to pick from"}};
-  d.outputs = {{"y", "size of indices", false, ""}};
+  d.inputs = {{.name = "u", .width = "width", .doc = "the vector to pick from"}};
+  d.outputs = {{.name = "y", .width = "size of indices"}};
   return d;
 }
 

@@ -25,9 +25,12 @@ BlockDescriptor Sum::Describe() {
   d.summary = "Add and subtract signals";
   d.equations = "y = s0 u0 + s1 u1 + ...   (s_i from signs, e.g. \"+-\": y = u0 - u1)";
   d.width_rule = WidthRule::kFromInput;
-  d.params = {{"signs", ParamType::kString, "", "++", false, {}, {}, "one '+' or '-' per input"}};
-  d.inputs = {{"u0, u1, ...", "width", false, "one input per sign"}};
-  d.outputs = {{"y", "width", false, ""}};
+  d.params = {{.name = "signs",
+               .type = ParamType::kString,
+               .default_value = "++",
+               .doc = "one '+' or '-' per input"}};
+  d.inputs = {{.name = "u0, u1, ...", .width = "width", .doc = "one input per sign"}};
+  d.outputs = {{.name = "y", .width = "width"}};
   return d;
 }
 

@@ -32,17 +32,17 @@ class AttitudeLaw : public Block {
   int width() const { return width_; }
 
  protected:
-  // Declares the four inputs and the sample time. Throws
-  // std::invalid_argument unless `sample_time` is discrete.
+  // Declares the four inputs and the sample time. Throws ParameterError
+  // unless `sample_time` is discrete.
   AttitudeLaw(std::string name, std::string type_name, int width, SampleTime sample_time);
 
-  // `v` broadcast to width() values; throws std::invalid_argument unless it
-  // has 1 or width() values, or when one of them is not admitted by
-  // `constraint`.
-  std::vector<double> PerChannel(std::vector<double> v, const char* name,
-                                 Constraint constraint = Constraint::None()) const;
-  // The nominal input gains b (1/I): PerChannel, and none may be 0.
-  std::vector<double> NominalGain(std::vector<double> b) const;
+  // A gain of the law, one per channel (one value is every channel's):
+  // DeclareParameter(spec, value, width()), which checks spec's rule.
+  int DeclareGain(const ParamSpec& spec, std::vector<double> value) {
+    return DeclareParameter(spec, std::move(value), width_);
+  }
+  // The nominal input gains b (1/I) of NominalGainParam(): a gain, none 0.
+  int DeclareNominalGain(std::vector<double> b);
 
  private:
   int width_;
@@ -55,11 +55,10 @@ std::vector<PortSpec> AttitudeLawInputs();
 std::vector<PortSpec> SlidingLawOutputs();
 // `sample_time` (default 0.02) and `b` (required, != 0), for descriptors.
 ParamSpec AttitudeLawSampleTimeParam();
-ParamSpec NominalGainParam();
+const ParamSpec& NominalGainParam();
 
-// For factories: the law's sample time, which must be a period; and b,
-// none of which may be 0. Both fail through args.Fail.
+// For factories: the law's sample time, which must be a period (fails
+// through args.Fail).
 SampleTime AttitudeLawSampleTime(const BlockArgs& args);
-std::vector<double> AttitudeLawNominalGain(const BlockArgs& args);
 
 }  // namespace blockflow

@@ -4,10 +4,25 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kW1{.name = "w1",
+                    .type = ParamType::kReal,
+                    .default_value = "1",
+                    .constraint = Constraint::NonNegative(),
+                    .doc = "weight of ITAE"};
+const ParamSpec kW2{.name = "w2",
+                    .type = ParamType::kReal,
+                    .default_value = "0",
+                    .constraint = Constraint::NonNegative(),
+                    .doc = "weight of integral(u^2)"};
+
+}  // namespace
+
 Itae::Itae(std::string name, int width, double w1, double w2)
     : Block(std::move(name), "itae"), width_(width) {
-  w1_ = DeclareParameter("w1", {w1});
-  w2_ = DeclareParameter("w2", {w2});
+  w1_ = DeclareParameter(kW1, w1);
+  w2_ = DeclareParameter(kW2, w2);
   DeclareInputPort("e", width);
   DeclareInputPort("u", width, /* optional = */ true);
   DeclareOutputPort("J", 1, {});
@@ -24,19 +39,18 @@ BlockDescriptor Itae::Describe() {
   d.equations = "J = sum_i w1 * integral(t |e_i|) + w2 * integral(u_i^2)";
   d.width_rule = WidthRule::kFromInput;
   d.params = {
-      {"w1", ParamType::kReal, "", "1", false, Constraint::NonNegative(), {}, "weight of ITAE"},
-      {"w2", ParamType::kReal, "", "0", false, Constraint::NonNegative(), {},
-       "weight of integral(u^2)"},
+      kW1,
+      kW2,
   };
-  d.inputs = {{"e", "width", false, "the tracking error"},
-              {"u", "width", true, "the control"}};
-  d.outputs = {{"J", "1", false, "the cost"},
-               {"per_channel", "width", false, "each channel's share of J"}};
+  d.inputs = {{.name = "e", .width = "width", .doc = "the tracking error"},
+              {.name = "u", .width = "width", .optional = true, .doc = "the control"}};
+  d.outputs = {{.name = "J", .width = "1", .doc = "the cost"},
+               {.name = "per_channel", .width = "width", .doc = "each channel's share of J"}};
   return d;
 }
 
 std::unique_ptr<Block> Itae::Make(const BlockArgs& args) {
-  return std::make_unique<Itae>(args.id(), args.width(), args.Real("w1"), args.Real("w2"));
+  return std::make_unique<Itae>(args.id(), args.width(), args.Real(kW1.name), args.Real(kW2.name));
 }
 
 void Itae::CalcOutput(const BlockContext& c, int port, double* y) const {

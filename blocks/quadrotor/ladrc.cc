@@ -2,12 +2,22 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kOmegaC{.name = "omega_c",
+                        .type = ParamType::kChannels,
+                        .unit = "rad/s",
+                        .default_value = "6",
+                        .constraint = Constraint::Positive(),
+                        .doc = "controller bandwidth: both closed-loop poles at -omega_c"};
+
+}  // namespace
+
 Ladrc::Ladrc(std::string name, int width, std::vector<double> omega_c, std::vector<double> b,
              SampleTime sample_time)
     : AttitudeLaw(std::move(name), "ladrc", width, sample_time) {
-  omega_c_ = DeclareParameter("omega_c",
-                              PerChannel(std::move(omega_c), "omega_c", Constraint::Positive()));
-  b_ = DeclareParameter("b", NominalGain(std::move(b)));
+  omega_c_ = DeclareGain(kOmegaC, std::move(omega_c));
+  b_ = DeclareNominalGain(std::move(b));
   DeclareOutputPort("u", width, {kZ, kR});
 }
 
@@ -20,20 +30,19 @@ BlockDescriptor Ladrc::Describe() {
       "(rdot and rddot are accepted for swapping laws, and unused)";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"omega_c", ParamType::kChannels, "rad/s", "6", false, Constraint::Positive(), {},
-       "controller bandwidth: both closed-loop poles at -omega_c"},
+      kOmegaC,
       NominalGainParam(),
       AttitudeLawSampleTimeParam(),
   };
   d.inputs = AttitudeLawInputs();
-  d.outputs = {{"u", "width", false, "torque"}};
+  d.outputs = {{.name = "u", .width = "width", .doc = "torque"}};
   return d;
 }
 
 std::unique_ptr<Block> Ladrc::Make(const BlockArgs& args) {
   const SampleTime st = AttitudeLawSampleTime(args);
-  return std::make_unique<Ladrc>(args.id(), args.width(), args.Channels("omega_c"),
-                                 AttitudeLawNominalGain(args), st);
+  return std::make_unique<Ladrc>(args.id(), args.width(), args.Channels(kOmegaC.name),
+                                 args.Channels(NominalGainParam().name), st);
 }
 
 void Ladrc::CalcOutput(const BlockContext& c, int, double* y) const {

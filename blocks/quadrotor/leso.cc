@@ -9,32 +9,47 @@
 namespace blockflow {
 
 namespace {
-// `v` broadcast to `n` values; throws unless it has 1 or `n`.
-std::vector<double> Broadcast(std::vector<double> v, size_t n, const char* name) {
-  if (v.size() == 1) v.assign(n, v[0]);
-  if (v.size() != n)
-    throw std::invalid_argument(std::string(name) + " must have 1 or " + std::to_string(n) +
-                                " values");
-  return v;
-}
+
+const ParamSpec kOmegaO{.name = "omega_o",
+                        .type = ParamType::kChannels,
+                        .unit = "rad/s",
+                        .required = true,
+                        .constraint = Constraint::Positive(),
+                        .doc = "observer bandwidth: every error pole at -omega_o "
+                               "(discrete: exp(-omega_o T))"};
+const ParamSpec kNominalGain{.name = "b",
+                             .type = ParamType::kChannels,
+                             .required = true,
+                             .doc = "nominal input gain (1/I)"};
+const ParamSpec kInitial{.name = "initial",
+                         .type = ParamType::kVector,
+                         .unit = "any",
+                         .default_value = "0",
+                         .doc = "initial z: 3*width values (z1, z2, z3 of each channel) or one "
+                                "for all"};
+const ParamSpec kMode{.name = "mode",
+                      .type = ParamType::kChoice,
+                      .default_value = "continuous",
+                      .choices = {"continuous", "discrete"},
+                      .doc = "continuous (integrated by the solver) or discrete (current "
+                             "estimator)"};
+
 }  // namespace
 
 Leso::Leso(std::string name, std::vector<double> omega_o, std::vector<double> b,
            std::vector<double> initial, int width, SampleTime sample_time)
     : Block(std::move(name), "leso"), width_(width), discrete_(sample_time.is_discrete()) {
   if (width < 1) throw std::invalid_argument("a leso needs width >= 1");
-  omega_o = Broadcast(std::move(omega_o), width, "omega_o");
-  for (double w : omega_o)
-    if (!(w > 0.0 && std::isfinite(w))) throw std::invalid_argument("omega_o must be > 0");
   if (!sample_time.is_continuous() && !sample_time.is_discrete())
-    throw std::invalid_argument("a leso is continuous or discrete with a period, not " +
-                                sample_time.ToString());
+    FailParameter("sample_time", ErrorKind::kSampleTime,
+                  "a leso is continuous or discrete with a period, not " + sample_time.ToString());
   if (discrete_ && !(sample_time.period > 0.0 && std::isfinite(sample_time.period)))
-    throw std::invalid_argument("a discrete leso needs a sample period > 0");
+    FailParameter("sample_time", ErrorKind::kSampleTime,
+                  "a discrete leso needs a sample period > 0");
   period_ = sample_time.period;
-  omega_o_ = DeclareParameter("omega_o", std::move(omega_o));
-  b_ = DeclareParameter("b", Broadcast(std::move(b), width, "b"));
-  initial_ = DeclareParameter("initial", Broadcast(std::move(initial), 3 * width, "initial"));
+  omega_o_ = DeclareParameter(kOmegaO, std::move(omega_o), width);
+  b_ = DeclareParameter(kNominalGain, std::move(b), width);
+  initial_ = DeclareParameter(kInitial, std::move(initial), 3 * width, "3*width");
   const int y = DeclareInputPort("y", width);
   DeclareInputPort("u", width);
   // Continuous: z is the state. Discrete: z[k] reads y[k], and u only
@@ -59,26 +74,25 @@ BlockDescriptor Leso::Describe() {
       "beta = exp(-w T)";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"omega_o", ParamType::kChannels, "rad/s", "", true, Constraint::Positive(), {},
-       "observer bandwidth: every error pole at -omega_o (discrete: exp(-omega_o T))"},
-      {"b", ParamType::kChannels, "", "", true, {}, {}, "nominal input gain (1/I)"},
-      {"initial", ParamType::kVector, "any", "0", false, {}, {},
-       "initial z: 3*width values (z1, z2, z3 of each channel) or one for all"},
-      {"mode", ParamType::kChoice, "", "continuous", false, {}, {"continuous", "discrete"},
-       "continuous (integrated by the solver) or discrete (current estimator)"},
+      kOmegaO,
+      kNominalGain,
+      kInitial,
+      kMode,
       SampleTimeParam("", "mode discrete only: the period in s, or [period, offset]; "
                           "default 0.02"),
   };
-  d.inputs = {{"y", "width", false, "measured output"}, {"u", "width", false, "control applied"}};
-  d.outputs = {{"z", "3*width", false,
-                "[z1, z2, z3] per channel; continuous: no feedthrough; discrete: from y only"}};
+  d.inputs = {{.name = "y", .width = "width", .doc = "measured output"},
+              {.name = "u", .width = "width", .doc = "control applied"}};
+  d.outputs = {{.name = "z",
+                .width = "3*width",
+                .doc = "[z1, z2, z3] per channel; continuous: no feedthrough; discrete: from y "
+                       "only"}};
   return d;
 }
 
 std::unique_ptr<Block> Leso::Make(const BlockArgs& args) {
-  const int n = args.width();
   SampleTime st = SampleTime::Continuous();
-  if (args.Choice("mode") == "discrete") {
+  if (args.Choice(kMode.name) == "discrete") {
     st = args.Has("sample_time") ? args.sample_time() : SampleTime::Discrete(0.02);
     if (!st.is_discrete())
       args.Fail("sample_time", ErrorKind::kSampleTime,
@@ -87,13 +101,9 @@ std::unique_ptr<Block> Leso::Make(const BlockArgs& args) {
     args.Fail("sample_time", ErrorKind::kSampleTime,
               "applies only to mode: discrete (this leso is continuous)");
   }
-  std::vector<double> initial = args.Vector("initial");
-  if (initial.size() != 1 && initial.size() != static_cast<size_t>(3 * n))
-    args.Fail("initial", ErrorKind::kWidthMismatch,
-              "has " + std::to_string(initial.size()) + " values, expected 1 or 3*width = " +
-                  std::to_string(3 * n));
-  return std::make_unique<Leso>(args.id(), args.Channels("omega_o"), args.Channels("b"),
-                                std::move(initial), n, st);
+  return std::make_unique<Leso>(args.id(), args.Channels(kOmegaO.name),
+                                args.Channels(kNominalGain.name), args.Vector(kInitial.name),
+                                args.width(), st);
 }
 
 void Leso::CalcOutput(const BlockContext& c, int, double* z) const {

@@ -5,18 +5,49 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kArm{.name = "l",
+                     .type = ParamType::kReal,
+                     .unit = "m",
+                     .default_value = "0.2",
+                     .constraint = Constraint::Positive(),
+                     .doc = "arm length"};
+const ParamSpec kThrust{.name = "kT",
+                        .type = ParamType::kReal,
+                        .default_value = "2.5e-5",
+                        .constraint = Constraint::Positive(),
+                        .doc = "thrust coefficient, N per (rad/s)^2"};
+const ParamSpec kMoment{.name = "kM",
+                        .type = ParamType::kReal,
+                        .default_value = "1.2e-6",
+                        .constraint = Constraint::Positive(),
+                        .doc = "drag moment coefficient, N*m per (rad/s)^2"};
+const ParamSpec kOmegaMin{.name = "omega_min",
+                          .type = ParamType::kReal,
+                          .unit = "rad/s",
+                          .default_value = "0",
+                          .constraint = Constraint::NonNegative(),
+                          .doc = "lowest rotor speed (< omega_max)"};
+const ParamSpec kOmegaMax{.name = "omega_max",
+                          .type = ParamType::kReal,
+                          .unit = "rad/s",
+                          .default_value = "1000",
+                          .constraint = Constraint::Positive(),
+                          .doc = "highest rotor speed"};
+
+}  // namespace
+
 Mixer::Mixer(std::string name, double l, double k_thrust, double k_moment, double omega_min,
              double omega_max)
     : Block(std::move(name), "mixer") {
-  if (!(l > 0.0 && k_thrust > 0.0 && k_moment > 0.0))
-    throw std::invalid_argument("l, kT and kM must be > 0");
-  if (!(omega_min >= 0.0 && omega_min < omega_max))
-    throw std::invalid_argument("the rotor speed limits need 0 <= omega_min < omega_max");
-  l_ = DeclareParameter("l", {l});
-  k_thrust_ = DeclareParameter("kT", {k_thrust});
-  k_moment_ = DeclareParameter("kM", {k_moment});
-  omega_min_ = DeclareParameter("omega_min", {omega_min});
-  omega_max_ = DeclareParameter("omega_max", {omega_max});
+  l_ = DeclareParameter(kArm, l);
+  k_thrust_ = DeclareParameter(kThrust, k_thrust);
+  k_moment_ = DeclareParameter(kMoment, k_moment);
+  omega_min_ = DeclareParameter(kOmegaMin, omega_min);
+  omega_max_ = DeclareParameter(kOmegaMax, omega_max);
+  if (!(omega_min < omega_max))
+    FailParameter(kOmegaMin, ErrorKind::kOutOfRange, "must be below omega_max");
   const int u = DeclareInputPort("U", 4);
   DeclareOutputPort("omega", 4, /* feedthrough = */ {u});
 }
@@ -31,27 +62,23 @@ BlockDescriptor Mixer::Describe() {
       "omega_i = sqrt(clamp(w_i, omega_min^2, omega_max^2))";
   d.width_rule = WidthRule::kNone;
   d.params = {
-      {"l", ParamType::kReal, "m", "0.2", false, Constraint::Positive(), {}, "arm length"},
-      {"kT", ParamType::kReal, "", "2.5e-5", false, Constraint::Positive(), {},
-       "thrust coefficient, N per (rad/s)^2"},
-      {"kM", ParamType::kReal, "", "1.2e-6", false, Constraint::Positive(), {},
-       "drag moment coefficient, N*m per (rad/s)^2"},
-      {"omega_min", ParamType::kReal, "rad/s", "0", false, Constraint::NonNegative(), {},
-       "lowest rotor speed (< omega_max)"},
-      {"omega_max", ParamType::kReal, "rad/s", "1000", false, Constraint::Positive(), {},
-       "highest rotor speed"},
+      kArm,
+      kThrust,
+      kMoment,
+      kOmegaMin,
+      kOmegaMax,
   };
-  d.inputs = {{"U", "4", false, "[thrust U1 (N), roll U2, pitch U3, yaw U4 (N*m)]"}};
-  d.outputs = {{"omega", "4", false, "rotor speeds [Omega1..Omega4], rad/s"}};
+  d.inputs = {{.name = "U",
+               .width = "4",
+               .doc = "[thrust U1 (N), roll U2, pitch U3, yaw U4 (N*m)]"}};
+  d.outputs = {{.name = "omega", .width = "4", .doc = "rotor speeds [Omega1..Omega4], rad/s"}};
   return d;
 }
 
 std::unique_ptr<Block> Mixer::Make(const BlockArgs& args) {
-  const double omega_min = args.Real("omega_min"), omega_max = args.Real("omega_max");
-  if (!(omega_min < omega_max))
-    args.Fail("omega_min", ErrorKind::kOutOfRange, "must be below omega_max");
-  return std::make_unique<Mixer>(args.id(), args.Real("l"), args.Real("kT"), args.Real("kM"),
-                                 omega_min, omega_max);
+  return std::make_unique<Mixer>(args.id(), args.Real(kArm.name), args.Real(kThrust.name),
+                                 args.Real(kMoment.name), args.Real(kOmegaMin.name),
+                                 args.Real(kOmegaMax.name));
 }
 
 void Mixer::CalcOutput(const BlockContext& c, int, double* omega) const {

@@ -6,41 +6,69 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kBeta1{.name = "beta1",
+                       .type = ParamType::kChannels,
+                       .required = true,
+                       .constraint = Constraint::Positive(),
+                       .doc = "gain on e in z1'"};
+const ParamSpec kBeta2{.name = "beta2",
+                       .type = ParamType::kChannels,
+                       .required = true,
+                       .constraint = Constraint::Positive(),
+                       .doc = "gain on fal(e, alpha1) in z2'"};
+const ParamSpec kBeta3{.name = "beta3",
+                       .type = ParamType::kChannels,
+                       .required = true,
+                       .constraint = Constraint::Positive(),
+                       .doc = "gain on fal(e, alpha2) in z3'"};
+const ParamSpec kAlpha1{.name = "alpha1",
+                        .type = ParamType::kChannels,
+                        .default_value = "0.5",
+                        .constraint = Constraint::Range(0.0, 1.0),
+                        .doc = "exponent of fal in z2'"};
+const ParamSpec kAlpha2{.name = "alpha2",
+                        .type = ParamType::kChannels,
+                        .default_value = "0.25",
+                        .constraint = Constraint::Range(0.0, 1.0),
+                        .doc = "exponent of fal in z3'"};
+const ParamSpec kDelta{.name = "delta",
+                       .type = ParamType::kChannels,
+                       .unit = "any",
+                       .default_value = "0.01",
+                       .constraint = Constraint::Positive(),
+                       .doc = "half-width of fal's linear zone"};
+const ParamSpec kB0{.name = "b0",
+                    .type = ParamType::kChannels,
+                    .required = true,
+                    .doc = "nominal input gain (1/I)"};
+const ParamSpec kInitial{.name = "initial",
+                         .type = ParamType::kVector,
+                         .unit = "any",
+                         .default_value = "0",
+                         .doc = "initial z: 3*width values (z1, z2, z3 of each channel) or one "
+                                "for all"};
+
+}  // namespace
+
 double Fal(double e, double alpha, double delta) {
   const double magnitude = std::fabs(e);
   if (magnitude <= delta) return e / std::pow(delta, 1.0 - alpha);
   return std::copysign(std::pow(magnitude, alpha), e);
 }
 
-namespace {
-// `v` broadcast to `n` values, each checked; throws unless it has 1 or `n`.
-std::vector<double> Checked(std::vector<double> v, size_t n, const char* name,
-                            const Constraint& constraint) {
-  if (v.size() == 1) v.assign(n, v[0]);
-  if (v.size() != n)
-    throw std::invalid_argument(std::string(name) + " must have 1 or " + std::to_string(n) +
-                                " values");
-  for (double x : v)
-    if (!std::isfinite(x) || !constraint.Admits(x))
-      throw std::invalid_argument(std::string(name) + " must be finite and " +
-                                  constraint.ToString());
-  return v;
-}
-}  // namespace
-
 Neso::Neso(std::string name, NesoParameters p, int width)
     : Block(std::move(name), "neso"), width_(width) {
   if (width < 1) throw std::invalid_argument("a neso needs width >= 1");
-  const Constraint positive = Constraint::Positive(), unit = Constraint::Range(0.0, 1.0);
-  beta1_ = DeclareParameter("beta1", Checked(std::move(p.beta1), width, "beta1", positive));
-  beta2_ = DeclareParameter("beta2", Checked(std::move(p.beta2), width, "beta2", positive));
-  beta3_ = DeclareParameter("beta3", Checked(std::move(p.beta3), width, "beta3", positive));
-  alpha1_ = DeclareParameter("alpha1", Checked(std::move(p.alpha1), width, "alpha1", unit));
-  alpha2_ = DeclareParameter("alpha2", Checked(std::move(p.alpha2), width, "alpha2", unit));
-  delta_ = DeclareParameter("delta", Checked(std::move(p.delta), width, "delta", positive));
-  b0_ = DeclareParameter("b0", Checked(std::move(p.b0), width, "b0", Constraint::None()));
-  initial_ = DeclareParameter(
-      "initial", Checked(std::move(p.initial), 3 * width, "initial", Constraint::None()));
+  beta1_ = DeclareParameter(kBeta1, std::move(p.beta1), width);
+  beta2_ = DeclareParameter(kBeta2, std::move(p.beta2), width);
+  beta3_ = DeclareParameter(kBeta3, std::move(p.beta3), width);
+  alpha1_ = DeclareParameter(kAlpha1, std::move(p.alpha1), width);
+  alpha2_ = DeclareParameter(kAlpha2, std::move(p.alpha2), width);
+  delta_ = DeclareParameter(kDelta, std::move(p.delta), width);
+  b0_ = DeclareParameter(kB0, std::move(p.b0), width);
+  initial_ = DeclareParameter(kInitial, std::move(p.initial), 3 * width, "3*width");
   DeclareInputPort("y", width);
   DeclareInputPort("u", width);
   DeclareOutputPort("z", 3 * width, /* feedthrough = */ {});
@@ -57,40 +85,34 @@ BlockDescriptor Neso::Describe() {
       "z3' = -beta3 fal(e, alpha2, delta)\n"
       "fal(e, a, d) = e / d^(1-a) if |e| <= d, else |e|^a sign(e)";
   d.width_rule = WidthRule::kChannels;
-  const Constraint positive = Constraint::Positive(), unit = Constraint::Range(0.0, 1.0);
   d.params = {
-      {"beta1", ParamType::kChannels, "", "", true, positive, {}, "gain on e in z1'"},
-      {"beta2", ParamType::kChannels, "", "", true, positive, {}, "gain on fal(e, alpha1) in z2'"},
-      {"beta3", ParamType::kChannels, "", "", true, positive, {}, "gain on fal(e, alpha2) in z3'"},
-      {"alpha1", ParamType::kChannels, "", "0.5", false, unit, {}, "exponent of fal in z2'"},
-      {"alpha2", ParamType::kChannels, "", "0.25", false, unit, {}, "exponent of fal in z3'"},
-      {"delta", ParamType::kChannels, "any", "0.01", false, positive, {},
-       "half-width of fal's linear zone"},
-      {"b0", ParamType::kChannels, "", "", true, {}, {}, "nominal input gain (1/I)"},
-      {"initial", ParamType::kVector, "any", "0", false, {}, {},
-       "initial z: 3*width values (z1, z2, z3 of each channel) or one for all"},
+      kBeta1,
+      kBeta2,
+      kBeta3,
+      kAlpha1,
+      kAlpha2,
+      kDelta,
+      kB0,
+      kInitial,
   };
-  d.inputs = {{"y", "width", false, "measured output"}, {"u", "width", false, "control applied"}};
-  d.outputs = {{"z", "3*width", false, "[z1, z2, z3] per channel (no feedthrough)"}};
+  d.inputs = {{.name = "y", .width = "width", .doc = "measured output"},
+              {.name = "u", .width = "width", .doc = "control applied"}};
+  d.outputs = {
+      {.name = "z", .width = "3*width", .doc = "[z1, z2, z3] per channel (no feedthrough)"}};
   return d;
 }
 
 std::unique_ptr<Block> Neso::Make(const BlockArgs& args) {
-  const int n = args.width();
   NesoParameters p;
-  p.beta1 = args.Channels("beta1");
-  p.beta2 = args.Channels("beta2");
-  p.beta3 = args.Channels("beta3");
-  p.alpha1 = args.Channels("alpha1");
-  p.alpha2 = args.Channels("alpha2");
-  p.delta = args.Channels("delta");
-  p.b0 = args.Channels("b0");
-  p.initial = args.Vector("initial");
-  if (p.initial.size() != 1 && p.initial.size() != static_cast<size_t>(3 * n))
-    args.Fail("initial", ErrorKind::kWidthMismatch,
-              "has " + std::to_string(p.initial.size()) + " values, expected 1 or 3*width = " +
-                  std::to_string(3 * n));
-  return std::make_unique<Neso>(args.id(), std::move(p), n);
+  p.beta1 = args.Channels(kBeta1.name);
+  p.beta2 = args.Channels(kBeta2.name);
+  p.beta3 = args.Channels(kBeta3.name);
+  p.alpha1 = args.Channels(kAlpha1.name);
+  p.alpha2 = args.Channels(kAlpha2.name);
+  p.delta = args.Channels(kDelta.name);
+  p.b0 = args.Channels(kB0.name);
+  p.initial = args.Vector(kInitial.name);
+  return std::make_unique<Neso>(args.id(), std::move(p), args.width());
 }
 
 void Neso::CalcOutput(const BlockContext& c, int, double* z) const {

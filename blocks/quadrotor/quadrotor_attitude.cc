@@ -6,16 +6,47 @@
 namespace blockflow {
 
 namespace {
+
+const ParamSpec kIxx{.name = "Ixx",
+                     .type = ParamType::kReal,
+                     .unit = "kg*m^2",
+                     .default_value = "0.094",
+                     .constraint = Constraint::Positive(),
+                     .doc = "nominal roll inertia"};
+const ParamSpec kIyy{.name = "Iyy",
+                     .type = ParamType::kReal,
+                     .unit = "kg*m^2",
+                     .default_value = "0.094",
+                     .constraint = Constraint::Positive(),
+                     .doc = "nominal pitch inertia"};
+const ParamSpec kIzz{.name = "Izz",
+                     .type = ParamType::kReal,
+                     .unit = "kg*m^2",
+                     .default_value = "0.086",
+                     .constraint = Constraint::Positive(),
+                     .doc = "nominal yaw inertia"};
+const ParamSpec kInitialAngles{.name = "initial_angles",
+                               .type = ParamType::kVector,
+                               .unit = "rad",
+                               .default_value = "0",
+                               .doc = "[phi, theta, psi] at t = 0 (3 values or 1)"};
+const ParamSpec kInitialRates{.name = "initial_rates",
+                              .type = ParamType::kVector,
+                              .unit = "rad/s",
+                              .default_value = "0",
+                              .doc = "their derivatives at t = 0 (3 values or 1)"};
+const ParamSpec kInertiaScale{.name = "inertia_scale",
+                              .type = ParamType::kVector,
+                              .default_value = "1",
+                              .constraint = Constraint::Positive(),
+                              .doc = "true inertia / nominal, per axis (3 values or 1)"};
+
 constexpr int kTau = 0, kDisturbance = 1;  // inputs
 constexpr int kRates = 1, kAccel = 2;      // outputs (angles is 0)
 
-// `v` as three values (one is broadcast); throws unless it has 1 or 3.
-std::vector<double> PerAxis(std::vector<double> v, const char* name) {
-  if (v.size() == 1) v.assign(3, v[0]);
-  if (v.size() != 3)
-    throw std::invalid_argument(std::string(name) + " must have 1 or 3 values (roll, pitch, yaw)");
-  return v;
-}
+// What the size 3 of a per-axis parameter is (Block::DeclareParameter).
+constexpr const char* kPerAxis = "(roll, pitch, yaw)";
+
 }  // namespace
 
 QuadrotorAttitude::QuadrotorAttitude(std::string name, double ixx, double iyy, double izz,
@@ -23,19 +54,12 @@ QuadrotorAttitude::QuadrotorAttitude(std::string name, double ixx, double iyy, d
                                      std::vector<double> initial_rates,
                                      std::vector<double> inertia_scale)
     : Block(std::move(name), "quadrotor_attitude") {
-  if (!(ixx > 0.0 && iyy > 0.0 && izz > 0.0))
-    throw std::invalid_argument("Ixx, Iyy and Izz must be > 0");
-  inertia_scale = PerAxis(std::move(inertia_scale), "inertia_scale");
-  for (double s : inertia_scale)
-    if (!(s > 0.0)) throw std::invalid_argument("inertia_scale must be > 0");
-  ixx_ = DeclareParameter("Ixx", {ixx});
-  iyy_ = DeclareParameter("Iyy", {iyy});
-  izz_ = DeclareParameter("Izz", {izz});
-  initial_angles_ =
-      DeclareParameter("initial_angles", PerAxis(std::move(initial_angles), "initial_angles"));
-  initial_rates_ =
-      DeclareParameter("initial_rates", PerAxis(std::move(initial_rates), "initial_rates"));
-  inertia_scale_ = DeclareParameter("inertia_scale", std::move(inertia_scale));
+  ixx_ = DeclareParameter(kIxx, ixx);
+  iyy_ = DeclareParameter(kIyy, iyy);
+  izz_ = DeclareParameter(kIzz, izz);
+  initial_angles_ = DeclareParameter(kInitialAngles, std::move(initial_angles), 3, kPerAxis);
+  initial_rates_ = DeclareParameter(kInitialRates, std::move(initial_rates), 3, kPerAxis);
+  inertia_scale_ = DeclareParameter(kInertiaScale, std::move(inertia_scale), 3, kPerAxis);
   const int tau = DeclareInputPort("tau", 3);
   const int d = DeclareInputPort("d", 3, /* optional = */ true);
   DeclareOutputPort("angles", 3, /* feedthrough = */ {});
@@ -56,39 +80,32 @@ BlockDescriptor QuadrotorAttitude::Describe() {
       "(each I scaled by inertia_scale); angles = [phi, theta, psi], rates = their derivatives";
   d.width_rule = WidthRule::kNone;
   d.params = {
-      {"Ixx", ParamType::kReal, "kg*m^2", "0.094", false, Constraint::Positive(), {},
-       "nominal roll inertia"},
-      {"Iyy", ParamType::kReal, "kg*m^2", "0.094", false, Constraint::Positive(), {},
-       "nominal pitch inertia"},
-      {"Izz", ParamType::kReal, "kg*m^2", "0.086", false, Constraint::Positive(), {},
-       "nominal yaw inertia"},
-      {"initial_angles", ParamType::kVector, "rad", "0", false, {}, {},
-       "[phi, theta, psi] at t = 0 (3 values or 1)"},
-      {"initial_rates", ParamType::kVector, "rad/s", "0", false, {}, {},
-       "their derivatives at t = 0 (3 values or 1)"},
-      {"inertia_scale", ParamType::kVector, "", "1", false, Constraint::Positive(), {},
-       "true inertia / nominal, per axis (3 values or 1)"},
+      kIxx,
+      kIyy,
+      kIzz,
+      kInitialAngles,
+      kInitialRates,
+      kInertiaScale,
   };
-  d.inputs = {{"tau", "3", false, "torques [roll, pitch, yaw], N*m"},
-              {"d", "3", true,
-               "lumped disturbance as angular acceleration, rad/s^2 (zero when unconnected)"}};
-  d.outputs = {{"angles", "3", false, "[phi, theta, psi]"},
-               {"rates", "3", false, "[phi', theta', psi']"},
-               {"accel", "3", false, "[phi'', theta'', psi''], feeds through from tau and d"}};
+  d.inputs = {{.name = "tau", .width = "3", .doc = "torques [roll, pitch, yaw], N*m"},
+              {.name = "d",
+               .width = "3",
+               .optional = true,
+               .doc = "lumped disturbance as angular acceleration, rad/s^2 (zero when "
+                      "unconnected)"}};
+  d.outputs = {{.name = "angles", .width = "3", .doc = "[phi, theta, psi]"},
+               {.name = "rates", .width = "3", .doc = "[phi', theta', psi']"},
+               {.name = "accel",
+                .width = "3",
+                .doc = "[phi'', theta'', psi''], feeds through from tau and d"}};
   return d;
 }
 
 std::unique_ptr<Block> QuadrotorAttitude::Make(const BlockArgs& args) {
-  auto per_axis = [&](const char* name) {
-    std::vector<double> v = args.Vector(name);
-    if (v.size() != 1 && v.size() != 3)
-      args.Fail(name, ErrorKind::kWidthMismatch,
-                "has " + std::to_string(v.size()) + " values, expected 1 or 3 (roll, pitch, yaw)");
-    return v;
-  };
-  return std::make_unique<QuadrotorAttitude>(args.id(), args.Real("Ixx"), args.Real("Iyy"),
-                                             args.Real("Izz"), per_axis("initial_angles"),
-                                             per_axis("initial_rates"), per_axis("inertia_scale"));
+  return std::make_unique<QuadrotorAttitude>(
+      args.id(), args.Real(kIxx.name), args.Real(kIyy.name), args.Real(kIzz.name),
+      args.Vector(kInitialAngles.name), args.Vector(kInitialRates.name),
+      args.Vector(kInertiaScale.name));
 }
 
 void QuadrotorAttitude::CalcAccel(const BlockContext& c, double* a) const {

@@ -5,26 +5,56 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kArm{.name = "l",
+                     .type = ParamType::kReal,
+                     .unit = "m",
+                     .default_value = "0.2",
+                     .constraint = Constraint::Positive(),
+                     .doc = "arm length"};
+const ParamSpec kThrust{.name = "kT",
+                        .type = ParamType::kReal,
+                        .default_value = "2.5e-5",
+                        .constraint = Constraint::Positive(),
+                        .doc = "thrust coefficient, N per (rad/s)^2"};
+const ParamSpec kMoment{.name = "kM",
+                        .type = ParamType::kReal,
+                        .default_value = "1.2e-6",
+                        .constraint = Constraint::Positive(),
+                        .doc = "drag moment coefficient, N*m per (rad/s)^2"};
+const ParamSpec kTauMotor{.name = "tau_motor",
+                          .type = ParamType::kReal,
+                          .unit = "s",
+                          .default_value = "0",
+                          .constraint = Constraint::NonNegative(),
+                          .doc = "motor time constant (0: no lag, the speeds follow the command)"};
+const ParamSpec kInitialOmega{.name = "initial_omega",
+                              .type = ParamType::kVector,
+                              .unit = "rad/s",
+                              .default_value = "0",
+                              .doc = "actual rotor speeds at t = 0 with a lag (4 values or 1)"};
+
+}  // namespace
+
 Rotors::Rotors(std::string name, double l, double k_thrust, double k_moment, double tau_motor,
                std::vector<double> initial_omega)
     : Block(std::move(name), "rotors") {
-  if (!(l > 0.0 && k_thrust > 0.0 && k_moment > 0.0))
-    throw std::invalid_argument("l, kT and kM must be > 0");
-  if (!(tau_motor >= 0.0)) throw std::invalid_argument("tau_motor must be >= 0");
-  if (initial_omega.size() == 1) initial_omega.assign(4, initial_omega[0]);
-  if (initial_omega.size() != 4)
-    throw std::invalid_argument("initial_omega must have 1 or 4 values");
-  l_ = DeclareParameter("l", {l});
-  k_thrust_ = DeclareParameter("kT", {k_thrust});
-  k_moment_ = DeclareParameter("kM", {k_moment});
+  l_ = DeclareParameter(kArm, l);
+  k_thrust_ = DeclareParameter(kThrust, k_thrust);
+  k_moment_ = DeclareParameter(kMoment, k_moment);
+  // Without a lag, tau_motor and initial_omega are not parameters of the
+  // context; they are checked as if they were.
+  CheckedParameter(kTauMotor, {tau_motor});
+  initial_omega = CheckedParameter(kInitialOmega, std::move(initial_omega), 4, "(rotors)");
   const int omega = DeclareInputPort("omega", 4);
   const std::vector<int> feedthrough =
       tau_motor > 0.0 ? std::vector<int>{} : std::vector<int>{omega};
   DeclareOutputPort("U", 4, feedthrough);
   DeclareOutputPort("tau", 3, feedthrough);
   if (tau_motor > 0.0) {
-    tau_motor_ = DeclareParameter("tau_motor", {tau_motor});
-    initial_omega_ = DeclareParameter("initial_omega", std::move(initial_omega));
+    tau_motor_ = DeclareParameter(kTauMotor, tau_motor);
+    initial_omega_ = DeclareParameter(kInitialOmega, std::move(initial_omega));
     DeclareContinuousState(4, initial_omega_);
     DeclareSampleTime(SampleTime::Continuous());
   }
@@ -39,29 +69,22 @@ BlockDescriptor Rotors::Describe() {
       "w_i = Omega_i^2, tau = [U2, U3, U4]; Omega = omega, or Omega' = (omega - Omega)/tau_motor";
   d.width_rule = WidthRule::kNone;
   d.params = {
-      {"l", ParamType::kReal, "m", "0.2", false, Constraint::Positive(), {}, "arm length"},
-      {"kT", ParamType::kReal, "", "2.5e-5", false, Constraint::Positive(), {},
-       "thrust coefficient, N per (rad/s)^2"},
-      {"kM", ParamType::kReal, "", "1.2e-6", false, Constraint::Positive(), {},
-       "drag moment coefficient, N*m per (rad/s)^2"},
-      {"tau_motor", ParamType::kReal, "s", "0", false, Constraint::NonNegative(), {},
-       "motor time constant (0: no lag, the speeds follow the command)"},
-      {"initial_omega", ParamType::kVector, "rad/s", "0", false, {}, {},
-       "actual rotor speeds at t = 0 with a lag (4 values or 1)"},
+      kArm,
+      kThrust,
+      kMoment,
+      kTauMotor,
+      kInitialOmega,
   };
-  d.inputs = {{"omega", "4", false, "commanded rotor speeds, rad/s"}};
-  d.outputs = {{"U", "4", false, "[thrust (N), roll, pitch, yaw torque (N*m)]"},
-               {"tau", "3", false, "[U2, U3, U4], the torques on the airframe"}};
+  d.inputs = {{.name = "omega", .width = "4", .doc = "commanded rotor speeds, rad/s"}};
+  d.outputs = {{.name = "U", .width = "4", .doc = "[thrust (N), roll, pitch, yaw torque (N*m)]"},
+               {.name = "tau", .width = "3", .doc = "[U2, U3, U4], the torques on the airframe"}};
   return d;
 }
 
 std::unique_ptr<Block> Rotors::Make(const BlockArgs& args) {
-  std::vector<double> initial_omega = args.Vector("initial_omega");
-  if (initial_omega.size() != 1 && initial_omega.size() != 4)
-    args.Fail("initial_omega", ErrorKind::kWidthMismatch,
-              "has " + std::to_string(initial_omega.size()) + " values, expected 1 or 4 (rotors)");
-  return std::make_unique<Rotors>(args.id(), args.Real("l"), args.Real("kT"), args.Real("kM"),
-                                  args.Real("tau_motor"), std::move(initial_omega));
+  return std::make_unique<Rotors>(args.id(), args.Real(kArm.name), args.Real(kThrust.name),
+                                  args.Real(kMoment.name), args.Real(kTauMotor.name),
+                                  args.Vector(kInitialOmega.name));
 }
 
 void Rotors::CalcOutput(const BlockContext& c, int port, double* y) const {

@@ -4,12 +4,33 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kTauS{.name = "tau_s",
+                      .type = ParamType::kChannels,
+                      .unit = "s",
+                      .default_value = "3.2",
+                      .constraint = Constraint::Positive(),
+                      .doc = "time constant"};
+const ParamSpec kRho{.name = "rho",
+                     .type = ParamType::kChannels,
+                     .default_value = "0.5",
+                     .doc = "gain on the white noise"};
+const ParamSpec kD0{.name = "d0",
+                    .type = ParamType::kChannels,
+                    .unit = "any",
+                    .default_value = "0",
+                    .doc = "d(0)"};
+
+}  // namespace
+
 ShapingFilter::ShapingFilter(std::string name, std::vector<double> tau_s,
                              std::vector<double> rho, std::vector<double> d0)
-    : Block(std::move(name), "shaping_filter"), width_(static_cast<int>(tau_s.size())) {
-  tau_s_ = DeclareParameter("tau_s", std::move(tau_s));
-  rho_ = DeclareParameter("rho", std::move(rho));
-  d0_ = DeclareParameter("d0", std::move(d0));
+    : Block(std::move(name), "shaping_filter"),
+      width_(static_cast<int>(std::max({tau_s.size(), rho.size(), d0.size()}))) {
+  tau_s_ = DeclareParameter(kTauS, std::move(tau_s), width_);
+  rho_ = DeclareParameter(kRho, std::move(rho), width_);
+  d0_ = DeclareParameter(kD0, std::move(d0), width_);
   DeclareInputPort("q", width_);
   DeclareOutputPort("d", width_, {});
   DeclareContinuousState(width_, d0_);
@@ -23,18 +44,20 @@ BlockDescriptor ShapingFilter::Describe() {
   d.equations = "d' = -d / tau_s + rho q";
   d.width_rule = WidthRule::kFromInput;
   d.params = {
-      {"tau_s", ParamType::kChannels, "s", "3.2", false, Constraint::Positive(), {}, "time constant"},
-      {"rho", ParamType::kChannels, "", "0.5", false, {}, {}, "gain on the white noise"},
-      {"d0", ParamType::kChannels, "any", "0", false, {}, {}, "d(0)"},
+      kTauS,
+      kRho,
+      kD0,
   };
-  d.inputs = {{"q", "width", false, "white noise"}};
-  d.outputs = {{"d", "width", false, "the gust, as an angular acceleration (rad/s^2)"}};
+  d.inputs = {{.name = "q", .width = "width", .doc = "white noise"}};
+  d.outputs = {{.name = "d",
+                .width = "width",
+                .doc = "the gust, as an angular acceleration (rad/s^2)"}};
   return d;
 }
 
 std::unique_ptr<Block> ShapingFilter::Make(const BlockArgs& args) {
-  return std::make_unique<ShapingFilter>(args.id(), args.Channels("tau_s"), args.Channels("rho"),
-                                         args.Channels("d0"));
+  return std::make_unique<ShapingFilter>(args.id(), args.Channels(kTauS.name),
+                                         args.Channels(kRho.name), args.Channels(kD0.name));
 }
 
 void ShapingFilter::CalcOutput(const BlockContext& c, int, double* y) const {

@@ -4,14 +4,42 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kK{.name = "k",
+                   .type = ParamType::kChannels,
+                   .unit = "1/s",
+                   .default_value = "3",
+                   .constraint = Constraint::Positive(),
+                   .doc = "slope of the sliding surface s = k e + edot"};
+const ParamSpec kEta{.name = "eta",
+                     .type = ParamType::kChannels,
+                     .unit = "N*m",
+                     .default_value = "0.5",
+                     .constraint = Constraint::NonNegative(),
+                     .doc = "switching gain"};
+const ParamSpec kPhi{.name = "phi",
+                     .type = ParamType::kChannels,
+                     .unit = "rad/s",
+                     .default_value = "0.1",
+                     .constraint = Constraint::Positive(),
+                     .doc = "boundary layer of sat: sat(s/phi)"};
+const ParamSpec kSwitching{.name = "switching",
+                           .type = ParamType::kChoice,
+                           .default_value = "sign",
+                           .choices = {"sign", "sat"},
+                           .doc = "sign (the paper) or sat (boundary layer phi)"};
+
+}  // namespace
+
 Smc::Smc(std::string name, int width, std::vector<double> k, std::vector<double> eta,
          std::vector<double> b, Switching switching, std::vector<double> phi,
          SampleTime sample_time)
     : AttitudeLaw(std::move(name), "smc", width, sample_time), switching_(switching) {
-  k_ = DeclareParameter("k", PerChannel(std::move(k), "k", Constraint::Positive()));
-  eta_ = DeclareParameter("eta", PerChannel(std::move(eta), "eta", Constraint::NonNegative()));
-  b_ = DeclareParameter("b", NominalGain(std::move(b)));
-  phi_ = DeclareParameter("phi", PerChannel(std::move(phi), "phi", Constraint::Positive()));
+  k_ = DeclareGain(kK, std::move(k));
+  eta_ = DeclareGain(kEta, std::move(eta));
+  b_ = DeclareNominalGain(std::move(b));
+  phi_ = DeclareGain(kPhi, std::move(phi));
   DeclareOutputPort("u", width, {kZ, kR, kRdot, kRddot});
   DeclareOutputPort("s", width, {kZ, kR, kRdot});
 }
@@ -26,15 +54,11 @@ BlockDescriptor Smc::Describe() {
       "switching: sat uses clip(s/phi, -1, 1) instead of sign(s))";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"k", ParamType::kChannels, "1/s", "3", false, Constraint::Positive(), {},
-       "slope of the sliding surface s = k e + edot"},
-      {"eta", ParamType::kChannels, "N*m", "0.5", false, Constraint::NonNegative(), {},
-       "switching gain"},
+      kK,
+      kEta,
       NominalGainParam(),
-      {"switching", ParamType::kChoice, "", "sign", false, {}, {"sign", "sat"},
-       "sign (the paper) or sat (boundary layer phi)"},
-      {"phi", ParamType::kChannels, "rad/s", "0.1", false, Constraint::Positive(), {},
-       "boundary layer of sat: sat(s/phi)"},
+      kSwitching,
+      kPhi,
       AttitudeLawSampleTimeParam(),
   };
   d.inputs = AttitudeLawInputs();
@@ -45,10 +69,10 @@ BlockDescriptor Smc::Describe() {
 std::unique_ptr<Block> Smc::Make(const BlockArgs& args) {
   const SampleTime st = AttitudeLawSampleTime(args);
   const Switching switching =
-      args.Choice("switching") == "sat" ? Switching::kSat : Switching::kSign;
-  return std::make_unique<Smc>(args.id(), args.width(), args.Channels("k"), args.Channels("eta"),
-                               AttitudeLawNominalGain(args), switching, args.Channels("phi"),
-                               st);
+      args.Choice(kSwitching.name) == "sat" ? Switching::kSat : Switching::kSign;
+  return std::make_unique<Smc>(args.id(), args.width(), args.Channels(kK.name),
+                               args.Channels(kEta.name), args.Channels(NominalGainParam().name),
+                               switching, args.Channels(kPhi.name), st);
 }
 
 void Smc::CalcOutput(const BlockContext& c, int port, double* y) const {

@@ -2,12 +2,29 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kC{.name = "c",
+                   .type = ParamType::kChannels,
+                   .unit = "1/s",
+                   .default_value = "3",
+                   .constraint = Constraint::Positive(),
+                   .doc = "slope of the sliding surface s = c Theta + Thetadot"};
+const ParamSpec kKk{.name = "kk",
+                    .type = ParamType::kChannels,
+                    .unit = "1/s",
+                    .default_value = "3",
+                    .constraint = Constraint::Positive(),
+                    .doc = "decay rate of s"};
+
+}  // namespace
+
 SmcNeso::SmcNeso(std::string name, int width, std::vector<double> c, std::vector<double> kk,
                  std::vector<double> b, SampleTime sample_time)
     : AttitudeLaw(std::move(name), "smc_neso", width, sample_time) {
-  c_ = DeclareParameter("c", PerChannel(std::move(c), "c", Constraint::Positive()));
-  kk_ = DeclareParameter("kk", PerChannel(std::move(kk), "kk", Constraint::Positive()));
-  b_ = DeclareParameter("b", NominalGain(std::move(b)));
+  c_ = DeclareGain(kC, std::move(c));
+  kk_ = DeclareGain(kKk, std::move(kk));
+  b_ = DeclareNominalGain(std::move(b));
   DeclareOutputPort("u", width, {kZ, kR, kRdot, kRddot});
   DeclareOutputPort("s", width, {kZ, kR, kRdot});
 }
@@ -21,10 +38,8 @@ BlockDescriptor SmcNeso::Describe() {
       "u = (1/b) (-kk s - c Thetadot + rddot - z3)";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"c", ParamType::kChannels, "1/s", "3", false, Constraint::Positive(), {},
-       "slope of the sliding surface s = c Theta + Thetadot"},
-      {"kk", ParamType::kChannels, "1/s", "3", false, Constraint::Positive(), {},
-       "decay rate of s"},
+      kC,
+      kKk,
       NominalGainParam(),
       AttitudeLawSampleTimeParam(),
   };
@@ -35,9 +50,9 @@ BlockDescriptor SmcNeso::Describe() {
 
 std::unique_ptr<Block> SmcNeso::Make(const BlockArgs& args) {
   const SampleTime st = AttitudeLawSampleTime(args);
-  return std::make_unique<SmcNeso>(args.id(), args.width(), args.Channels("c"),
-                                   args.Channels("kk"), AttitudeLawNominalGain(args),
-                                   st);
+  return std::make_unique<SmcNeso>(args.id(), args.width(), args.Channels(kC.name),
+                                   args.Channels(kKk.name),
+                                   args.Channels(NominalGainParam().name), st);
 }
 
 void SmcNeso::CalcOutput(const BlockContext& ctx, int port, double* y) const {

@@ -4,11 +4,21 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kPower{.name = "power",
+                       .type = ParamType::kChannels,
+                       .default_value = "1",
+                       .constraint = Constraint::NonNegative(),
+                       .doc = "noise power (the height of the power spectral density)"};
+
+}  // namespace
+
 BandLimitedNoise::BandLimitedNoise(std::string name, std::vector<double> power, double seed,
                                    double period)
     : RandomSource(std::move(name), "band_limited_noise", static_cast<int>(power.size()), seed,
                    period) {
-  power_ = DeclareParameter("power", std::move(power));
+  power_ = DeclareParameter(kPower, std::move(power), width());
 }
 
 BlockDescriptor BandLimitedNoise::Describe() {
@@ -18,18 +28,17 @@ BlockDescriptor BandLimitedNoise::Describe() {
   d.equations = "y = sqrt(power / Tn) z, z ~ N(0, 1) drawn per channel at each hit";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"power", ParamType::kChannels, "", "1", false, Constraint::NonNegative(), {},
-       "noise power (the height of the power spectral density)"},
+      kPower,
       SeedParam(),
       SampleTimeParam("0.02", "Tn, the period of the draws, in s"),
   };
-  d.outputs = {{"y", "width", false, "the noise"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "the noise"}};
   return d;
 }
 
 std::unique_ptr<Block> BandLimitedNoise::Make(const BlockArgs& args) {
-  return std::make_unique<BandLimitedNoise>(args.id(), args.Channels("power"), CheckedSeed(args),
-                                            CheckedPeriod(args));
+  return std::make_unique<BandLimitedNoise>(args.id(), args.Channels(kPower.name),
+                                            args.Real(SeedParam().name), CheckedPeriod(args));
 }
 
 void BandLimitedNoise::CalcOutput(const BlockContext& c, int, double* y) const {

@@ -4,9 +4,19 @@
 
 namespace blockflow {
 
+namespace {
+
+const ParamSpec kValue{.name = "value",
+                       .type = ParamType::kVector,
+                       .unit = "any",
+                       .default_value = "1",
+                       .doc = "the value; a list for a vector"};
+
+}  // namespace
+
 Constant::Constant(std::string name, std::vector<double> value)
     : Block(std::move(name), "constant"), width_(static_cast<int>(value.size())) {
-  value_ = DeclareParameter("value", std::move(value));
+  value_ = DeclareParameter(kValue, std::move(value));
   DeclareOutputPort("y", width_, /* feedthrough = */ {});
   DeclareSampleTime(SampleTime::Constant());
 }
@@ -17,13 +27,13 @@ BlockDescriptor Constant::Describe() {
   d.summary = "A constant signal";
   d.equations = "y = value";
   d.width_rule = WidthRule::kNone;
-  d.params = {{"value", ParamType::kVector, "any", "1", false, {}, {}, "the value; a list for a vector"}};
-  d.outputs = {{"y", "size of value", false, "the value"}};
+  d.params = {kValue};
+  d.outputs = {{.name = "y", .width = "size of value", .doc = "the value"}};
   return d;
 }
 
 std::unique_ptr<Block> Constant::Make(const BlockArgs& args) {
-  return std::make_unique<Constant>(args.id(), args.Vector("value"));
+  return std::make_unique<Constant>(args.id(), args.Vector(kValue.name));
 }
 
 void Constant::CalcOutput(const BlockContext& c, int, double* y) const {

@@ -6,25 +6,31 @@
 namespace blockflow {
 
 namespace {
-// `v` broadcast to `width` values; throws unless it has 1 or `width`.
-std::vector<double> PerChannel(std::vector<double> v, size_t width, const char* name) {
-  if (v.size() == 1) v.assign(width, v[0]);
-  if (v.size() != width)
-    throw std::invalid_argument(std::string(name) + " must have 1 or " +
-                                std::to_string(width) + " values");
-  return v;
-}
+
+const ParamSpec kSlope{.name = "slope",
+                       .type = ParamType::kChannels,
+                       .unit = "any",
+                       .default_value = "1",
+                       .doc = "rate of change, per second"};
+const ParamSpec kStartTime{.name = "start_time",
+                           .type = ParamType::kChannels,
+                           .unit = "s",
+                           .default_value = "0",
+                           .doc = "when the ramp starts"};
+const ParamSpec kInitialOutput{.name = "initial_output",
+                               .type = ParamType::kChannels,
+                               .unit = "any",
+                               .default_value = "0",
+                               .doc = "value before it"};
 }  // namespace
 
 Ramp::Ramp(std::string name, std::vector<double> slope, std::vector<double> start_time,
            std::vector<double> initial_output, SampleTime sample_time)
     : Block(std::move(name), "ramp") {
-  const size_t n = std::max({slope.size(), start_time.size(), initial_output.size()});
-  width_ = static_cast<int>(n);
-  slope_ = DeclareParameter("slope", PerChannel(std::move(slope), n, "slope"));
-  start_time_ = DeclareParameter("start_time", PerChannel(std::move(start_time), n, "start_time"));
-  initial_output_ = DeclareParameter(
-      "initial_output", PerChannel(std::move(initial_output), n, "initial_output"));
+  width_ = static_cast<int>(std::max({slope.size(), start_time.size(), initial_output.size()}));
+  slope_ = DeclareParameter(kSlope, std::move(slope), width_);
+  start_time_ = DeclareParameter(kStartTime, std::move(start_time), width_);
+  initial_output_ = DeclareParameter(kInitialOutput, std::move(initial_output), width_);
   DeclareOutputPort("y", width_, /* feedthrough = */ {});
   DeclareSampleTime(sample_time);
   DeclareTimeVarying();
@@ -38,18 +44,19 @@ BlockDescriptor Ramp::Describe() {
       "y = initial_output + slope (t - start_time) for t >= start_time, else initial_output";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"slope", ParamType::kChannels, "any", "1", false, {}, {}, "rate of change, per second"},
-      {"start_time", ParamType::kChannels, "s", "0", false, {}, {}, "when the ramp starts"},
-      {"initial_output", ParamType::kChannels, "any", "0", false, {}, {}, "value before it"},
+      kSlope,
+      kStartTime,
+      kInitialOutput,
       SampleTimeParam("continuous"),
   };
-  d.outputs = {{"y", "width", false, "the ramp"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "the ramp"}};
   return d;
 }
 
 std::unique_ptr<Block> Ramp::Make(const BlockArgs& args) {
-  return std::make_unique<Ramp>(args.id(), args.Channels("slope"), args.Channels("start_time"),
-                                args.Channels("initial_output"), args.sample_time());
+  return std::make_unique<Ramp>(args.id(), args.Channels(kSlope.name),
+                                args.Channels(kStartTime.name), args.Channels(kInitialOutput.name),
+                                args.sample_time());
 }
 
 void Ramp::CalcOutput(const BlockContext& c, int, double* y) const {

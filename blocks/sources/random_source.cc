@@ -17,20 +17,18 @@ constexpr double kMaxSeed = 4294967295.0;
 RandomSource::RandomSource(std::string name, std::string type, int width, double seed,
                            double period)
     : Block(std::move(name), std::move(type)), width_(width), period_(period) {
-  seed_ = DeclareParameter("seed", {seed});
+  seed_ = DeclareParameter(SeedParam(), seed);
   DeclareOutputPort("y", width_, {});
   DeclareDiscreteState(width_);
   DeclareSampleTime(SampleTime::Discrete(period));
 }
 
-ParamSpec RandomSource::SeedParam() {
-  return {"seed", ParamType::kInt, "", "23341", false, Constraint::Range(0, kMaxSeed), {},
-          "MT19937 seed, an integer in [0, 2^32)"};
-}
-
-double RandomSource::CheckedSeed(const BlockArgs& args) {
-  const double seed = args.Real("seed");
-  if (seed != std::floor(seed)) args.Fail("seed", ErrorKind::kBadValue, "must be an integer");
+const ParamSpec& RandomSource::SeedParam() {
+  static const ParamSpec seed{.name = "seed",
+                              .type = ParamType::kInt,
+                              .default_value = "23341",
+                              .constraint = Constraint::Range(0, kMaxSeed),
+                              .doc = "MT19937 seed, an integer in [0, 2^32)"};
   return seed;
 }
 

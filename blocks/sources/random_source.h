@@ -22,9 +22,9 @@ class RandomSource : public Block {
                        AbstractState* abstract) const final;
   std::unique_ptr<AbstractState> AllocateAbstractState() const final;
 
-  // The `seed` and `sample_time` parameters, and their checks in Make.
-  static ParamSpec SeedParam();
-  static double CheckedSeed(const BlockArgs& args);
+  // The `seed` parameter (a whole number in [0, 2^32), checked by the
+  // constructor), and the check of `sample_time` in Make: a period.
+  static const ParamSpec& SeedParam();
   static double CheckedPeriod(const BlockArgs& args);
 
  protected:

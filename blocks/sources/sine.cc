@@ -8,25 +8,38 @@
 namespace blockflow {
 
 namespace {
-// `v` broadcast to `width` values; throws unless it has 1 or `width`.
-std::vector<double> PerChannel(std::vector<double> v, size_t width, const char* name) {
-  if (v.size() == 1) v.assign(width, v[0]);
-  if (v.size() != width)
-    throw std::invalid_argument(std::string(name) + " must have 1 or " +
-                                std::to_string(width) + " values");
-  return v;
-}
+
+const ParamSpec kAmplitude{.name = "amplitude",
+                           .type = ParamType::kChannels,
+                           .unit = "any",
+                           .default_value = "1",
+                           .doc = "peak deviation from bias"};
+const ParamSpec kFrequency{.name = "frequency",
+                           .type = ParamType::kChannels,
+                           .unit = "Hz",
+                           .default_value = "1",
+                           .doc = "frequency in Hz"};
+const ParamSpec kPhase{.name = "phase",
+                       .type = ParamType::kChannels,
+                       .unit = "rad",
+                       .default_value = "0",
+                       .doc = "phase at t = 0"};
+const ParamSpec kBias{.name = "bias",
+                      .type = ParamType::kChannels,
+                      .unit = "any",
+                      .default_value = "0",
+                      .doc = "offset"};
 }  // namespace
 
 Sine::Sine(std::string name, std::vector<double> amplitude, std::vector<double> frequency,
            std::vector<double> phase, std::vector<double> bias, SampleTime sample_time)
     : Block(std::move(name), "sine") {
-  const size_t n = std::max({amplitude.size(), frequency.size(), phase.size(), bias.size()});
-  width_ = static_cast<int>(n);
-  amplitude_ = DeclareParameter("amplitude", PerChannel(std::move(amplitude), n, "amplitude"));
-  frequency_ = DeclareParameter("frequency", PerChannel(std::move(frequency), n, "frequency"));
-  phase_ = DeclareParameter("phase", PerChannel(std::move(phase), n, "phase"));
-  bias_ = DeclareParameter("bias", PerChannel(std::move(bias), n, "bias"));
+  width_ = static_cast<int>(
+      std::max({amplitude.size(), frequency.size(), phase.size(), bias.size()}));
+  amplitude_ = DeclareParameter(kAmplitude, std::move(amplitude), width_);
+  frequency_ = DeclareParameter(kFrequency, std::move(frequency), width_);
+  phase_ = DeclareParameter(kPhase, std::move(phase), width_);
+  bias_ = DeclareParameter(kBias, std::move(bias), width_);
   DeclareOutputPort("y", width_, /* feedthrough = */ {});
   DeclareOutputPort("ydot", width_, /* feedthrough = */ {});
   DeclareOutputPort("yddot", width_, /* feedthrough = */ {});
@@ -43,22 +56,22 @@ BlockDescriptor Sine::Describe() {
       "yddot = -amplitude w^2 sin(w t + phase),  w = 2 pi frequency";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"amplitude", ParamType::kChannels, "any", "1", false, {}, {}, "peak deviation from bias"},
-      {"frequency", ParamType::kChannels, "Hz", "1", false, {}, {}, "frequency in Hz"},
-      {"phase", ParamType::kChannels, "rad", "0", false, {}, {}, "phase at t = 0"},
-      {"bias", ParamType::kChannels, "any", "0", false, {}, {}, "offset"},
+      kAmplitude,
+      kFrequency,
+      kPhase,
+      kBias,
       SampleTimeParam("continuous"),
   };
-  d.outputs = {{"y", "width", false, "the wave"},
-               {"ydot", "width", false, "its derivative"},
-               {"yddot", "width", false, "its second derivative"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "the wave"},
+               {.name = "ydot", .width = "width", .doc = "its derivative"},
+               {.name = "yddot", .width = "width", .doc = "its second derivative"}};
   return d;
 }
 
 std::unique_ptr<Block> Sine::Make(const BlockArgs& args) {
-  return std::make_unique<Sine>(args.id(), args.Channels("amplitude"), args.Channels("frequency"),
-                                args.Channels("phase"), args.Channels("bias"),
-                                args.sample_time());
+  return std::make_unique<Sine>(args.id(), args.Channels(kAmplitude.name),
+                                args.Channels(kFrequency.name), args.Channels(kPhase.name),
+                                args.Channels(kBias.name), args.sample_time());
 }
 
 void Sine::CalcOutput(const BlockContext& c, int port, double* y) const {

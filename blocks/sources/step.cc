@@ -1,13 +1,36 @@
 #include "blockflow/blocks/sources/step.h"
 
+#include <algorithm>
+
 namespace blockflow {
+
+namespace {
+
+const ParamSpec kTime{.name = "time",
+                      .type = ParamType::kChannels,
+                      .unit = "s",
+                      .default_value = "1",
+                      .doc = "step time"};
+const ParamSpec kInitial{.name = "initial",
+                         .type = ParamType::kChannels,
+                         .unit = "any",
+                         .default_value = "0",
+                         .doc = "value before the step"};
+const ParamSpec kFinal{.name = "final",
+                       .type = ParamType::kChannels,
+                       .unit = "any",
+                       .default_value = "1",
+                       .doc = "value from the step on"};
+
+}  // namespace
 
 Step::Step(std::string name, std::vector<double> time, std::vector<double> initial,
            std::vector<double> final_value, SampleTime sample_time)
-    : Block(std::move(name), "step"), width_(static_cast<int>(final_value.size())) {
-  time_ = DeclareParameter("time", std::move(time));
-  initial_ = DeclareParameter("initial", std::move(initial));
-  final_ = DeclareParameter("final", std::move(final_value));
+    : Block(std::move(name), "step"),
+      width_(static_cast<int>(std::max({time.size(), initial.size(), final_value.size()}))) {
+  time_ = DeclareParameter(kTime, std::move(time), width_);
+  initial_ = DeclareParameter(kInitial, std::move(initial), width_);
+  final_ = DeclareParameter(kFinal, std::move(final_value), width_);
   DeclareOutputPort("y", width_, {});
   DeclareOutputPort("ydot", width_, {});
   DeclareOutputPort("yddot", width_, {});
@@ -22,20 +45,20 @@ BlockDescriptor Step::Describe() {
   d.equations = "y = final if t >= time else initial;  ydot = yddot = 0";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"time", ParamType::kChannels, "s", "1", false, {}, {}, "step time"},
-      {"initial", ParamType::kChannels, "any", "0", false, {}, {}, "value before the step"},
-      {"final", ParamType::kChannels, "any", "1", false, {}, {}, "value from the step on"},
+      kTime,
+      kInitial,
+      kFinal,
       SampleTimeParam("continuous"),
   };
-  d.outputs = {{"y", "width", false, "the step"},
-               {"ydot", "width", false, "its derivative (0)"},
-               {"yddot", "width", false, "its second derivative (0)"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "the step"},
+               {.name = "ydot", .width = "width", .doc = "its derivative (0)"},
+               {.name = "yddot", .width = "width", .doc = "its second derivative (0)"}};
   return d;
 }
 
 std::unique_ptr<Block> Step::Make(const BlockArgs& args) {
-  return std::make_unique<Step>(args.id(), args.Channels("time"), args.Channels("initial"),
-                                args.Channels("final"), args.sample_time());
+  return std::make_unique<Step>(args.id(), args.Channels(kTime.name), args.Channels(kInitial.name),
+                                args.Channels(kFinal.name), args.sample_time());
 }
 
 void Step::CalcOutput(const BlockContext& c, int port, double* y) const {

@@ -7,6 +7,26 @@ namespace blockflow_examples {
 using namespace blockflow;
 
 namespace {
+
+// Each parameter is declared once: the descriptor lists it, the
+// constructor declares it (docs/adding.md#adding-a-block).
+const ParamSpec kK{.name = "k",
+                   .type = ParamType::kChannels,
+                   .unit = "1/s",
+                   .default_value = "3",
+                   .constraint = Constraint::Positive(),
+                   .doc = "slope of the sliding surface s = k e + edot"};
+const ParamSpec kK1{.name = "k1",
+                    .type = ParamType::kChannels,
+                    .default_value = "3",
+                    .constraint = Constraint::NonNegative(),
+                    .doc = "gain of the |s|^(1/2) term (in the units of sdot over |s|^(1/2))"};
+const ParamSpec kK2{.name = "k2",
+                    .type = ParamType::kChannels,
+                    .default_value = "4",
+                    .constraint = Constraint::NonNegative(),
+                    .doc = "gain of the integral term v (in the units of sdot per second)"};
+
 double Sign(double s) { return s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0); }
 }  // namespace
 
@@ -15,10 +35,10 @@ SuperTwisting::SuperTwisting(std::string name, int width, std::vector<double> k,
                              SampleTime sample_time)
     : AttitudeLaw(std::move(name), "super_twisting", width, sample_time),
       period_(sample_time.period) {
-  k_ = DeclareParameter("k", PerChannel(std::move(k), "k", Constraint::Positive()));
-  k1_ = DeclareParameter("k1", PerChannel(std::move(k1), "k1", Constraint::NonNegative()));
-  k2_ = DeclareParameter("k2", PerChannel(std::move(k2), "k2", Constraint::NonNegative()));
-  b_ = DeclareParameter("b", NominalGain(std::move(b)));
+  k_ = DeclareGain(kK, std::move(k));
+  k1_ = DeclareGain(kK1, std::move(k1));
+  k2_ = DeclareGain(kK2, std::move(k2));
+  b_ = DeclareNominalGain(std::move(b));
   DeclareDiscreteState(width);  // v, from 0
   DeclareOutputPort("u", width, {kZ, kR, kRdot, kRddot});
   DeclareOutputPort("s", width, {kZ, kR, kRdot});
@@ -34,12 +54,9 @@ BlockDescriptor SuperTwisting::Describe() {
       "v[n+1] = v[n] - Ts k2 sign(s[n]),  v[0] = 0";
   d.width_rule = WidthRule::kChannels;
   d.params = {
-      {"k", ParamType::kChannels, "1/s", "3", false, Constraint::Positive(), {},
-       "slope of the sliding surface s = k e + edot"},
-      {"k1", ParamType::kChannels, "", "3", false, Constraint::NonNegative(), {},
-       "gain of the |s|^(1/2) term (in the units of sdot over |s|^(1/2))"},
-      {"k2", ParamType::kChannels, "", "4", false, Constraint::NonNegative(), {},
-       "gain of the integral term v (in the units of sdot per second)"},
+      kK,
+      kK1,
+      kK2,
       NominalGainParam(),
       AttitudeLawSampleTimeParam(),
   };
@@ -49,9 +66,10 @@ BlockDescriptor SuperTwisting::Describe() {
 }
 
 std::unique_ptr<Block> SuperTwisting::Make(const BlockArgs& args) {
-  return std::make_unique<SuperTwisting>(args.id(), args.width(), args.Channels("k"),
-                                         args.Channels("k1"), args.Channels("k2"),
-                                         AttitudeLawNominalGain(args), AttitudeLawSampleTime(args));
+  const SampleTime st = AttitudeLawSampleTime(args);
+  return std::make_unique<SuperTwisting>(args.id(), args.width(), args.Channels(kK.name),
+                                         args.Channels(kK1.name), args.Channels(kK2.name),
+                                         args.Channels(NominalGainParam().name), st);
 }
 
 double SuperTwisting::Surface(const BlockContext& c, int i) const {

@@ -2,10 +2,11 @@
 // blocks, run it into a MemorySink, and catch the error a bad one gives.
 //
 // Accuracy tests of continuous blocks set a coarse log_dt and tight solver
-// tolerances: the simulator restarts CVODE at every major step, logging
-// steps included, and a purely continuous diagram logs (so restarts) every
-// millisecond by default, which makes the global error grow to about 100
-// times rtol.
+// tolerances. By default (`restart: on_change`, docs/semantics.md#restarts)
+// the simulator restarts CVODE only at a major step where a held output
+// changed, so logging steps cost a purely continuous diagram nothing; with
+// `restart: always` every major step, logging steps included, restarts it,
+// and the global error grows to about 100 times rtol.
 #pragma once
 
 #include <gtest/gtest.h>
