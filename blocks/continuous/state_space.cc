@@ -40,9 +40,10 @@ Matrices Checked(Eigen::MatrixXd a, Eigen::MatrixXd b, Eigen::MatrixXd c, Eigen:
 }
 
 Matrices FromArgs(const BlockArgs& args) {
-  Eigen::MatrixXd d = args.Has("D") ? args.Matrix("D") : Eigen::MatrixXd();
-  return Checked(args.Matrix("A"), args.Matrix("B"), args.Matrix("C"), std::move(d),
-                 args.Vector("initial"), [&](const char* param, const std::string& message) {
+  const Specs& p = ParamSpecs();
+  Eigen::MatrixXd d = args.Has(p.d.name) ? args.Matrix(p.d.name) : Eigen::MatrixXd();
+  return Checked(args.Matrix(p.a.name), args.Matrix(p.b.name), args.Matrix(p.c.name), std::move(d),
+                 args.Vector(p.initial.name), [&](const char* param, const std::string& message) {
                    args.Fail(param, ErrorKind::kWidthMismatch, message);
                  });
 }
@@ -55,21 +56,33 @@ std::vector<double> RowMajor(const Eigen::MatrixXd& m) {
   return out;
 }
 
-std::vector<ParamSpec> Params() {
-  return {
-      {.name = "A",
-       .type = ParamType::kMatrix,
-       .required = true,
-       .doc = "n x n state matrix (a list of rows)"},
-      {.name = "B", .type = ParamType::kMatrix, .required = true, .doc = "n x m input matrix"},
-      {.name = "C", .type = ParamType::kMatrix, .required = true, .doc = "p x n output matrix"},
-      {.name = "D", .type = ParamType::kMatrix, .doc = "p x m feedthrough (zero when absent)"},
-      {.name = "initial",
-       .type = ParamType::kVector,
-       .unit = "any",
-       .default_value = "0",
-       .doc = "initial state (n values or 1)"},
+const Specs& ParamSpecs() {
+  static const Specs specs{
+      .a = {.name = "A",
+            .type = ParamType::kMatrix,
+            .required = true,
+            .doc = "n x n state matrix (a list of rows)"},
+      .b = {.name = "B",
+            .type = ParamType::kMatrix,
+            .required = true,
+            .doc = "n x m input matrix"},
+      .c = {.name = "C",
+            .type = ParamType::kMatrix,
+            .required = true,
+            .doc = "p x n output matrix"},
+      .d = {.name = "D", .type = ParamType::kMatrix, .doc = "p x m feedthrough (zero when absent)"},
+      .initial = {.name = "initial",
+                  .type = ParamType::kVector,
+                  .unit = "any",
+                  .default_value = "0",
+                  .doc = "initial state (n values or 1)"},
   };
+  return specs;
+}
+
+std::vector<ParamSpec> Params() {
+  const Specs& p = ParamSpecs();
+  return {p.a, p.b, p.c, p.d, p.initial};
 }
 
 }  // namespace state_space
@@ -82,12 +95,13 @@ StateSpace::StateSpace(std::string name, const Eigen::MatrixXd& a, const Eigen::
   n_ = static_cast<int>(s.a.rows());
   m_ = static_cast<int>(s.b.cols());
   p_ = static_cast<int>(s.c.rows());
-  a_ = DeclareParameter("A", state_space::RowMajor(s.a));
-  b_ = DeclareParameter("B", state_space::RowMajor(s.b));
-  c_ = DeclareParameter("C", state_space::RowMajor(s.c));
+  const state_space::Specs& spec = state_space::ParamSpecs();
+  a_ = DeclareParameter(spec.a, state_space::RowMajor(s.a));
+  b_ = DeclareParameter(spec.b, state_space::RowMajor(s.b));
+  c_ = DeclareParameter(spec.c, state_space::RowMajor(s.c));
   const bool feedthrough = !s.d.isZero(0.0);
-  if (feedthrough) d_ = DeclareParameter("D", state_space::RowMajor(s.d));
-  initial_ = DeclareParameter("initial", std::move(s.initial));
+  if (feedthrough) d_ = DeclareParameter(spec.d, state_space::RowMajor(s.d));
+  initial_ = DeclareParameter(spec.initial, std::move(s.initial));
   const int u = DeclareInputPort("u", m_);
   DeclareOutputPort("y", p_, feedthrough ? std::vector<int>{u} : std::vector<int>{});
   DeclareContinuousState(n_, initial_);

@@ -58,7 +58,13 @@ Matrices Checked(Eigen::MatrixXd a, Eigen::MatrixXd b, Eigen::MatrixXd c, Eigen:
 // Reads A, B, C, D and initial; fails at the offending parameter.
 Matrices FromArgs(const BlockArgs& args);
 std::vector<double> RowMajor(const Eigen::MatrixXd& m);
-// The parameter specs A, B, C, D, initial.
+// The parameters of both blocks, each declared once: the descriptors'
+// rows and the constructors' declarations.
+struct Specs {
+  ParamSpec a, b, c, d, initial;
+};
+const Specs& ParamSpecs();
+// The specs A, B, C, D, initial, for descriptors.
 std::vector<ParamSpec> Params();
 
 // out = M v (+ out when `accumulate`), M row-major rows x cols.

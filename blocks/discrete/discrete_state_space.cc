@@ -13,12 +13,13 @@ DiscreteStateSpace::DiscreteStateSpace(std::string name, const Eigen::MatrixXd& 
   n_ = static_cast<int>(s.a.rows());
   m_ = static_cast<int>(s.b.cols());
   p_ = static_cast<int>(s.c.rows());
-  a_ = DeclareParameter("A", state_space::RowMajor(s.a));
-  b_ = DeclareParameter("B", state_space::RowMajor(s.b));
-  c_ = DeclareParameter("C", state_space::RowMajor(s.c));
+  const state_space::Specs& spec = state_space::ParamSpecs();
+  a_ = DeclareParameter(spec.a, state_space::RowMajor(s.a));
+  b_ = DeclareParameter(spec.b, state_space::RowMajor(s.b));
+  c_ = DeclareParameter(spec.c, state_space::RowMajor(s.c));
   const bool feedthrough = !s.d.isZero(0.0);
-  if (feedthrough) d_ = DeclareParameter("D", state_space::RowMajor(s.d));
-  initial_ = DeclareParameter("initial", std::move(s.initial));
+  if (feedthrough) d_ = DeclareParameter(spec.d, state_space::RowMajor(s.d));
+  initial_ = DeclareParameter(spec.initial, std::move(s.initial));
   const int u = DeclareInputPort("u", m_);
   DeclareOutputPort("y", p_, feedthrough ? std::vector<int>{u} : std::vector<int>{});
   DeclareDiscreteState(n_, initial_);
