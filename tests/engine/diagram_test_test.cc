@@ -576,8 +576,12 @@ TEST_F(DiagramTestTest, TestsStopAtTheFirstInterruptedFileAndReportWhatRan) {
   BlockDescriptor d;
   d.type = "interrupt_at";
   d.summary = "requests SIGTERM once t >= at (a test block)";
-  d.params = {{"at", ParamType::kReal, "s", "", true, {}, {}, "when"}};
-  d.outputs = {{"y", "1", false, "0"}};
+  d.params = {{.name = "at",
+               .type = ParamType::kReal,
+               .unit = "s",
+               .required = true,
+               .doc = "when"}};
+  d.outputs = {{.name = "y", .width = "1", .doc = "0"}};
   registry_.Register(d, [](const BlockArgs& args) -> std::unique_ptr<Block> {
     return std::make_unique<InterruptAt>(args.id(), args.Real("at"), SIGTERM);
   });

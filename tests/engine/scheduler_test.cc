@@ -49,9 +49,14 @@ class TestDelay final : public Block {
     d.width_rule = WidthRule::kFromInput;
     ParamSpec st = SampleTimeParam("");
     st.required = true;
-    d.params = {{"initial", ParamType::kChannels, "any", "0", false, {}, {}, "x[0]"}, st};
-    d.inputs = {{"u", "width", false, ""}};
-    d.outputs = {{"y", "width", false, ""}};
+    d.params = {{.name = "initial",
+                 .type = ParamType::kChannels,
+                 .unit = "any",
+                 .default_value = "0",
+                 .doc = "x[0]"},
+                st};
+    d.inputs = {{.name = "u", .width = "width"}};
+    d.outputs = {{.name = "y", .width = "width"}};
     return d;
   }
   static std::unique_ptr<Block> Make(const BlockArgs& args) {
@@ -87,8 +92,13 @@ class TestNanAfter final : public Block {
     d.width_rule = WidthRule::kNone;
     ParamSpec st = SampleTimeParam("");
     st.required = true;
-    d.params = {{"time", ParamType::kReal, "s", "", true, {}, {}, "when NaN starts"}, st};
-    d.outputs = {{"y", "1", false, ""}};
+    d.params = {{.name = "time",
+                 .type = ParamType::kReal,
+                 .unit = "s",
+                 .required = true,
+                 .doc = "when NaN starts"},
+                st};
+    d.outputs = {{.name = "y", .width = "1"}};
     return d;
   }
   static std::unique_ptr<Block> Make(const BlockArgs& args) {

@@ -56,8 +56,13 @@ class TestInterrupt final : public Block {
     d.width_rule = WidthRule::kNone;
     ParamSpec st = SampleTimeParam("");
     st.required = true;
-    d.params = {{"seed", ParamType::kInt, "", "0", false, Constraint::Range(0, 9), {}, "a seed it ignores"}, st};
-    d.outputs = {{"y", "1", false, ""}};
+    d.params = {{.name = "seed",
+                 .type = ParamType::kInt,
+                 .default_value = "0",
+                 .constraint = Constraint::Range(0, 9),
+                 .doc = "a seed it ignores"},
+                st};
+    d.outputs = {{.name = "y", .width = "1"}};
     return d;
   }
   static std::unique_ptr<Block> Make(const BlockArgs& args) {

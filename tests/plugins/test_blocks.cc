@@ -30,9 +30,9 @@ BlockDescriptor Describe(const char* type, const char* summary) {
   BlockDescriptor d;
   d.type = type;
   d.summary = summary;
-  d.params = {{"c", ParamType::kReal, "", "1", false, {}, {}, "the offset"}};
-  d.inputs = {{"u", "1", false, "input"}};
-  d.outputs = {{"y", "1", false, "u + c"}};
+  d.params = {{.name = "c", .type = ParamType::kReal, .default_value = "1", .doc = "the offset"}};
+  d.inputs = {{.name = "u", .width = "1", .doc = "input"}};
+  d.outputs = {{.name = "y", .width = "1", .doc = "u + c"}};
   return d;
 }
 
