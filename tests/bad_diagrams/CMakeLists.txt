@@ -86,3 +86,8 @@ bad_diagram_test(too_large_50mb ${OUT} too_large_50mb.yaml file-too-large too_la
 bad_diagram_test(many_errors ${OUT} many_errors.yaml unknown-parameter many_errors.yaml:3:20
                  PATTERNS "^many_errors\\.yaml:50002:24: error\\[unknown-parameter\\]" "^50000 errors$"
                  DEPENDS bad_diagram_large)
+# Under AddressSanitizer the check runs several times slower (about 25 s on
+# two busy cores, against 5 s); the limit still tells linear from quadratic.
+if(BLOCKFLOW_SANITIZE)
+  set_tests_properties(bad_diagram.many_errors PROPERTIES TIMEOUT 180)
+endif()
