@@ -63,6 +63,9 @@ file(GLOB BLOCKFLOW_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/solvers/*.cc
      ${CMAKE_SOURCE_DIR}/blocks/*.cc
      ${CMAKE_SOURCE_DIR}/blocks/*/*.cc)
+# The program's main, which hands the command line the built-in blocks.
+set(BLOCKFLOW_MAIN ${CMAKE_SOURCE_DIR}/blocks/blockflow_main.cc)
+list(REMOVE_ITEM BLOCKFLOW_ENGINE_SOURCES ${BLOCKFLOW_MAIN})
 add_library(blockflow_engine SHARED ${BLOCKFLOW_ENGINE_SOURCES})
 add_library(blockflow::engine ALIAS blockflow_engine)
 set_target_properties(blockflow_engine PROPERTIES
@@ -90,7 +93,7 @@ target_link_libraries(blockflow_engine
 
 # The command-line program: build/bin/blockflow.
 file(GLOB BLOCKFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/cli/*.cc)
-add_executable(blockflow ${BLOCKFLOW_CLI_SOURCES})
+add_executable(blockflow ${BLOCKFLOW_CLI_SOURCES} ${BLOCKFLOW_MAIN})
 add_executable(blockflow::blockflow ALIAS blockflow)
 target_link_libraries(blockflow PRIVATE blockflow_engine CLI11::CLI11)
 

@@ -30,8 +30,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "blockflow/blocks/register.h"
 #include "blockflow/engine/cli/commands.h"
+#include "blockflow/engine/cli/program.h"
 #include "blockflow/engine/diagnostics.h"
 #include "blockflow/engine/files.h"
 #include "blockflow/engine/interrupt.h"
@@ -207,10 +207,9 @@ Subcommands Declare(CLI::App& app, Arguments& a) {
 }
 
 // Runs the subcommand chosen; its exit code.
-int RunChosen(const Subcommands& c, Arguments& a) {
+int RunChosen(const Subcommands& c, Arguments& a, BlockRegistry registry) {
   for (LoadOptions* load : {&a.run.load, &a.check_load, &a.graph.load}) GivePluginConsent(*load, a.allow_plugins);
   a.test.allow_plugins = a.tune.allow_plugins = a.sweep.allow_plugins = a.allow_plugins;
-  BlockRegistry registry = BuiltinBlockRegistry();
   for (const std::string& plugin : a.plugins) LoadPlugin(plugin, registry, SourceLoc{"--plugin " + plugin});
   if (*c.run) return RunCommand(a.run, registry);
   if (*c.check) return CheckCommand(a.check_diagram, a.check_load, registry);
@@ -261,10 +260,8 @@ int CheckStandardOutput(int code) {
 }
 
 }  // namespace
-}  // namespace blockflow
 
-int main(int argc, char** argv) {
-  using namespace blockflow;
+int BlockflowMain(int argc, char** argv, BlockRegistry registry) {
   CLI::App app{"blockflow: block-diagram simulation (Simulink semantics, SUNDIALS CVODE)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "blockflow 0.1.0");
@@ -278,9 +275,11 @@ int main(int argc, char** argv) {
   InstallInterruptHandlers();
   int code = 0;
   try {
-    code = RunChosen(subcommands, arguments);
+    code = RunChosen(subcommands, arguments, std::move(registry));
   } catch (...) {
     return ReportEscaped();
   }
   return CheckStandardOutput(code);
 }
+
+}  // namespace blockflow

@@ -22,6 +22,7 @@ check engine $core_headers solvers/
 check engine/load engine/load/ $core_headers solvers/
 check engine/study engine/study/ engine/load/ $core_headers solvers/
 check engine/tools engine/tools/ engine/study/ engine/load/ $core_headers solvers/
+check engine/cli engine/ solvers/
 check solvers solvers/ engine/constraint.h
 for family in blocks/*/; do check "${family%/}" blocks/ $core_headers solvers/; done
 [ $status = 0 ] && echo "every include keeps to the rooms"
