@@ -100,6 +100,12 @@ void CsvSink::Append(std::string_view text) {
 }
 
 void CsvSink::Begin(const std::vector<std::string>& columns) {
+  std::string named;
+  for (const std::string& c : columns) {
+    auto it = labels_.find(c);
+    if (it != labels_.end()) named += (named.empty() ? "" : ",") + c + "=" + it->second;
+  }
+  if (!named.empty()) Append("# labels: " + named + "\n");
   std::string header = "t";
   for (const std::string& c : columns) header += "," + c;
   header += '\n';

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,11 @@ class CsvSink final : public LogSink {
   CsvSink(const CsvSink&) = delete;
   CsvSink& operator=(const CsvSink&) = delete;
 
+  // Names for channels, by column ("plant.angles[0]" -> "roll"): Begin
+  // writes those of its columns in a first line "# labels: col=name,...".
+  // A name holds no ',', '=' or line end (the loader's rule).
+  void SetLabels(std::map<std::string, std::string> labels) { labels_ = std::move(labels); }
+
   void Begin(const std::vector<std::string>& columns) override;
   void Record(double t, const double* values, int n) override;
   void Finish(std::string_view failure) override;
@@ -60,6 +66,7 @@ class CsvSink final : public LogSink {
   std::vector<char> buffer_;  // whole rows waiting to be written
   size_t used_ = 0;
   size_t row_capacity_ = 0;   // the longest row
+  std::map<std::string, std::string> labels_;
 };
 
 // Keeps rows in memory, for tests, the tuner and `blockflow test`.

@@ -54,6 +54,7 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
   // an existing log as it was.
   Simulator sim(*loaded.diagram, loaded.options);
   CsvSink sink(out);
+  sink.SetLabels(loaded.column_labels);
   sim.SetLog(loaded.log_signals, &sink);
   const auto start = std::chrono::steady_clock::now();
   try {

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -726,7 +727,60 @@ void ReadSettings(const RawDiagram& raw, const LoadOptions& options, const Scope
 struct LogRequest {
   std::vector<std::pair<std::string, SourceLoc>> signals;
   SourceLoc log_dt_loc;
+  // labels: a logged signal's name, where it is written, its channels' names.
+  struct Labels {
+    std::string signal;
+    SourceLoc loc;
+    std::vector<std::string> names;
+  };
+  std::vector<Labels> labels;
+  // `--log` named the signals: labels of the diagram's others are dropped.
+  bool replaced = false;
 };
+
+// The most characters of a channel's label.
+constexpr size_t kMaxLabelLength = 64;
+
+// log: labels: {block.port: [name, ...]}, one name per channel (a single
+// name for a signal of one channel). A name is printable text without ','
+// or '=' (the separators of the CSV's "# labels:" line).
+void ReadLabels(const RawEntry& entry, LogRequest& log, DiagnosticList& errors) {
+  if (!entry.value.IsMap()) {
+    errors.Add(ErrorKind::kBadValue, entry.value_loc(),
+               "labels: is a map of block.port: [a name per channel]");
+    return;
+  }
+  for (const RawEntry& e : MapEntries(entry.value, entry.origin, "labels", errors)) {
+    LogRequest::Labels labels{e.key, e.loc(), {}};
+    bool ok = true;
+    auto add = [&](const YAML::Node& n) {
+      const SourceLoc at = LocOf(n, entry.origin);
+      if (!n.IsScalar()) {
+        errors.Add(ErrorKind::kBadValue, at, "a channel's label is text");
+        ok = false;
+        return;
+      }
+      const std::string& name = n.Scalar();
+      const bool printable = std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isprint(static_cast<unsigned char>(c)) && c != ',' && c != '=';
+      });
+      if (name.empty() || name.size() > kMaxLabelLength || !printable) {
+        errors.Add(ErrorKind::kBadValue, at,
+                   "a channel's label is 1 to " + std::to_string(kMaxLabelLength) +
+                       " printable characters without ',' or '='");
+        ok = false;
+        return;
+      }
+      labels.names.push_back(name);
+    };
+    if (e.value.IsSequence()) {
+      for (const YAML::Node& n : e.value) add(n);
+    } else {
+      add(e.value);
+    }
+    if (ok) log.labels.push_back(std::move(labels));
+  }
+}
 
 // log_dt, and log: as a list of block.port or {signals: [...], log_dt: T};
 // `--log SIGNAL` names the signals in place of the diagram's list (its
@@ -753,9 +807,11 @@ LogRequest ReadLog(const RawDiagram& raw, const LoadOptions& options, const Scop
         } else if (p.key == "log_dt") {
           sim.log_dt = TimeValue(p, scope, "log_dt", false, errors, 0.0);
           log.log_dt_loc = p.value_loc();
+        } else if (p.key == "labels") {
+          ReadLabels(p, log, errors);
         } else {
           errors.Add(ErrorKind::kUnknownKey, p.loc(),
-                     "unknown key '" + p.key + "' in log: (expected signals and log_dt)");
+                     "unknown key '" + p.key + "' in log: (expected signals, log_dt and labels)");
         }
       }
       list.reset(signals);
@@ -769,11 +825,12 @@ LogRequest ReadLog(const RawDiagram& raw, const LoadOptions& options, const Scop
       log.signals.push_back({list.Scalar(), list_loc});
     } else if (list.IsDefined() && !list.IsNull()) {
       errors.Add(ErrorKind::kBadValue, list_loc,
-                 "log: must be a list of block.port, or {signals: [...], log_dt: T}");
+                 "log: must be a list of block.port, or {signals: [...], log_dt: T, labels: {...}}");
     }
   }
   if (!options.log.empty()) {
     log.signals.clear();
+    log.replaced = true;
     for (const std::string& name : options.log) log.signals.push_back({name, SourceLoc{"--log " + name}});
   }
   return log;
@@ -977,7 +1034,7 @@ std::unique_ptr<Diagram> BuildDiagram(DiagramBuilder& builder, bool complete, Di
 // Every logged signal is an output of the diagram (a subsystem's exposed
 // output stands for the port it maps to).
 std::vector<PortRef> ResolveLog(const LogRequest& log, const Flat& flat, const Diagram& diagram,
-                                DiagnosticList& errors) {
+                                DiagnosticList& errors, std::map<std::string, PortRef>* resolved) {
   std::vector<PortRef> signals;
   // What is suggested for an unknown id, worked out once per id: a YAML
   // alias can repeat one wrong signal thousands of times.
@@ -1020,8 +1077,40 @@ std::vector<PortRef> ResolveLog(const LogRequest& log, const Flat& flat, const D
       continue;
     }
     signals.push_back({b, p});
+    (*resolved)[name] = {b, p};
   }
   return signals;
+}
+
+// Each labelled signal is one the diagram logs, and has a name per channel:
+// the labels by column, as the simulator names its columns.
+std::map<std::string, std::string> ResolveLabels(const LogRequest& log,
+                                                 const std::map<std::string, PortRef>& logged,
+                                                 const Diagram& diagram, DiagnosticList& errors) {
+  std::map<std::string, std::string> columns;
+  std::vector<std::string> logged_names;
+  for (const auto& [name, loc] : log.signals) logged_names.push_back(name);
+  for (const LogRequest::Labels& l : log.labels) {
+    auto it = logged.find(l.signal);
+    if (it == logged.end()) {
+      if (!log.replaced && std::find(logged_names.begin(), logged_names.end(), l.signal) == logged_names.end())
+        errors.Add(ErrorKind::kUnknownPort, l.loc,
+                   "labels for '" + l.signal + "', which is not logged (logged: " + JoinNames(logged_names) +
+                       ")" + DidYouMean(l.signal, logged_names));
+      continue;  // else reported where it is logged
+    }
+    const blockflow::Block& block = diagram.block(it->second.block);
+    const OutputPortDecl& port = block.output(it->second.port);
+    if (static_cast<int>(l.names.size()) != port.width) {
+      errors.Add(ErrorKind::kWidthMismatch, l.loc,
+                 "labels for '" + l.signal + "': " + std::to_string(l.names.size()) + " given, but it has " +
+                     std::to_string(port.width) + " channel" + (port.width == 1 ? "" : "s"));
+      continue;
+    }
+    for (int i = 0; i < port.width; ++i)
+      columns[block.name() + "." + port.name + "[" + std::to_string(i) + "]"] = l.names[i];
+  }
+  return columns;
 }
 
 // The options hold together (SimulationOptions::Validate()), and, for a
@@ -1085,7 +1174,11 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   ConnectWires(flat, CheckExposedPorts(flat, builder, errors), builder, errors);
   out.diagram = BuildDiagram(builder, /* complete = */ made.failed.empty() && errors.empty(), errors);
 
-  if (out.diagram) out.log_signals = ResolveLog(log, flat, *out.diagram, errors);
+  if (out.diagram) {
+    std::map<std::string, PortRef> logged;
+    out.log_signals = ResolveLog(log, flat, *out.diagram, errors, &logged);
+    out.column_labels = ResolveLabels(log, logged, *out.diagram, errors);
+  }
   CheckRun(raw, out, log.log_dt_loc, errors);
   errors.ThrowIfAny();
   return out;

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,6 +80,10 @@ struct LoadedDiagram {
   std::unique_ptr<Diagram> diagram;
   SimulationOptions options;
   std::vector<PortRef> log_signals;
+  // The names the diagram gives the channels it logs (`log: labels:`), by
+  // column: "plant.angles[0]" -> "roll". CsvSink writes them in its
+  // "# labels:" line; plots name their lines by them (docs/format.md).
+  std::map<std::string, std::string> column_labels;
   std::vector<SubsystemInstance> subsystems;  // sorted by id
 };
 

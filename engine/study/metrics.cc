@@ -123,6 +123,17 @@ std::vector<int> ColumnsOf(const CsvTable& table, const std::string& signal, con
 
 namespace {
 
+// "col=name,col=name": a part without '=' is not a label, and is skipped.
+void ReadLabels(std::string_view text, std::map<std::string, std::string>& labels) {
+  for (size_t start = 0; start <= text.size();) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string_view part = text.substr(start, comma - start);
+    if (const size_t eq = part.find('='); eq != std::string_view::npos && eq > 0)
+      labels[std::string(part.substr(0, eq))] = std::string(part.substr(eq + 1));
+    start = comma + 1;
+  }
+}
+
 // A cell as a message may show it: printable characters, at most 32.
 std::string Shown(std::string_view cell) {
   std::string out;
@@ -151,6 +162,11 @@ CsvTable ReadCsv(const std::string& path) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty()) continue;
+    constexpr std::string_view kLabels = "# labels: ";
+    if (line.substr(0, kLabels.size()) == kLabels) {
+      ReadLabels(line.substr(kLabels.size()), table.labels);
+      continue;
+    }
     if (line[0] == '#') {
       table.comment = std::string(line.substr(1));
       constexpr std::string_view kStopped = "# stopped: ";

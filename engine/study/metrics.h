@@ -1,6 +1,7 @@
 // Statistics of a logged signal (docs/paper_blocks.md#error-statistics).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct CsvTable {
   std::vector<std::string> columns;  // "t" first
   std::vector<std::vector<double>> data;  // one vector per column
   std::string comment;  // the text of the last comment line, if any
+  // The channels' names of a "# labels: col=name,..." line (CsvSink), by
+  // column; that line is not `comment`.
+  std::map<std::string, std::string> labels;
   // The text after "# stopped: " when the run that wrote the file stopped
   // early (a failure, or "interrupted by SIGINT at t = ... s"); "" else.
   std::string stopped;

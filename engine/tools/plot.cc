@@ -66,6 +66,13 @@ struct PositiveRange {
   bool decades() const { return !empty() && std::log10(most / least) >= 2.0; }
 };
 
+// A column as the key names it: the label its log gives its channel
+// (`log: labels:`), else its name.
+std::string NameOf(const CsvTable& table, int column) {
+  auto it = table.labels.find(table.columns[column]);
+  return it != table.labels.end() ? it->second : table.columns[column];
+}
+
 // The key's title of the k-th line of the first run, or a --vs run's line.
 std::string TitleOf(const PlotRequest& r, const std::string& column, size_t run, size_t index) {
   std::string title = index < r.legend.size() ? r.legend[index] : column;
@@ -133,13 +140,13 @@ PlotFigure PlotFigureOf(const PlotRequest& r, const std::vector<CsvTable>& table
         line.steps = HeldBetweenRows(table.data[column]) ||
                      std::find(forced.begin(), forced.end(), table.columns[column]) != forced.end();
         if (reference) {
-          line.title = table.columns[column] + " (reference)";
+          line.title = NameOf(table, column) + " (reference)";
           line.color = reference_color;
           line.dash = kReferenceDash;
           line.width = 1.5;
         } else {
           if (k == 0) first_run_columns.push_back(table.columns[column]);
-          line.title = TitleOf(r, table.columns[column], k, legend_base + color);
+          line.title = TitleOf(r, NameOf(table, column), k, legend_base + color);
           line.color = ++color;
           line.dash = kLineDashes[dash++ % std::size(kLineDashes)];
           line.width = k == 0 ? 2.0 : 1.0;

@@ -280,6 +280,12 @@ cli_test(run_log_chooses_the_signals 0 "^t,angle\\.y\\[0\\],law\\.y\\[0\\]$"
          -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet --log angle.y --log law.y)
 cli_test(run_log_of_an_unknown_port 2 "--log angle\\.z: error\\[unknown-port\\]: cannot log 'angle\\.z': block 'angle' \\(integrator\\) has no output 'z' \\(did you mean 'y'\\?\\)"
          -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --log angle.z)
+# log: labels: name the channels in the CSV's first line; --log drops the others'.
+cli_test(run_writes_the_labels_first 0 "^# labels: attitude\\.y\\[0\\]=roll,attitude\\.y\\[1\\]=pitch,attitude\\.y\\[2\\]=yaw,demand\\.y\\[0\\]=demand$"
+         "^t,attitude\\.y\\[0\\],attitude\\.y\\[1\\],attitude\\.y\\[2\\],demand\\.y\\[0\\]$"
+         -- ${CLI} run ${HERE}/labelled.yaml --out - --quiet)
+cli_test(run_log_keeps_the_labels_of_what_it_logs 0 "^# labels: demand\\.y\\[0\\]=demand$"
+         -- ${CLI} run ${HERE}/labelled.yaml --out - --quiet --log demand.y)
 # stats --unit: the heads of the statistics say their unit.
 cli_test(stats_unit_in_the_header 0 "^signal +samples +AME \\(deg\\) +STD \\(deg\\) +RMS \\(deg\\)$" "a\\.y\\[0\\] +3 +95\\.493"
          -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.y[0] --from 1 --to 3 --unit deg)

@@ -272,6 +272,29 @@ TEST_F(LoaderTest, LogSignalsAreResolvedAndChecked) {
   ExpectAt(Error(body + "log: [s.yy]\n"), ErrorKind::kUnknownPort, 4, 7);
 }
 
+TEST_F(LoaderTest, LogLabelsNameEachChannelOfALoggedSignal) {
+  const std::string body =
+      "file_format: 1\nblocks:\n  c: {type: constant, value: [1, 2, 3]}\n  s: {type: step}\n"
+      "connections: []\n";
+  LoadedDiagram d = Load(body + "log:\n  signals: [c.y, s.y]\n  labels: {c.y: [roll, pitch, yaw], s.y: ref}\n");
+  const std::map<std::string, std::string> expected{
+      {"c.y[0]", "roll"}, {"c.y[1]", "pitch"}, {"c.y[2]", "yaw"}, {"s.y[0]", "ref"}};
+  EXPECT_EQ(d.column_labels, expected);
+  // One name per channel, of a signal that is logged, in printable text
+  // without the separators of the CSV's labels line.
+  ExpectAt(Error(body + "log:\n  signals: [c.y]\n  labels: {c.y: [roll, pitch]}\n"),
+           ErrorKind::kWidthMismatch, 8, 12);
+  ExpectAt(Error(body + "log:\n  signals: [c.y]\n  labels: {s.y: [ref]}\n"), ErrorKind::kUnknownPort, 8, 12);
+  ExpectAt(Error(body + "log:\n  signals: [c.y]\n  labels: {c.y: [roll, \"a=b\", yaw]}\n"),
+           ErrorKind::kBadValue, 8, 24);
+  ExpectAt(Error(body + "log:\n  signals: [c.y]\n  labels: [roll]\n"), ErrorKind::kBadValue, 8, 11);
+  // --log names other signals: the labels of the diagram's are dropped.
+  LoadOptions o;
+  o.log = {"s.y"};
+  EXPECT_EQ(Load(body + "log:\n  signals: [c.y]\n  labels: {c.y: [roll, pitch, yaw]}\n", o).column_labels.size(),
+            0u);
+}
+
 TEST_F(LoaderTest, SetOverridesABlockParameterOrADiagramParameter) {
   const std::string yaml =
       "file_format: 1\nparameters: {kp: 2}\nblocks:\n  k: {type: gain, k: \"= kp\"}\n"

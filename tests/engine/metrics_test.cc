@@ -1,9 +1,12 @@
 #include "blockflow/engine/study/metrics.h"
 
+#include "blockflow/engine/log_sink.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 namespace blockflow {
 namespace {
@@ -47,6 +50,34 @@ TEST(MetricsTest, ReadsTheCsvThatRunWrites) {
     out << "t,a\n0,x\n";
   }
   EXPECT_THROW(ReadCsv(path), std::runtime_error);
+}
+
+TEST(MetricsTest, TheLabelsACsvSinkWritesAreReadBackByColumn) {
+  const std::string path = ::testing::TempDir() + "/labels.csv";
+  {
+    CsvSink sink(path);
+    sink.SetLabels({{"a.y[1]", "pitch"}, {"a.y[0]", "roll"}, {"gone.y[0]", "not a column"}});
+    sink.Begin({"a.y[0]", "a.y[1]", "b.y[0]"});
+    const double row[] = {1, 2, 3};
+    sink.Record(0, row, 3);
+    sink.Finish("");
+  }
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "# labels: a.y[0]=roll,a.y[1]=pitch");
+  CsvTable t = ReadCsv(path);
+  const std::map<std::string, std::string> expected{{"a.y[0]", "roll"}, {"a.y[1]", "pitch"}};
+  EXPECT_EQ(t.labels, expected);
+  EXPECT_EQ(t.comment, "");  // the labels line is not a comment to report
+  EXPECT_EQ(t.data[3][0], 3.0);
+  // A part without '=' is not a label.
+  {
+    std::ofstream out(path);
+    out << "# labels: a.y[0]=roll,junk,=x,a.y[1]=\nt,a.y[0],a.y[1]\n0,1,2\n";
+  }
+  const std::map<std::string, std::string> read{{"a.y[0]", "roll"}, {"a.y[1]", ""}};
+  EXPECT_EQ(ReadCsv(path).labels, read);
 }
 
 }  // namespace

@@ -182,6 +182,29 @@ TEST_F(PlotScriptTest, EveryLineOfAPanelHasItsOwnDashTypeAndColour) {
   EXPECT_NE(clauses[2].find(" dt 4 lc 3 "), std::string::npos) << clauses[2];
 }
 
+TEST_F(PlotScriptTest, TheLabelsOfTheLogNameItsLinesUnlessTheLegendDoes) {
+  const fs::path labelled = dir_ / "labelled.csv";
+  {
+    std::ifstream in(dir_ / "run.csv");
+    std::ofstream out(labelled);
+    out << "# labels: angle.y[0]=roll,angle.y[2]=yaw \"`touch x`\",ref.y[0]=demand\n" << in.rdbuf();
+  }
+  PlotRequest r;
+  r.csv = {labelled.string()};
+  r.signals = {"angle.y"};
+  r.references = {"ref.y"};
+  std::vector<std::string> clauses = Clauses(Script(r));
+  ASSERT_EQ(clauses.size(), 4u);
+  EXPECT_NE(clauses[0].find(R"x(title "roll" noenhanced)x"), std::string::npos) << clauses[0];
+  EXPECT_NE(clauses[1].find(R"x(title "angle.y[1]" noenhanced)x"), std::string::npos) << clauses[1];
+  // A label reaches gnuplot as a quoted string, as every text from a file.
+  EXPECT_NE(clauses[2].find(R"x(title "yaw \"\140touch x\140\"" noenhanced)x"), std::string::npos) << clauses[2];
+  EXPECT_NE(clauses[3].find(R"x(title "demand (reference)" noenhanced)x"), std::string::npos) << clauses[3];
+  r.legend = {"a", "b", "c"};
+  clauses = Clauses(Script(r));
+  EXPECT_NE(clauses[0].find(R"x(title "a" noenhanced)x"), std::string::npos) << clauses[0];
+}
+
 TEST_F(PlotScriptTest, TheLegendNamesTheLinesOfEveryRun) {
   PlotRequest r;
   r.csv = {(dir_ / "run.csv").string(), (dir_ / "run.csv").string()};
