@@ -5,10 +5,13 @@
 #include <stdexcept>
 
 #include "blockflow/blocks/quadrotor/leso_discrete.h"
+#include "blockflow/blocks/quadrotor/shared_params.h"
 
 namespace blockflow {
 
 namespace {
+
+const ParamSpec& kInitial = quadrotor_params::kObserverInitial;
 
 const ParamSpec kOmegaO{.name = "omega_o",
                         .type = ParamType::kChannels,
@@ -21,12 +24,6 @@ const ParamSpec kNominalGain{.name = "b",
                              .type = ParamType::kChannels,
                              .required = true,
                              .doc = "nominal input gain (1/I)"};
-const ParamSpec kInitial{.name = "initial",
-                         .type = ParamType::kVector,
-                         .unit = "any",
-                         .default_value = "0",
-                         .doc = "initial z: 3*width values (z1, z2, z3 of each channel) or one "
-                                "for all"};
 const ParamSpec kMode{.name = "mode",
                       .type = ParamType::kChoice,
                       .default_value = "continuous",

@@ -4,9 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "blockflow/blocks/quadrotor/shared_params.h"
+
 namespace blockflow {
 
 namespace {
+
+const ParamSpec& kInitial = quadrotor_params::kObserverInitial;
 
 const ParamSpec kBeta1{.name = "beta1",
                        .type = ParamType::kChannels,
@@ -43,12 +47,6 @@ const ParamSpec kB0{.name = "b0",
                     .type = ParamType::kChannels,
                     .required = true,
                     .doc = "nominal input gain (1/I)"};
-const ParamSpec kInitial{.name = "initial",
-                         .type = ParamType::kVector,
-                         .unit = "any",
-                         .default_value = "0",
-                         .doc = "initial z: 3*width values (z1, z2, z3 of each channel) or one "
-                                "for all"};
 
 }  // namespace
 

@@ -3,26 +3,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "blockflow/blocks/quadrotor/shared_params.h"
+
 namespace blockflow {
 
 namespace {
 
-const ParamSpec kArm{.name = "l",
-                     .type = ParamType::kReal,
-                     .unit = "m",
-                     .default_value = "0.2",
-                     .constraint = Constraint::Positive(),
-                     .doc = "arm length"};
-const ParamSpec kThrust{.name = "kT",
-                        .type = ParamType::kReal,
-                        .default_value = "2.5e-5",
-                        .constraint = Constraint::Positive(),
-                        .doc = "thrust coefficient, N per (rad/s)^2"};
-const ParamSpec kMoment{.name = "kM",
-                        .type = ParamType::kReal,
-                        .default_value = "1.2e-6",
-                        .constraint = Constraint::Positive(),
-                        .doc = "drag moment coefficient, N*m per (rad/s)^2"};
+using quadrotor_params::kArm;
+using quadrotor_params::kMoment;
+using quadrotor_params::kThrust;
+
 const ParamSpec kTauMotor{.name = "tau_motor",
                           .type = ParamType::kReal,
                           .unit = "s",
