@@ -66,11 +66,16 @@ struct Subcommands {
   CLI::App *run, *check, *graph, *stats, *test, *tune, *sweep, *plot, *blocks, *solvers;
 };
 
+// --set and --params, for every command that loads one diagram.
+void AddLoadOptions(CLI::App& cmd, LoadOptions& load) {
+  cmd.add_option("--set", load.sets, "override a parameter: block.param=value (repeatable)");
+  cmd.add_option("--params", load.overlay_files, "a YAML overlay of parameters and blocks (repeatable)");
+}
+
 CLI::App* DeclareRun(CLI::App& app, RunArgs& run) {
   CLI::App* cmd = app.add_subcommand("run", "Simulate a diagram and write its log as CSV");
   cmd->add_option("diagram", run.diagram, "the diagram (YAML)")->required();
-  cmd->add_option("--set", run.load.sets, "override a parameter: block.param=value (repeatable)");
-  cmd->add_option("--params", run.load.overlay_files, "a YAML overlay of parameters and blocks (repeatable)");
+  AddLoadOptions(*cmd, run.load);
   cmd->add_option("--t-end", run.t_end, "final time in s");
   cmd->add_option("--log", run.load.log,
                   "a port to log, block.port, in place of the diagram's log: list (repeatable)");
@@ -82,8 +87,7 @@ CLI::App* DeclareRun(CLI::App& app, RunArgs& run) {
 CLI::App* DeclareCheck(CLI::App& app, Arguments& a) {
   CLI::App* cmd = app.add_subcommand("check", "Validate a diagram without running it");
   cmd->add_option("diagram", a.check_diagram, "the diagram (YAML)")->required();
-  cmd->add_option("--set", a.check_load.sets, "override a parameter: block.param=value");
-  cmd->add_option("--params", a.check_load.overlay_files, "a YAML overlay");
+  AddLoadOptions(*cmd, a.check_load);
   return cmd;
 }
 
@@ -92,8 +96,7 @@ CLI::App* DeclareGraph(CLI::App& app, GraphArgs& graph) {
   cmd->add_option("diagram", graph.diagram, "the diagram (YAML)")->required();
   cmd->add_option("--out", graph.out, "the picture: .svg or .png (through dot), or .dot (its DOT text)")
       ->required();
-  cmd->add_option("--set", graph.load.sets, "override a parameter: block.param=value");
-  cmd->add_option("--params", graph.load.overlay_files, "a YAML overlay");
+  AddLoadOptions(*cmd, graph.load);
   return cmd;
 }
 
