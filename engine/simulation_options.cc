@@ -55,13 +55,15 @@ std::vector<SimulationProblem> CheckSimulation(const Diagram& diagram, const Sim
                                 " major steps to t_end = " + text(t_end) + " s, more than the " +
                                 text(kMaxMajorSteps) + " allowed"});
   const double n = diagram.num_continuous_states();
-  if (options.solver.type == SolverConfig::Type::kCvode &&
+  const SolverConfig::Type type = options.solver.type;
+  const bool implicit = IsCvode(type) || type == SolverConfig::Type::kOde23tb || type == SolverConfig::Type::kAuto;
+  if (implicit &&
       options.solver.iteration == SolverConfig::Iteration::kNewton && n * n * 8.0 > kMaxDenseMatrixBytes)
-    problems.push_back({Setting::kSolver, -1, "CVODE's Newton iteration keeps a dense N x N matrix: " + text(n) +
+    problems.push_back({Setting::kSolver, -1, "the implicit solvers' Newton iteration keeps a dense N x N matrix: " + text(n) +
                                 " continuous states need " + text(n * n * 8.0 / 1e9) +
                                 " GB (at most " + text(kMaxDenseMatrixBytes / 1e9) +
-                                " GB); use solver: {type: ode4, h: ...} or {iteration: fixed_point}, "
-                                "which keep no matrix"});
+                                " GB); use an explicit solver such as solver: {type: ode45} or {type: ode4, h: ...}, "
+                                "or {iteration: fixed_point}, which keep no matrix"});
   return problems;
 }
 

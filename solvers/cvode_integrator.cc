@@ -51,7 +51,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const SolverConfig& config)
   y_.reset(N_VNew_Serial(n_, ctx));
   if (!y_) throw SolverError(0.0, "N_VNew_Serial failed");
   N_VConst(0.0, y_.get());
-  const bool adams = config.method == SolverConfig::Method::kAdams;
+  const bool adams = config.type == SolverConfig::Type::kOde113 ||
+                     (config.type == SolverConfig::Type::kCvode &&
+                      config.method == SolverConfig::Method::kAdams);
   cvode_.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
   if (!cvode_) throw SolverError(0.0, "CVodeCreate failed");
   void* mem = cvode_.get();
@@ -63,6 +65,18 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const SolverConfig& config)
   Check(CVodeSStolerances(mem, config.rtol, config.atol), "CVodeSStolerances");
   Check(CVodeSetMaxNumSteps(mem, config.max_num_steps), "CVodeSetMaxNumSteps");
   if (config.max_step > 0.0) Check(CVodeSetMaxStep(mem, config.max_step), "CVodeSetMaxStep");
+  if (config.initial_step > 0.0) Check(CVodeSetInitStep(mem, config.initial_step), "CVodeSetInitStep");
+  if (const int nz = system.num_zero_crossings(); nz > 0) {
+    Check(CVodeRootInit(mem, nz, &CvodeIntegrator::Roots), "CVodeRootInit");
+    if (const int* dirs = system.zero_crossing_directions()) {
+      std::vector<int> d(dirs, dirs + nz);
+      Check(CVodeSetRootDirection(mem, d.data()), "CVodeSetRootDirection");
+    }
+    // A function that is zero where the run starts is expected (a block
+    // that just switched), not worth a warning.
+    Check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+    crossings_.assign(nz, 0);
+  }
   if (config.iteration == SolverConfig::Iteration::kNewton) {
     matrix_.reset(SUNDenseMatrix(n_, n_, ctx));
     if (!matrix_) throw SolverError(0.0, "SUNDenseMatrix failed");
@@ -108,6 +122,19 @@ int CvodeIntegrator::Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot
   }
 }
 
+int CvodeIntegrator::Roots(double t, _generic_N_Vector* y, double* g, void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  if (cb->fatal) return -1;
+  try {
+    cb->system->CalcZeroCrossings(t, N_VGetArrayPointer(y), g);
+    return 0;
+  } catch (...) {
+    cb->error = std::current_exception();
+    cb->fatal = true;
+    return -1;
+  }
+}
+
 void CvodeIntegrator::ErrorHandler(int code, const char*, const char* function,
                                    char* msg, void* data) {
   if (code >= 0) return;  // warnings are not failures
@@ -124,6 +151,7 @@ void CvodeIntegrator::Reset(double t0, const double* x0) {
     before_restart_.steps += since.steps;
     before_restart_.rhs_evaluations += since.rhs_evaluations;
     before_restart_.jacobian_evaluations += since.jacobian_evaluations;
+    before_restart_.failed_steps += since.failed_steps;
   }
   Check(CVodeReInit(cvode_.get(), t0, y_.get()), "CVodeReInit");
   callback_->error = nullptr;
@@ -155,7 +183,7 @@ int CvodeIntegrator::WorstComponent() const {
   return worst;
 }
 
-void CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
+Advance CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
   if (!initialized_) throw SolverError(t_, "CvodeIntegrator::AdvanceTo before Reset");
   void* mem = cvode_.get();
   Check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
@@ -169,7 +197,8 @@ void CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
     t_ = t_reached;
     // What the system threw comes out unchanged, whatever flag CVODE made
     // of it (CV_RHSFUNC_FAIL with Newton, CV_CONV_FAILURE with fixed point).
-    if (callback_->error && (callback_->fatal || flag == CV_RHSFUNC_FAIL)) {
+    if (callback_->error &&
+        (callback_->fatal || flag == CV_RHSFUNC_FAIL || flag == CV_RTFUNC_FAIL)) {
       std::exception_ptr e = callback_->error;
       callback_->error = nullptr;
       std::rethrow_exception(e);
@@ -186,9 +215,16 @@ void CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
     }
     throw SolverError(t_reached, os.str(), WorstComponent());
   }
-  t_ = t_stop;
   const double* y = N_VGetArrayPointer(y_.get());
   for (int i = 0; i < n_; ++i) x[i] = y[i];
+  if (flag == CV_ROOT_RETURN) {
+    Check(CVodeGetRootInfo(mem, crossings_.data()), "CVodeGetRootInfo");
+    t_ = t_reached;
+    ++crossings_found_;
+    return {t_reached, true};
+  }
+  t_ = t_stop;
+  return {t_stop, false};
 }
 
 SolverStats CvodeIntegrator::stats() const {
@@ -196,7 +232,9 @@ SolverStats CvodeIntegrator::stats() const {
   s.steps += before_restart_.steps;
   s.rhs_evaluations += before_restart_.rhs_evaluations;
   s.jacobian_evaluations += before_restart_.jacobian_evaluations;
+  s.failed_steps += before_restart_.failed_steps;
   s.restarts = restarts_;
+  s.zero_crossings = crossings_found_;
   return s;
 }
 
@@ -206,6 +244,8 @@ SolverStats CvodeIntegrator::Counters() const {
   long v = 0;
   if (CVodeGetNumSteps(mem, &v) >= 0) s.steps = v;
   if (CVodeGetNumRhsEvals(mem, &v) >= 0) s.rhs_evaluations = v;
+  if (CVodeGetNumErrTestFails(mem, &v) >= 0) s.failed_steps = v;
+  if (CVodeGetNumNonlinSolvConvFails(mem, &v) >= 0) s.failed_steps += v;
   if (linear_solver_) {
     long fe = 0;
     if (CVodeGetNumLinRhsEvals(mem, &fe) >= 0) s.rhs_evaluations += fe;

@@ -16,11 +16,14 @@
 //
 // AdvanceTo(t) sets the stop time to t, so CVODE never steps past a sample
 // hit. Reset() re-initialises with CVodeReInit; memory is allocated once.
+// The system's zero-crossing functions go to CVODE's rootfinding
+// (CVodeRootInit, with their directions); AdvanceTo stops at a root.
 #pragma once
 
 #include <exception>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "blockflow/solvers/solver_config.h"
 
@@ -40,7 +43,8 @@ class CvodeIntegrator final : public ContinuousSolver {
   CvodeIntegrator& operator=(CvodeIntegrator&&) noexcept;
 
   void Reset(double t0, const double* x0) override;
-  void AdvanceTo(double t_stop, double* x) override;
+  Advance AdvanceTo(double t_stop, double* x) override;
+  const int* crossings() const override { return crossings_.data(); }
   SolverStats stats() const override;
 
  private:
@@ -60,6 +64,7 @@ class CvodeIntegrator final : public ContinuousSolver {
     std::string last_message;
   };
   static int Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* data);
+  static int Roots(double t, _generic_N_Vector* y, double* g, void* data);
   static void ErrorHandler(int code, const char* module, const char* function,
                            char* msg, void* data);
   void Check(int flag, const char* call) const;
@@ -71,6 +76,8 @@ class CvodeIntegrator final : public ContinuousSolver {
   double t_ = 0.0;
   bool initialized_ = false;
   long restarts_ = 0;
+  long crossings_found_ = 0;
+  std::vector<int> crossings_;
   SolverStats before_restart_;  // CVODE's counters restart at CVodeReInit
   SolverStats Counters() const;  // CVODE's counters since the last restart
   std::unique_ptr<_SUNContext, ContextDeleter> sunctx_;

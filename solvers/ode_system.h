@@ -14,6 +14,15 @@ class OdeSystem {
   // Computes xdot = f(t, x). May throw RecoverableRhsError to ask the solver
   // for a smaller step, or any other exception to stop the run.
   virtual void CalcRhs(double t, const double* x, double* xdot) = 0;
+
+  // Zero-crossing functions g(t, x) whose sign changes the solver locates
+  // (docs/solvers.md). Each has a direction: +1 only rising crossings
+  // count, -1 only falling ones, 0 both.
+  virtual int num_zero_crossings() const { return 0; }
+  virtual const int* zero_crossing_directions() const { return nullptr; }
+  virtual void CalcZeroCrossings(double t, const double* x, double* g) {
+    (void)t, (void)x, (void)g;
+  }
 };
 
 // Thrown by CalcRhs when the step may succeed if retried smaller (a value

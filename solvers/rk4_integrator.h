@@ -5,12 +5,14 @@
 // 1e-6, the rounding of hit times far from 0), else ceil((t_stop - t) / h),
 // so that a step never crosses a sample hit. An interval that needs more
 // than max_num_steps steps fails with a SolverError before any step is
-// taken, as CVODE does with the same option.
+// taken, as CVODE does with the same option. Zero crossings are found at
+// step ends (solvers/step_crossings.h).
 #pragma once
 
 #include <vector>
 
 #include "blockflow/solvers/solver_config.h"
+#include "blockflow/solvers/step_crossings.h"
 
 namespace blockflow {
 
@@ -20,7 +22,8 @@ class Rk4Integrator final : public ContinuousSolver {
                 long max_num_steps = SolverConfig().max_num_steps);
 
   void Reset(double t0, const double* x0) override;
-  void AdvanceTo(double t_stop, double* x) override;
+  Advance AdvanceTo(double t_stop, double* x) override;
+  const int* crossings() const override { return crossings_.crossings(); }
   SolverStats stats() const override { return stats_; }
 
  private:
@@ -30,6 +33,7 @@ class Rk4Integrator final : public ContinuousSolver {
   double t_ = 0.0;
   std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
   SolverStats stats_;
+  StepCrossings crossings_;
 };
 
 }  // namespace blockflow

@@ -17,6 +17,25 @@ void SolverConfig::Validate() const {
   if (max_num_steps < 1)
     throw std::invalid_argument("solver max_num_steps must be >= 1");
   if (!positive(h)) throw std::invalid_argument("solver h must be > 0");
+  if (!(std::isfinite(initial_step) && initial_step >= 0.0))
+    throw std::invalid_argument("solver initial_step must be >= 0 (0: the solver's estimate)");
+  if (max_consecutive_crossings < 1)
+    throw std::invalid_argument("solver max_consecutive_crossings must be >= 1");
+}
+
+bool IsFixedStep(SolverConfig::Type type) {
+  using T = SolverConfig::Type;
+  switch (type) {
+    case T::kOde1: case T::kOde2: case T::kOde3: case T::kOde4: case T::kOde5: case T::kOde8:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool IsCvode(SolverConfig::Type type) {
+  using T = SolverConfig::Type;
+  return type == T::kCvode || type == T::kOde15s || type == T::kOde113;
 }
 
 std::unique_ptr<ContinuousSolver> MakeSolver(const SolverConfig& config,
@@ -24,7 +43,8 @@ std::unique_ptr<ContinuousSolver> MakeSolver(const SolverConfig& config,
   config.Validate();
   if (config.type == SolverConfig::Type::kOde4)
     return std::make_unique<Rk4Integrator>(system, config.h, config.max_num_steps);
-  return std::make_unique<CvodeIntegrator>(system, config);
+  if (IsCvode(config.type)) return std::make_unique<CvodeIntegrator>(system, config);
+  throw std::invalid_argument("solver type not available yet");
 }
 
 }  // namespace blockflow

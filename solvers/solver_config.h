@@ -14,15 +14,35 @@ struct SolverStats {
   long rhs_evaluations = 0;
   long jacobian_evaluations = 0;
   long restarts = 0;
+  long failed_steps = 0;    // steps rejected by the error test or the nonlinear solver
+  long zero_crossings = 0;  // AdvanceTo calls that stopped at a located crossing
 };
 
 struct SolverConfig {
-  enum class Type { kCvode, kOde4 };
+  // Simulink's names (docs/solvers.md): variable step explicit (ARKODE
+  // ERKStep), variable step implicit (CVODE, ARKODE ARKStep), fixed step.
+  // The order is that of the choices in solver_options.cc.
+  enum class Type {
+    kAuto,     // ode45, switching to ode15s when the problem proves stiff
+    kOde45,    // Dormand-Prince 5(4)
+    kOde23,    // Bogacki-Shampine 3(2)
+    kOde78,    // Fehlberg 8(7)
+    kOde15s,   // CVODE BDF
+    kOde113,   // CVODE Adams-Moulton
+    kOde23tb,  // ARKODE TR-BDF2 (ESDIRK 3 stages, order 2)
+    kCvode,    // CVODE with `method` (bdf or adams)
+    kOde1,     // Euler
+    kOde2,     // Heun
+    kOde3,     // Bogacki-Shampine 3
+    kOde4,     // classical Runge-Kutta 4
+    kOde5,     // Dormand-Prince 5
+    kOde8,     // Fehlberg 8
+  };
   enum class Method { kBdf, kAdams };
   enum class Iteration { kNewton, kFixedPoint };
 
   Type type = Type::kCvode;
-  Method method = Method::kBdf;           // CVODE only
+  Method method = Method::kBdf;           // type cvode only
   Iteration iteration = Iteration::kNewton;  // CVODE only; Newton uses a dense solver
   double rtol = 1e-6;
   double atol = 1e-8;
@@ -33,10 +53,27 @@ struct SolverConfig {
   // kAlways restarts at every major step.
   enum class Restart { kOnChange, kAlways };
   Restart restart = Restart::kOnChange;
-  double h = 1e-3;             // ode4 step
+  double h = 1e-3;             // fixed-step solvers' step
+  double initial_step = 0.0;   // variable step: the first step; 0: the solver's estimate
+  // Crossings located within a time tolerance of each other, one after
+  // another, beyond this many: the run stops naming the block (Zeno).
+  long max_consecutive_crossings = 1000;
+  // kLocal: each block's own `zero_crossing` setting; kOff: none anywhere.
+  enum class ZeroCrossing { kLocal, kOff };
+  ZeroCrossing zero_crossing = ZeroCrossing::kLocal;
 
   // Throws std::invalid_argument saying what is wrong.
   void Validate() const;
+};
+
+bool IsFixedStep(SolverConfig::Type type);
+// CVODE's method for a CVODE type (ode15s, ode113, cvode).
+bool IsCvode(SolverConfig::Type type);
+
+// Where AdvanceTo stopped: t_stop, or earlier at a located zero crossing.
+struct Advance {
+  double t = 0.0;
+  bool crossing = false;
 };
 
 // The interface every continuous solver offers to the simulator.
@@ -46,9 +83,17 @@ class ContinuousSolver {
   // Starts (or restarts) the integration at t0 from x0.
   virtual void Reset(double t0, const double* x0) = 0;
   // Integrates from the current time to exactly t_stop and writes the state
-  // into x. Throws SolverError on failure, or rethrows what the system threw.
-  virtual void AdvanceTo(double t_stop, double* x) = 0;
+  // into x; stops earlier at the first zero crossing of the system it
+  // locates (then crossings() says which). Throws SolverError on failure,
+  // or rethrows what the system threw.
+  virtual Advance AdvanceTo(double t_stop, double* x) = 0;
+  // After an Advance at a crossing: for each zero-crossing function of the
+  // system, +1 it rose through zero, -1 it fell, 0 it did not cross.
+  virtual const int* crossings() const = 0;
   virtual SolverStats stats() const = 0;
+  // What the solver decided on its own (auto switching), for the user;
+  // empty when nothing.
+  virtual std::string notes() const { return std::string(); }
 };
 
 // A solver for `system` as configured (system must outlive it).
