@@ -267,7 +267,7 @@ add_test(NAME cli.sweep_on_a_small_disk_fails COMMAND bash -c
 # from the descriptors and the solver options' table, and kept current.
 add_test(NAME cli.blocks_markdown_is_current COMMAND bash -c
          "diff <(${CLI} blocks --markdown) ${CMAKE_SOURCE_DIR}/docs/blocks.md > /dev/null || { echo 'docs/blocks.md is stale: run build/bin/blockflow blocks --markdown > docs/blocks.md'; exit 1; }")
-cli_test(solvers_lists_the_options 0 "^ +rtol +variable step +number +- +1e-06 +> 0 +relative tolerance$" "^ +h +fixed step +number +s +0\\.001 ")
+cli_test(solvers_lists_the_options 0 "^ +rtol +variable step +number +- +1e-06 +> 0 +relative tolerance$" "^ +h +fixed step +number +s +0\\.001 "
          -- ${CLI} solvers)
 cli_test(set_a_solver_option 0 "^t,ref_hold" -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out - --quiet
          --set solver.type=ode4 --set solver.h=1e-3)
