@@ -1,8 +1,6 @@
 #include "blockflow/solvers/rk4_integrator.h"
 
-#include <algorithm>
-#include <cmath>
-#include <sstream>
+#include "blockflow/solvers/fixed_step.h"
 
 namespace blockflow {
 
@@ -28,20 +26,7 @@ Advance Rk4Integrator::AdvanceTo(double t_stop, double* x) {
   const double span = t_stop - t_;
   const size_t n = x_.size();
   if (span > 0.0) {
-    // An interval that h divides up to rounding (t_k+1 - t_k of two hits far
-    // from 0 carries the rounding of both) gets exactly span / h steps;
-    // otherwise the steps are shortened so that none crosses t_stop.
-    const double ratio = span / h_;
-    double needed = std::nearbyint(ratio);
-    if (needed < 1.0 || std::fabs(ratio - needed) > 1e-6 * std::max(1.0, ratio))
-      needed = std::max(1.0, std::ceil(ratio));
-    if (!(needed <= static_cast<double>(max_num_steps_))) {
-      std::ostringstream os;
-      os << "ode4 needs " << needed << " steps of h = " << h_ << " s to reach t = " << t_stop
-         << " s, more than max_num_steps = " << max_num_steps_;
-      throw SolverError(t_, os.str());
-    }
-    const long steps = static_cast<long>(needed);
+    const long steps = CountFixedSteps("ode4", t_, t_stop, h_, max_num_steps_);
     const double h = span / static_cast<double>(steps);
     for (long s = 0; s < steps; ++s) {
       const double t = t_ + static_cast<double>(s) * h;

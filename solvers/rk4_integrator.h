@@ -1,12 +1,10 @@
 // The classical fixed-step Runge-Kutta method (`ode4`, step h).
 //
-// Each interval [t, t_stop] between major steps is split into n equal
-// steps: n = (t_stop - t) / h when h divides the interval (up to a relative
-// 1e-6, the rounding of hit times far from 0), else ceil((t_stop - t) / h),
-// so that a step never crosses a sample hit. An interval that needs more
-// than max_num_steps steps fails with a SolverError before any step is
-// taken, as CVODE does with the same option. Zero crossings are found at
-// step ends (solvers/step_crossings.h).
+// Each interval [t, t_stop] between major steps is split into equal steps
+// of at most h, ending exactly at t_stop, as every fixed-step solver does
+// (CountFixedSteps, solvers/fixed_step.h); an interval that needs more
+// than max_num_steps steps fails before any step is taken. Zero crossings
+// are found at step ends (solvers/step_crossings.h).
 #pragma once
 
 #include <vector>
