@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "blockflow/solvers/cvode_integrator.h"
+#include "blockflow/solvers/explicit_rk_integrator.h"
 #include "blockflow/solvers/rk4_integrator.h"
 
 namespace blockflow {
@@ -43,6 +44,9 @@ std::unique_ptr<ContinuousSolver> MakeSolver(const SolverConfig& config,
   config.Validate();
   if (config.type == SolverConfig::Type::kOde4)
     return std::make_unique<Rk4Integrator>(system, config.h, config.max_num_steps);
+  if (IsFixedStep(config.type))
+    return std::make_unique<ExplicitRkIntegrator>(system, config.type, config.h,
+                                                  config.max_num_steps);
   if (IsCvode(config.type)) return std::make_unique<CvodeIntegrator>(system, config);
   throw std::invalid_argument("solver type not available yet");
 }
