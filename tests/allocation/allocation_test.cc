@@ -78,6 +78,12 @@ TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
 }
 
+TEST(AllocationTest, MajorStepWithTheOtherFixedStepSolversAllocatesNothing) {
+  using T = SolverConfig::Type;
+  for (T type : {T::kOde1, T::kOde2, T::kOde3, T::kOde5, T::kOde8})
+    EXPECT_EQ(AllocationsPerSteps(kLoop, type, 500), 0) << static_cast<int>(type);
+}
+
 // The plant chain of Figure 3, open loop: thrust and a 50 Hz torque command
 // through the mixer, lagging rotors and the attitude plant.
 const char* kPlantChain = R"(
