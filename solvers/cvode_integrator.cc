@@ -8,58 +8,32 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
-
 namespace blockflow {
 
 namespace {
-// CVODE's name of a return flag ("CV_TOO_MUCH_WORK"); the C string it gives
-// is allocated with malloc and is the caller's to free.
-std::string FlagName(int flag) {
-  char* name = CVodeGetReturnFlagName(flag);
-  std::string out = name ? name : "unknown flag " + std::to_string(flag);
-  std::free(name);
-  return out;
-}
+std::string FlagName(int flag) { return sundials::FlagName(&CVodeGetReturnFlagName, flag); }
 }  // namespace
 
-void CvodeIntegrator::ContextDeleter::operator()(_SUNContext* p) const {
-  SUNContext c = p;
-  SUNContext_Free(&c);
-}
-void CvodeIntegrator::VectorDeleter::operator()(_generic_N_Vector* p) const { N_VDestroy(p); }
-void CvodeIntegrator::MatrixDeleter::operator()(_generic_SUNMatrix* p) const { SUNMatDestroy(p); }
-void CvodeIntegrator::LinearSolverDeleter::operator()(_generic_SUNLinearSolver* p) const {
-  SUNLinSolFree(p);
-}
-void CvodeIntegrator::NonlinearSolverDeleter::operator()(_generic_SUNNonlinearSolver* p) const {
-  SUNNonlinSolFree(p);
-}
 void CvodeIntegrator::MemoryDeleter::operator()(void* p) const {
   void* m = p;
   CVodeFree(&m);
 }
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const SolverConfig& config)
-    : callback_(std::make_unique<Callback>()), config_(config), n_(system.size()) {
+    : callback_(std::make_unique<sundials::Callback>()), config_(config), n_(system.size()) {
   callback_->system = &system;
-  SUNContext ctx = nullptr;
-  Check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
-  sunctx_.reset(ctx);
-  y_.reset(N_VNew_Serial(n_, ctx));
-  if (!y_) throw SolverError(0.0, "N_VNew_Serial failed");
-  N_VConst(0.0, y_.get());
+  sunctx_ = sundials::MakeContext();
+  SUNContext ctx = sunctx_.get();
+  y_ = sundials::MakeVector(n_, ctx);
   const bool adams = config.type == SolverConfig::Type::kOde113 ||
                      (config.type == SolverConfig::Type::kCvode &&
                       config.method == SolverConfig::Method::kAdams);
   cvode_.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
   if (!cvode_) throw SolverError(0.0, "CVodeCreate failed");
   void* mem = cvode_.get();
-  Check(CVodeSetErrHandlerFn(mem, &CvodeIntegrator::ErrorHandler, callback_.get()),
+  Check(CVodeSetErrHandlerFn(mem, &sundials::ErrorHandler, callback_.get()),
         "CVodeSetErrHandlerFn");
-  Check(CVodeInit(mem, reinterpret_cast<CVRhsFn>(&CvodeIntegrator::Rhs), 0.0, y_.get()),
+  Check(CVodeInit(mem, &sundials::Rhs, 0.0, y_.get()),
         "CVodeInit");
   Check(CVodeSetUserData(mem, callback_.get()), "CVodeSetUserData");
   Check(CVodeSStolerances(mem, config.rtol, config.atol), "CVodeSStolerances");
@@ -67,7 +41,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const SolverConfig& config)
   if (config.max_step > 0.0) Check(CVodeSetMaxStep(mem, config.max_step), "CVodeSetMaxStep");
   if (config.initial_step > 0.0) Check(CVodeSetInitStep(mem, config.initial_step), "CVodeSetInitStep");
   if (const int nz = system.num_zero_crossings(); nz > 0) {
-    Check(CVodeRootInit(mem, nz, &CvodeIntegrator::Roots), "CVodeRootInit");
+    Check(CVodeRootInit(mem, nz, &sundials::Roots), "CVodeRootInit");
     if (const int* dirs = system.zero_crossing_directions()) {
       std::vector<int> d(dirs, dirs + nz);
       Check(CVodeSetRootDirection(mem, d.data()), "CVodeSetRootDirection");
@@ -98,48 +72,9 @@ CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
 CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
 
 void CvodeIntegrator::Check(int flag, const char* call) const {
-  if (flag >= 0) return;
-  std::ostringstream os;
-  os << call << " failed (" << FlagName(flag) << ")";
-  if (callback_ && !callback_->last_message.empty()) os << ": " << callback_->last_message;
-  throw SolverError(t_, os.str());
-}
-
-int CvodeIntegrator::Rhs(double t, _generic_N_Vector* y, _generic_N_Vector* ydot,
-                         void* data) {
-  auto* cb = static_cast<Callback*>(data);
-  if (cb->fatal) return -1;
-  try {
-    cb->system->CalcRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    return 0;
-  } catch (const RecoverableRhsError&) {
-    cb->error = std::current_exception();
-    return 1;
-  } catch (...) {
-    cb->error = std::current_exception();
-    cb->fatal = true;
-    return -1;
-  }
-}
-
-int CvodeIntegrator::Roots(double t, _generic_N_Vector* y, double* g, void* data) {
-  auto* cb = static_cast<Callback*>(data);
-  if (cb->fatal) return -1;
-  try {
-    cb->system->CalcZeroCrossings(t, N_VGetArrayPointer(y), g);
-    return 0;
-  } catch (...) {
-    cb->error = std::current_exception();
-    cb->fatal = true;
-    return -1;
-  }
-}
-
-void CvodeIntegrator::ErrorHandler(int code, const char*, const char* function,
-                                   char* msg, void* data) {
-  if (code >= 0) return;  // warnings are not failures
-  auto* cb = static_cast<Callback*>(data);
-  cb->last_message = std::string(function) + ": " + msg;
+  static const sundials::Callback kMovedFrom;
+  if (flag < 0)
+    sundials::ThrowCallFailed(t_, call, FlagName(flag), callback_ ? *callback_ : kMovedFrom);
 }
 
 void CvodeIntegrator::Reset(double t0, const double* x0) {
@@ -161,26 +96,13 @@ void CvodeIntegrator::Reset(double t0, const double* x0) {
 }
 
 int CvodeIntegrator::WorstComponent() const {
-  N_Vector ele = N_VClone(y_.get());
-  N_Vector ewt = N_VClone(y_.get());
-  int worst = -1;
-  if (ele && ewt && CVodeGetEstLocalErrors(cvode_.get(), ele) >= 0 &&
-      CVodeGetErrWeights(cvode_.get(), ewt) >= 0) {
-    const double* e = N_VGetArrayPointer(ele);
-    const double* w = N_VGetArrayPointer(ewt);
-    double largest = -1.0;
-    for (int i = 0; i < n_; ++i) {
-      double v = std::fabs(e[i] * w[i]);
-      if (std::isnan(v)) v = INFINITY;
-      if (v > largest) {
-        largest = v;
-        worst = i;
-      }
-    }
-  }
-  if (ele) N_VDestroy(ele);
-  if (ewt) N_VDestroy(ewt);
-  return worst;
+  // Only on the way to a SolverError, so the two vectors are made here.
+  sundials::VectorPtr ele(N_VClone(y_.get()));
+  sundials::VectorPtr ewt(N_VClone(y_.get()));
+  if (!ele || !ewt || CVodeGetEstLocalErrors(cvode_.get(), ele.get()) < 0 ||
+      CVodeGetErrWeights(cvode_.get(), ewt.get()) < 0)
+    return -1;
+  return sundials::WorstComponent(N_VGetArrayPointer(ele.get()), N_VGetArrayPointer(ewt.get()), n_);
 }
 
 Advance CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
@@ -188,32 +110,14 @@ Advance CvodeIntegrator::AdvanceTo(double t_stop, double* x) {
   void* mem = cvode_.get();
   Check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
   double t_reached = t_;
-  callback_->error = nullptr;
-  callback_->fatal = false;
-  callback_->last_message.clear();
+  callback_->Clear();
   int flag = CVode(mem, t_stop, y_.get(), &t_reached, CV_NORMAL);
   if (flag < 0) {
     CVodeGetCurrentTime(mem, &t_reached);
     t_ = t_reached;
-    // What the system threw comes out unchanged, whatever flag CVODE made
-    // of it (CV_RHSFUNC_FAIL with Newton, CV_CONV_FAILURE with fixed point).
-    if (callback_->error &&
-        (callback_->fatal || flag == CV_RHSFUNC_FAIL || flag == CV_RTFUNC_FAIL)) {
-      std::exception_ptr e = callback_->error;
-      callback_->error = nullptr;
-      std::rethrow_exception(e);
-    }
-    std::ostringstream os;
-    os << "CVode failed (" << FlagName(flag) << ")";
-    if (!callback_->last_message.empty()) os << ": " << callback_->last_message;
-    if (callback_->error) {
-      try {
-        std::rethrow_exception(callback_->error);
-      } catch (const std::exception& e) {
-        os << "; last right-hand-side error: " << e.what();
-      }
-    }
-    throw SolverError(t_reached, os.str(), WorstComponent());
+    sundials::ThrowStepFailed(t_reached, "CVode", FlagName(flag),
+                              flag == CV_RHSFUNC_FAIL || flag == CV_RTFUNC_FAIL, *callback_,
+                              WorstComponent());
   }
   const double* y = N_VGetArrayPointer(y_.get());
   for (int i = 0; i < n_; ++i) x[i] = y[i];
