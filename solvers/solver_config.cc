@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "blockflow/solvers/arkode_integrator.h"
+#include "blockflow/solvers/auto_integrator.h"
 #include "blockflow/solvers/cvode_integrator.h"
 #include "blockflow/solvers/rk4_integrator.h"
 
@@ -44,6 +46,8 @@ std::unique_ptr<ContinuousSolver> MakeSolver(const SolverConfig& config,
   if (config.type == SolverConfig::Type::kOde4)
     return std::make_unique<Rk4Integrator>(system, config.h, config.max_num_steps);
   if (IsCvode(config.type)) return std::make_unique<CvodeIntegrator>(system, config);
+  if (IsArkode(config.type)) return std::make_unique<ArkodeIntegrator>(system, config);
+  if (config.type == SolverConfig::Type::kAuto) return std::make_unique<AutoIntegrator>(system, config);
   throw std::invalid_argument("solver type not available yet");
 }
 
