@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "blockflow/solvers/ode_system.h"
 #include "blockflow/solvers/solver_config.h"
@@ -157,6 +158,39 @@ TEST(RobertsonTest, LateSolutionIsQuasiSteady) {
     const double balance = 0.04 * y[0] / (1e4 * y[1] * y[2] + 3e7 * y[1] * y[1]);
     EXPECT_NEAR(balance, 1.0, 1e-3) << "t = " << t;
   }
+}
+
+TEST(RobertsonTest, AutoSwitchesToBdfEarlyAndMatchesCvRobertsDnsOutput) {
+  // ode45 alone would need some 10^4 steps per unit of time here (its
+  // step is held at the stability limit of the fast reaction, about 1e-4
+  // s) and 10^15 to reach 4e10; auto must see that in its first interval.
+  ScaledRobertson system;
+  SolverConfig config = Bdf(kRtol, 1e-8);
+  config.type = SolverConfig::Type::kAuto;
+  std::unique_ptr<ContinuousSolver> solver = MakeSolver(config, system);
+  double z[3] = {1.0, 0.0, 0.0};
+  solver->Reset(0.0, z);
+  for (const Reference& ref : kCvRobertsDns) {
+    solver->AdvanceTo(ref.t, z);
+    const std::array<double, 3> y = ScaledRobertson::Unscale(z);
+    for (int i = 0; i < 3; ++i) {
+      const double tol = 10.0 * (kRtol * std::fabs(ref.y[i]) + kAtol[i]) +
+                         5e-7 * std::fabs(ref.y[i]);
+      EXPECT_NEAR(y[i], ref.y[i], tol) << "t = " << ref.t << ", y" << i + 1;
+    }
+    EXPECT_NEAR(y[0] + y[1] + y[2], 1.0, 1e-6) << "t = " << ref.t;
+  }
+  const std::string notes = solver->notes();
+  RecordProperty("notes", notes);
+  EXPECT_EQ(notes.rfind("auto: switched to ode15s at t = ", 0), 0u) << notes;
+  EXPECT_NE(notes.find("the problem looks stiff"), std::string::npos) << notes;
+  // The switch came within the first interval (t < 0.4) and the stats add
+  // up: ode45's run and ode15s's, one restart each.
+  const SolverStats s = solver->stats();
+  EXPECT_EQ(s.restarts, 2);
+  EXPECT_GT(s.jacobian_evaluations, 0);
+  EXPECT_LT(s.steps, 5000);
+  RecordProperty("steps", std::to_string(s.steps));
 }
 
 }  // namespace
