@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
@@ -535,6 +536,49 @@ TEST(SchedulerTest, ZohLoopErrorScalesWithTolerance) {
   RecordProperty("loose_error", Sci(loose_err));
   RecordProperty("tight_error", Sci(tight_err));
 }
+
+// Every adaptive solver through the whole scheduler, restarted at each of
+// the 200 hits (the held u changes at every one), at rtol 1e-10, against
+// the exact discretisation. The states are of order 1, so rtol |x|
+// dominates the error weight wherever atol is well below 1e-10; atol 1e-12
+// keeps it so near the zeros of x1 and x2 too (with atol 1e-8, the
+// default, ode15s ends 3.7e-6 off, with 1e-10 2.3e-8).
+//
+// What is left is each method's own error, added up over 200 restarts
+// (docs/solvers.md, "Restarts and the ZOH loop"). ode15s restarts at order
+// 1 at every hit and ends 1.0e-8 off with atol 1e-12 and 9.6e-9 with
+// 1e-14, whatever the initial step (0, 1e-4 ... 1e-10 s: 9.6e-9 to
+// 1.06e-8): it is held to 1e-8 with atol 1e-14. ode23tb, of order 2, ends
+// 6.5e-8 to 1.5e-7 off with any atol <= 1e-12 and any initial step: it is
+// held to 2e-7, short of the 1e-8 of the others.
+struct ZohCase {
+  const char* solver;
+  const char* yaml;
+  double bound = 1e-8;
+};
+void PrintTo(const ZohCase& c, std::ostream* os) { *os << c.solver; }
+
+class ZohLoopTest : public ::testing::TestWithParam<ZohCase> {};
+
+TEST_P(ZohLoopTest, MatchesExactDiscretisationAtRtol1e10) {
+  RunResult run;
+  Simulate(ServoDiagram(GetParam().yaml), run);
+  const double err = ServoError(run);
+  EXPECT_LT(err, GetParam().bound) << GetParam().solver;
+  RecordProperty("max_error", Sci(err));
+}
+
+const ZohCase kZohCases[] = {
+    {"ode45", "{type: ode45, rtol: 1e-10, atol: 1e-12}"},
+    {"ode23", "{type: ode23, rtol: 1e-10, atol: 1e-12}"},
+    {"ode78", "{type: ode78, rtol: 1e-10, atol: 1e-12}"},
+    {"ode15s", "{type: ode15s, rtol: 1e-10, atol: 1e-14}"},
+    {"ode113", "{type: ode113, rtol: 1e-10, atol: 1e-12}"},
+    {"ode23tb", "{type: ode23tb, rtol: 1e-10, atol: 1e-12}", 2e-7},
+    {"auto", "{type: auto, rtol: 1e-10, atol: 1e-12}"},
+};
+INSTANTIATE_TEST_SUITE_P(Adaptive, ZohLoopTest, ::testing::ValuesIn(kZohCases),
+                         [](const auto& info) { return std::string(info.param.solver); });
 
 // ---------------------------------------------------------------------------
 // Failures.
