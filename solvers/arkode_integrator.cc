@@ -162,8 +162,9 @@ void ArkodeIntegrator::Reset(double t0, const double* x0) {
   // error controller chose it for this problem at this tolerance, and a
   // held input that changed does not change that scale. ARKODE cuts it to
   // the interval (the stop time) and rejects it if it is too long, which
-  // costs one step; its initial-step estimate costs evaluations at every
-  // restart (docs/solvers.md has both figures).
+  // costs one step. Measured (tests/solvers/arkode_test.cc): ode45 and
+  // ode78 cost 1 evaluation a restart either way, ode23 fewer with it
+  // than without restarts at all, ode23tb 0.77 instead of 2.57.
   if (stepped_ && config_.initial_step == 0.0) {
     double h_next = 0.0;
     Check(explicit_ ? ERKStepGetCurrentStep(mem, &h_next) : ARKStepGetCurrentStep(mem, &h_next),

@@ -33,11 +33,13 @@
 // sample hit. The system's zero-crossing functions go to ARKODE's
 // rootfinding (with their directions); AdvanceTo stops at a located root.
 //
-// A restart (Reset) is ERKStepReset/ARKStepReset: the memory, options and
-// counters stay. Unless config.initial_step is given, the first step after a
-// restart is the step ARKODE had planned next, so that a restart does not
-// pay for ARKODE's initial-step estimate again; ARKODE shortens it to the
-// interval. docs/solvers.md gives what a restart costs.
+// A restart (Reset) is ERKStepReset/ARKStepReset: the memory, options,
+// counters and step size stay (no initial-step estimate). Unless
+// config.initial_step is given, the step ARKODE had planned next is set as
+// the first step after the restart, which also starts its step controller
+// afresh; ARKODE shortens it to the interval. An explicit restart costs the
+// one evaluation of f(t0, x0) it cannot avoid (docs/solvers.md gives the
+// measured figures).
 #pragma once
 
 #include <memory>

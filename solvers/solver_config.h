@@ -43,11 +43,11 @@ struct SolverConfig {
 
   Type type = Type::kCvode;
   Method method = Method::kBdf;           // type cvode only
-  Iteration iteration = Iteration::kNewton;  // CVODE only; Newton uses a dense solver
+  Iteration iteration = Iteration::kNewton;  // implicit (CVODE, ode23tb); Newton uses a dense solver
   double rtol = 1e-6;
   double atol = 1e-8;
   double max_step = 0.0;       // 0: no limit
-  long max_num_steps = 100000; // per interval between major steps (CVODE and ode4)
+  long max_num_steps = 100000; // per interval between major steps (every solver)
   // kOnChange restarts the solver at a major step only when an output that
   // is held between major steps changed there (docs/semantics.md allows it);
   // kAlways restarts at every major step.

@@ -246,12 +246,16 @@ TEST(ArkodeRestartTest, AnExplicitRestartCostsAboutOneEvaluation) {
   // After a restart an explicit method must evaluate f(t0, x0) anew (the
   // held input may have changed, so the last stage of the step before,
   // which Dormand-Prince and Bogacki-Shampine reuse as the next first
-  // stage, is stale): one evaluation is the least a restart can cost. With
-  // the step ARKODE had planned as the first step after it, that is nearly
-  // all it costs; with ARKODE's initial-step estimate at every restart it
-  // cost (measured, rtol 1e-8) ode45 13.0, ode23 7.6, ode78 24.2
-  // evaluations a restart; now ode45 1.0, ode23 1.0, ode78 1.0. The bound
-  // leaves room for a rejected first step now and then.
+  // stage, is stale): one evaluation is the least a restart can cost.
+  // ERKStepReset (SUNDIALS 6.4) keeps the step size, so there is no
+  // initial-step estimate to avoid. Measured at rtol 1e-8, 500 intervals,
+  // evaluations without restarts / with 499:
+  //   ode45 4059 / 4558 (1.00 a restart), ode78 8698 / 9197 (1.00), with
+  //   or without the planned step passed as the first;
+  //   ode23 15616 / 16115 (1.00) without it, 15616 / 12947 (-5.35) with it:
+  //   a fresh start from the planned step lands on the hits more cheaply
+  //   than the controller's history does.
+  // The bound leaves room for a rejected first step now and then.
   for (const Method& m : kMethods) {
     if (m.type == Type::kOde23tb) continue;
     const double cost = EvaluationsPerRestart(Config(m, 1e-8), 1e-5);
@@ -263,7 +267,10 @@ TEST(ArkodeRestartTest, AnExplicitRestartCostsAboutOneEvaluation) {
 
 TEST(ArkodeRestartTest, AnImplicitRestartCostsAFewEvaluations) {
   // ode23tb: its first stage is explicit (f(t0, x0) anew, as above), and
-  // the Newton iteration's matrix is re-made after a restart.
+  // the Newton matrix may be re-made after a restart. Measured at rtol
+  // 1e-6, evaluations without restarts / with 499: Newton 12269 / 12655
+  // (0.77 a restart; 2.57 without the planned step as the first), fixed
+  // point 15120 / 14521 (-1.20; 1.00 without).
   for (const Method& m : kMethods) {
     if (m.type != Type::kOde23tb) continue;
     // Order 2 at rtol 1e-6 over 10 s: some 1e-4 of global error.
