@@ -18,6 +18,11 @@
 #include "blockflow/blocks/sources/ramp.h"
 #include "blockflow/blocks/quadrotor/rotors.h"
 #include "blockflow/blocks/nonlinear/saturation.h"
+#include "blockflow/blocks/nonlinear/dead_zone.h"
+#include "blockflow/blocks/nonlinear/hit_crossing.h"
+#include "blockflow/blocks/nonlinear/relay.h"
+#include "blockflow/blocks/nonlinear/sign.h"
+#include "blockflow/blocks/nonlinear/switch.h"
 #include "blockflow/blocks/math/selector.h"
 #include "blockflow/blocks/quadrotor/shaping_filter.h"
 #include "blockflow/blocks/sources/sine.h"
@@ -52,6 +57,12 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Ramp::Describe(), &Ramp::Make);
   registry.Register(Rotors::Describe(), &Rotors::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
+  registry.Register(SignOrAbs::DescribeSign(), &SignOrAbs::MakeSign);
+  registry.Register(SignOrAbs::DescribeAbs(), &SignOrAbs::MakeAbs);
+  registry.Register(DeadZone::Describe(), &DeadZone::Make);
+  registry.Register(Relay::Describe(), &Relay::Make);
+  registry.Register(Switch::Describe(), &Switch::Make);
+  registry.Register(HitCrossing::Describe(), &HitCrossing::Make);
   registry.Register(Selector::Describe(), &Selector::Make);
   registry.Register(ShapingFilter::Describe(), &ShapingFilter::Make);
   registry.Register(Sine::Describe(), &Sine::Make);

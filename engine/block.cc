@@ -57,6 +57,21 @@ void Block::CalcDiscreteUpdate(const BlockContext& c, double* xd_next,
             xd_next);
 }
 
+void Block::CalcZeroCrossings(const BlockContext&, double* g) const {
+  std::fill(g, g + num_zero_crossings(), 1.0);
+}
+
+void Block::UpdateModes(const BlockContext&, const int*, double*, double*) const {}
+
+void Block::DeclareZeroCrossings(std::vector<int> directions, int num_modes, bool located) {
+  for (int d : directions)
+    if (d < -1 || d > 1) throw std::logic_error("a zero-crossing direction is -1, 0 or +1");
+  if (num_modes < 0) throw std::logic_error("num_modes must be >= 0");
+  decl_->zc_directions = std::move(directions);
+  decl_->num_modes = num_modes;
+  decl_->zc_located = located;
+}
+
 namespace {
 void FillInitial(const BlockContext& c, int param, int param_size, int n,
                  double* out) {

@@ -11,6 +11,8 @@
 //   CalcOutput(c, port, y)        y = g(t, x, xd, u, p)      for one port
 //   CalcDerivatives(c, xdot)      xdot = f(t, x, u, p)       continuous
 //   CalcDiscreteUpdate(c, xd+)    xd+ = h(t, xd, u, p)       at a hit
+//   CalcZeroCrossings(c, g)       g(t, x, u, p, mode)        zero crossings
+//   UpdateModes(c, crossed, ...)  mode+, x+                  at a crossing
 //
 // Because blocks are immutable, two simulations of one diagram (two threads
 // of a tuner) share the blocks and each owns a Context.
@@ -70,9 +72,9 @@ class BlockContext {
  public:
   BlockContext(double time, const double* const* inputs, const double* x,
                const double* xd, const double* const* params,
-               const AbstractState* abstract)
+               const AbstractState* abstract, const double* mode = nullptr)
       : time_(time), inputs_(inputs), x_(x), xd_(xd), params_(params),
-        abstract_(abstract) {}
+        abstract_(abstract), mode_(mode) {}
 
   // The engine moves a view to another time and state vector (a solver
   // evaluation) without rebuilding it.
@@ -91,6 +93,8 @@ class BlockContext {
   const double* parameter(int index) const { return params_[index]; }
   double scalar_parameter(int index) const { return params_[index][0]; }
   const AbstractState* abstract_state() const { return abstract_; }
+  // The block's modes (num_modes()), which change only in UpdateModes.
+  const double* mode() const { return mode_; }
 
  private:
   double time_;
@@ -99,6 +103,7 @@ class BlockContext {
   const double* xd_;
   const double* const* params_;
   const AbstractState* abstract_;
+  const double* mode_;
 };
 
 class Block {
@@ -159,6 +164,29 @@ class Block {
     return nullptr;
   }
 
+  // Zero crossings (docs/semantics.md, "Zero crossings and modes"). A block
+  // with a discontinuity declares functions g of its inputs, state and
+  // modes whose sign changes where the discontinuity lies, and modes that
+  // select its branch. Between two crossings the modes are frozen, so that
+  // what the solver integrates is smooth; at a crossing the engine calls
+  // UpdateModes and restarts the solver.
+  int num_zero_crossings() const { return static_cast<int>(decl_->zc_directions.size()); }
+  // Per function: +1 only rising crossings count, -1 falling, 0 both.
+  const std::vector<int>& zero_crossing_directions() const { return decl_->zc_directions; }
+  int num_modes() const { return decl_->num_modes; }
+  // False when the block was built with `zero_crossing: false`: its
+  // crossings are then found at the ends of solver intervals, not located.
+  bool zero_crossing_located() const { return decl_->zc_located; }
+
+  // The functions' values into g (num_zero_crossings()).
+  virtual void CalcZeroCrossings(const BlockContext& c, double* g) const;
+  // Sets the modes (and may change the block's continuous state x, a reset).
+  // `crossed` has one entry per function: +1 it rose through zero, -1 it
+  // fell, 0 it did not cross; it is nullptr once at t = 0, after the first
+  // outputs, to set the modes from the signals.
+  virtual void UpdateModes(const BlockContext& c, const int* crossed, double* mode,
+                           double* x) const;
+
  protected:
   Block(std::string name, std::string type_name);
 
@@ -174,6 +202,9 @@ class Block {
   void DeclareSampleTime(SampleTime sample_time) { decl_->sample_time = sample_time; }
   // The output depends on time itself (see time_varying()).
   void DeclareTimeVarying() { decl_->time_varying = true; }
+  // Zero-crossing functions, one direction (+1, -1, 0) each, and modes;
+  // `located` false finds crossings at interval ends only.
+  void DeclareZeroCrossings(std::vector<int> directions, int num_modes, bool located = true);
   // A numeric parameter that lives in the context, so that a run may
   // override it without rebuilding the diagram. Returns its index.
   //
@@ -220,6 +251,9 @@ class Block {
     int discrete_initial_parameter = -1;
     SampleTime sample_time = SampleTime::Inherited();
     bool time_varying = false;
+    std::vector<int> zc_directions;
+    int num_modes = 0;
+    bool zc_located = true;
   };
   std::unique_ptr<Declarations> decl_;
 };

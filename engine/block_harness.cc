@@ -76,7 +76,35 @@ std::vector<double> BlockHarness::Output(const std::string& port) {
   return Output(p);
 }
 
+void BlockHarness::RefreshModes() {
+  if (modes_frozen_ || block().num_modes() == 0) return;
+  std::vector<double> x = ContinuousState();
+  block().UpdateModes(context_->ViewOf(index_), nullptr,
+                      context_->modes().data() + context_->mode_offset(index_), x.data());
+}
+
+std::vector<double> BlockHarness::ZeroCrossings() {
+  std::vector<double> g(block().num_zero_crossings());
+  block().CalcZeroCrossings(context_->ViewOf(index_), g.data());
+  return g;
+}
+
+void BlockHarness::Cross(const std::vector<int>& crossed) {
+  if (static_cast<int>(crossed.size()) != block().num_zero_crossings())
+    throw std::invalid_argument("Cross: one entry per zero-crossing function");
+  modes_frozen_ = true;
+  double* x = context_->continuous_state().data() + diagram_->layout(index_).x_offset;
+  block().UpdateModes(context_->ViewOf(index_), crossed.data(),
+                      context_->modes().data() + context_->mode_offset(index_), x);
+}
+
+std::vector<double> BlockHarness::Modes() const {
+  const double* m = context_->modes().data() + context_->mode_offset(index_);
+  return {m, m + block().num_modes()};
+}
+
 std::vector<double> BlockHarness::Output(int port) {
+  RefreshModes();
   std::vector<double> y(block().output(port).width);
   block().CalcOutput(context_->ViewOf(index_), port, y.data());
   std::copy(y.begin(), y.end(), context_->mutable_output({index_, port}));
@@ -84,6 +112,7 @@ std::vector<double> BlockHarness::Output(int port) {
 }
 
 std::vector<double> BlockHarness::Derivatives() {
+  RefreshModes();
   std::vector<double> xdot(block().num_continuous_states());
   block().CalcDerivatives(context_->ViewOf(index_), xdot.data());
   return xdot;

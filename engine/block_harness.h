@@ -39,10 +39,21 @@ class BlockHarness {
   // The next discrete state; with `apply`, it also becomes the current one.
   std::vector<double> DiscreteUpdate(bool apply = false);
 
+  // Modes (Block::UpdateModes). Unless FreezeModes() was called, Output()
+  // and Derivatives() first set the modes from the inputs as a run does at
+  // t = 0 (the state is left as set). Cross() hands the block a crossing
+  // (+1, -1, 0 per function) as the simulator does, state changes kept.
+  std::vector<double> ZeroCrossings();
+  void Cross(const std::vector<int>& crossed);
+  std::vector<double> Modes() const;
+  void FreezeModes() { modes_frozen_ = true; }
+
  private:
   std::unique_ptr<Diagram> diagram_;
   std::unique_ptr<Context> context_;
   int index_ = 0;
+  bool modes_frozen_ = false;
+  void RefreshModes();
 };
 
 }  // namespace blockflow

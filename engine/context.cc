@@ -12,6 +12,13 @@ Context::Context(const Diagram& diagram) : diagram_(&diagram) {
   outputs_.assign(diagram.output_buffer_size(), 0.0);
   params_.assign(diagram.num_parameter_values(), 0.0);
   abstract_.resize(nb);
+  mode_offsets_.assign(nb, 0);
+  int modes = 0;
+  for (int b = 0; b < nb; ++b) {
+    mode_offsets_[b] = modes;
+    modes += diagram.block(b).num_modes();
+  }
+  modes_.assign(modes, 0.0);
 
   for (int b = 0; b < nb; ++b) {
     const Block& block = diagram.block(b);
@@ -75,6 +82,7 @@ void Context::ResetParameters() {
 
 void Context::ResetState() {
   time_ = 0.0;
+  std::fill(modes_.begin(), modes_.end(), 0.0);
   for (int b = 0; b < diagram_->num_blocks(); ++b) {
     const BlockLayout& l = diagram_->layout(b);
     diagram_->block(b).SetInitialState(ViewOf(b), x_.data() + l.x_offset,

@@ -31,6 +31,10 @@ class Context {
   const std::vector<double>& continuous_state() const { return x_; }
   std::vector<double>& discrete_state() { return xd_; }
   const std::vector<double>& discrete_state() const { return xd_; }
+  // Every block's modes (Block::num_modes()), block b's at mode_offset(b).
+  std::vector<double>& modes() { return modes_; }
+  const std::vector<double>& modes() const { return modes_; }
+  int mode_offset(int b) const { return mode_offsets_[b]; }
 
   // The current value of an output port (width of the port).
   const double* output(PortRef port) const {
@@ -57,7 +61,7 @@ class Context {
   void ResetParameters();
 
   // Sets time to 0 and every state to its initial value, from the current
-  // parameters.
+  // parameters; modes to 0 (the simulator sets them from the signals).
   void ResetState();
 
   // A view for block `b`'s Calc methods at time t, with continuous states
@@ -67,7 +71,7 @@ class Context {
     return BlockContext(t, input_ptrs_.data() + l.input_begin,
                         x_base + l.x_offset, xd_.data() + l.xd_offset,
                         param_ptrs_.data() + l.param_begin,
-                        abstract_[b].get());
+                        abstract_[b].get(), modes_.data() + mode_offsets_[b]);
   }
   BlockContext ViewOf(int b) const { return ViewOf(b, time_, x_.data()); }
 
@@ -78,6 +82,8 @@ class Context {
   double time_ = 0.0;
   std::vector<double> x_;
   std::vector<double> xd_;
+  std::vector<double> modes_;
+  std::vector<int> mode_offsets_;
   std::vector<double> outputs_;
   std::vector<double> params_;
   std::vector<const double*> input_ptrs_;

@@ -155,4 +155,16 @@ ParamSpec SampleTimeParam(std::string default_value, std::string doc) {
                              : std::move(doc)};
 }
 
+ParamSpec ZeroCrossingParam() {
+  return {.name = "zero_crossing",
+          .type = ParamType::kBool,
+          .default_value = "true",
+          .doc = "locate the block's discontinuities in time (false: find them at the ends of solver "
+                 "intervals only)"};
+}
+
+bool ZeroCrossingLocated(const BlockArgs& args) {
+  return args.Has("zero_crossing") ? args.Bool("zero_crossing") : true;
+}
+
 }  // namespace blockflow

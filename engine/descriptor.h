@@ -114,5 +114,10 @@ using BlockFactory = std::function<std::unique_ptr<Block>(const BlockArgs&)>;
 
 // Common parameter specs, so that every block spells them alike.
 ParamSpec SampleTimeParam(std::string default_value, std::string doc = "");
+// `zero_crossing: false` turns a block's zero-crossing location off (its
+// crossings are then found at the ends of solver intervals only).
+ParamSpec ZeroCrossingParam();
+// Its value in args (true when not given).
+bool ZeroCrossingLocated(const BlockArgs& args);
 
 }  // namespace blockflow

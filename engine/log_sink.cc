@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -162,6 +163,19 @@ std::vector<double> MemorySink::Column(size_t column) const {
   std::vector<double> out(times_.size());
   for (size_t r = 0; r < times_.size(); ++r) out[r] = value(r, column);
   return out;
+}
+
+EventCsv::EventCsv() : text_("t,block,function,direction\n") {}
+
+void EventCsv::Event(double t, const std::string& block, int function, int direction) {
+  char number[32];
+  std::snprintf(number, sizeof number, "%.17g", t);
+  // Block ids are identifiers (docs/format.md): no comma or quote to escape.
+  text_ += number;
+  text_ += ',';
+  text_ += block;
+  text_ += ',' + std::to_string(function) + ',' + (direction > 0 ? "1" : "-1") + '\n';
+  ++count_;
 }
 
 }  // namespace blockflow

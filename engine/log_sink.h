@@ -99,4 +99,50 @@ class MemorySink final : public LogSink {
   std::string failure_;
 };
 
+// Receives the zero crossings of a run (Simulator::SetEventLog), as they happen.
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  // Block `block`'s function `function` crossed zero at t, rising (+1) or
+  // falling (-1).
+  virtual void Event(double t, const std::string& block, int function, int direction) = 0;
+};
+
+// Zero-crossing events as CSV text, "t,block,function,direction" then one
+// line an event (t with 17 significant digits), kept in memory for the
+// caller to write (WriteFileAtomically) when the run ends, failed or not.
+class EventCsv final : public EventSink {
+ public:
+  EventCsv();
+  void Event(double t, const std::string& block, int function, int direction) override;
+  const std::string& text() const { return text_; }
+  long count() const { return count_; }
+
+ private:
+  std::string text_;
+  long count_ = 0;
+};
+
+// Passes every row to two sinks.
+class TeeSink final : public LogSink {
+ public:
+  TeeSink(LogSink& a, LogSink& b) : a_(a), b_(b) {}
+  void Begin(const std::vector<std::string>& columns) override {
+    a_.Begin(columns);
+    b_.Begin(columns);
+  }
+  void Record(double t, const double* values, int n) override {
+    a_.Record(t, values, n);
+    b_.Record(t, values, n);
+  }
+  void Finish(std::string_view failure) override {
+    a_.Finish(failure);
+    b_.Finish(failure);
+  }
+
+ private:
+  LogSink& a_;
+  LogSink& b_;
+};
+
 }  // namespace blockflow

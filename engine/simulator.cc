@@ -8,6 +8,7 @@
 
 #include "blockflow/engine/files.h"
 #include "blockflow/engine/interrupt.h"
+#include "blockflow/solvers/step_crossings.h"
 
 namespace blockflow {
 
@@ -42,8 +43,9 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
     // round step that gives between 500 and 5000 rows.
     options_.log_dt = std::pow(10.0, std::floor(std::log10(options_.t_end / 500.0)));
   }
-  if (diagram.num_continuous_states() > 0) solver_ = MakeSolver(options_.solver, *this);
   BuildCalls();
+  BuildZeroCrossings();
+  if (diagram.num_continuous_states() > 0) solver_ = MakeSolver(options_.solver, *this);
   xd_scratch_.assign(diagram.num_discrete_states(), 0.0);
   int held_size = 0;
   for (const PortRef& p : diagram.sorted_outputs()) {
@@ -142,17 +144,18 @@ void Simulator::Initialize() {
   if (sink_) sink_->Begin(LogColumns());
   initialized_ = true;
   try {
-    ComputeOutputs(0.0, /* initial = */ true);
+      ComputeOutputs(0.0, Pass::kInitial);
+    InitializeModes();
   } catch (const std::exception& e) {
     Fail(0.0, current_block_, e.what());
   }
 }
 
-void Simulator::ComputeOutputs(double t, bool initial) {
+void Simulator::ComputeOutputs(double t, Pass pass) {
   const double* x = context_->continuous_state().data();
   eval_time_ = t;
-  for (Call& call : major_calls_) {
-    if (!initial) {
+  for (Call& call : pass == Pass::kEvent ? continuous_calls_ : major_calls_) {
+    if (pass == Pass::kMajor) {
       if (call.eval_class == EvalClass::kConstant) continue;
       if (call.eval_class == EvalClass::kDiscrete && !rate_hit_[call.rate]) continue;
     }
@@ -273,8 +276,17 @@ bool Simulator::StepOnce() {
   const bool log_now = options_.log_dt == 0.0 || on_log_grid || last;
   eval_time_ = t;
   try {
-    // 1. Outputs in sorted order.
-    ComputeOutputs(t, /* initial = */ false);
+    // 1. Outputs in sorted order; the crossings that the step's new held
+    // values (or an interval whose crossings are not located) make.
+    ComputeOutputs(t, Pass::kMajor);
+    bool modes_changed = false;
+    if (!g_ref_.empty()) {
+      EvaluateZeroCrossings(t, c.continuous_state().data(), g_now_.data());
+      if (Compare(g_ref_.data(), g_now_.data(), /* located_too = */ true))
+        modes_changed = Settle(t, Pass::kMajor);
+      else
+        std::copy(g_now_.begin(), g_now_.end(), g_ref_.begin());
+    }
     CheckFinite(t);
 
     // 2. Log.
@@ -320,13 +332,13 @@ bool Simulator::StepOnce() {
     const double t_next = NextMajorTime();
     if (solver_) {
       double* x = c.continuous_state().data();
-      const bool changed = HeldOutputsChanged();
+      const bool changed = HeldOutputsChanged() || modes_changed;
       if (!solver_started_ || changed ||
           options_.solver.restart == SolverConfig::Restart::kAlways) {
         solver_->Reset(t, x);
         solver_started_ = true;
       }
-      solver_->AdvanceTo(t_next, x);
+      Integrate(t, t_next, x);
       CheckFinite(t_next);
     }
     t_major_ = t_next;
@@ -358,7 +370,176 @@ void Simulator::Run() {
 }
 
 SolverStats Simulator::solver_stats() const {
-  return solver_ ? solver_->stats() : SolverStats{};
+  SolverStats s = solver_ ? solver_->stats() : SolverStats{};
+  s.zero_crossings = events_handled_;
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// Zero crossings.
+
+void Simulator::BuildZeroCrossings() {
+  const bool all_off = options_.solver.zero_crossing == SolverConfig::ZeroCrossing::kOff;
+  std::vector<char> seen(diagram_.num_blocks(), 0);
+  int offset = 0;
+  for (const Call& call : major_calls_) {
+    if (call.eval_class == EvalClass::kContinuous) continuous_calls_.push_back(call);
+    const int b = call.block_index;
+    const Block& block = *call.block;
+    if (seen[b] || block.num_zero_crossings() == 0) continue;
+    seen[b] = 1;
+    const int n = block.num_zero_crossings();
+    const bool located = !all_off && block.zero_crossing_located() &&
+                         call.eval_class == EvalClass::kContinuous;
+    zc_blocks_.push_back({b, offset, n, located});
+    for (int i = 0; i < n; ++i) {
+      zc_of_g_.push_back(static_cast<int>(zc_blocks_.size()) - 1);
+      g_directions_.push_back(block.zero_crossing_directions()[i]);
+      if (located) {
+        located_.push_back(offset + i);
+        located_directions_.push_back(block.zero_crossing_directions()[i]);
+      }
+    }
+    offset += n;
+  }
+  // Blocks without outputs (none declare crossings today) would be missed:
+  // every block with functions has at least one output port.
+  g_ref_.assign(offset, 0.0);
+  g_now_.assign(offset, 0.0);
+  g_solver_.assign(offset, 0.0);
+  crossed_.assign(offset, 0);
+  crossed_at_t_.assign(offset, 0);
+  handled_.assign(zc_blocks_.size(), 0);
+}
+
+void Simulator::EvaluateZeroCrossings(double t, const double* x, double* g) {
+  Context& c = *context_;
+  for (const ZcBlock& z : zc_blocks_) {
+    current_block_ = z.block;
+    BlockContext view = c.ViewOf(z.block, t, x);
+    diagram_.block(z.block).CalcZeroCrossings(view, g + z.g_offset);
+  }
+  current_block_ = -1;
+}
+
+void Simulator::CalcZeroCrossings(double t, const double* x, double* g) {
+  // The solver's x is not the context's: the continuous outputs are
+  // computed from it first, as in an evaluation of the right-hand side.
+  eval_time_ = t;
+  for (Call& call : continuous_calls_) {
+    current_block_ = call.block_index;
+    call.view.Rebind(t, x + call.x_offset);
+    call.block->CalcOutput(call.view, call.port, call.y);
+  }
+  EvaluateZeroCrossings(t, x, g_solver_.data());
+  for (size_t i = 0; i < located_.size(); ++i) g[i] = g_solver_[located_[i]];
+}
+
+void Simulator::InitializeModes() {
+  if (zc_blocks_.empty()) return;
+  Context& c = *context_;
+  double* x = c.continuous_state().data();
+  for (const ZcBlock& z : zc_blocks_) {
+    current_block_ = z.block;
+    const Block& block = diagram_.block(z.block);
+    block.UpdateModes(c.ViewOf(z.block), nullptr, c.modes().data() + c.mode_offset(z.block),
+                      x + diagram_.layout(z.block).x_offset);
+  }
+  current_block_ = -1;
+  // What the modes (an external initial condition) change.
+  ComputeOutputs(0.0, Pass::kInitial);
+  EvaluateZeroCrossings(0.0, x, g_ref_.data());
+  consecutive_ = 0;
+  last_event_time_ = 0.0;
+}
+
+bool Simulator::Compare(const double* before, const double* after, bool located_too) {
+  bool any = false;
+  for (size_t i = 0; i < crossed_.size(); ++i) {
+    const ZcBlock& z = zc_blocks_[zc_of_g_[i]];
+    crossed_[i] = 0;
+    if ((z.located && !located_too) || handled_[zc_of_g_[i]]) continue;
+    // A function that starts at zero (it was just crossed) has not crossed
+    // again until it changes sign.
+    if (before[i] == 0.0) continue;
+    crossed_[i] = CrossingDirection(before[i], after[i], g_directions_[i]);
+    any = any || crossed_[i] != 0;
+  }
+  return any;
+}
+
+bool Simulator::Settle(double t, Pass pass) {
+  Context& c = *context_;
+  double* x = c.continuous_state().data();
+  const double tolerance = 1e-12 * std::max(1.0, std::fabs(t));
+  const long limit = options_.solver.max_consecutive_crossings;
+  bool changed = false;
+  std::fill(handled_.begin(), handled_.end(), 0);
+  std::fill(crossed_at_t_.begin(), crossed_at_t_.end(), 0);
+  while (true) {
+    int last_block = -1;
+    for (size_t i = 0; i < crossed_.size(); ++i)
+      if (crossed_[i] != 0) crossed_at_t_[i] = crossed_[i];
+    for (size_t k = 0; k < zc_blocks_.size(); ++k) {
+      const ZcBlock& z = zc_blocks_[k];
+      const int* crossed = crossed_.data() + z.g_offset;
+      if (std::all_of(crossed, crossed + z.g_size, [](int d) { return d == 0; })) continue;
+      handled_[k] = 1;
+      last_block = z.block;
+      current_block_ = z.block;
+      const Block& block = diagram_.block(z.block);
+      block.UpdateModes(c.ViewOf(z.block, t, x), crossed, c.modes().data() + c.mode_offset(z.block),
+                        x + diagram_.layout(z.block).x_offset);
+      ++events_handled_;
+      if (events_)
+        for (int i = 0; i < z.g_size; ++i)
+          if (crossed[i] != 0) events_->Event(t, block.name(), i, crossed[i]);
+    }
+    current_block_ = -1;
+    if (last_block < 0) break;
+    changed = true;
+    consecutive_ = std::fabs(t - last_event_time_) <= tolerance ? consecutive_ + 1 : 1;
+    last_event_time_ = t;
+    if (consecutive_ > limit)
+      Fail(t, last_block,
+           "more than max_consecutive_crossings = " + std::to_string(limit) +
+               " zero crossings in a row at one time (the signal chatters, or the model is Zeno: "
+               "its events come ever closer); solver option max_consecutive_crossings raises the limit, "
+               "zero_crossing: false on the block stops locating them");
+    // What the new modes change, and the crossings that makes.
+    std::copy(g_now_.begin(), g_now_.end(), g_ref_.begin());
+    ComputeOutputs(t, pass);
+    EvaluateZeroCrossings(t, x, g_now_.data());
+    Compare(g_ref_.data(), g_now_.data(), /* located_too = */ true);
+    std::fill(handled_.begin(), handled_.end(), 0);
+  }
+  // The reference for the next interval: where the functions are now; a
+  // function just crossed that rounding left on its old side counts as zero.
+  std::copy(g_now_.begin(), g_now_.end(), g_ref_.begin());
+  for (size_t i = 0; i < g_ref_.size(); ++i)
+    if ((crossed_at_t_[i] > 0 && g_ref_[i] < 0.0) || (crossed_at_t_[i] < 0 && g_ref_[i] > 0.0)) g_ref_[i] = 0.0;
+  return changed;
+}
+
+Advance Simulator::Integrate(double t, double t_next, double* x) {
+  Advance a = solver_->AdvanceTo(t_next, x);
+  while (a.crossing && !g_ref_.empty()) {
+    const double te = a.t;
+    context_->set_time(te);
+    ComputeOutputs(te, Pass::kEvent);
+    EvaluateZeroCrossings(te, x, g_now_.data());
+    // The located crossings, as the solver found them; the others by sign.
+    Compare(g_ref_.data(), g_now_.data(), /* located_too = */ false);
+    const int* found = solver_->crossings();
+    for (size_t i = 0; i < located_.size(); ++i) crossed_[located_[i]] = found[i];
+    Settle(te, Pass::kEvent);
+    CheckFinite(te);
+    solver_->Reset(te, x);
+    if (te >= t_next) break;
+    a = solver_->AdvanceTo(t_next, x);
+  }
+  (void)t;
+  return a;
 }
 
 }  // namespace blockflow

@@ -22,6 +22,17 @@
 // Before the first major step every output is computed once at t = 0, so
 // that a discrete block whose first hit comes later holds a defined value.
 //
+// Zero crossings (docs/semantics.md, "Zero crossings and modes"): the
+// functions of blocks computed at every solver evaluation are located by
+// the solver; at a crossing the run stops at its time t*, computes the
+// continuous outputs there, lets each block whose function crossed update
+// its modes (and reset its state), settles what that changes (a function
+// of another block that jumps across zero there crossed too), records the
+// event and restarts the solver at t*. The other functions (of blocks
+// built with `zero_crossing: false`, or fed by held signals) are compared
+// at the major steps. More than max_consecutive_crossings crossings at one
+// time stop the run naming the block.
+//
 // Failures: an exception from a block, a solver failure, or an output or
 // state that is not finite stops the run with a SimulationError that names
 // the simulated time and the block (for a solver failure, the block whose
@@ -75,6 +86,8 @@ class Simulator final : private OdeSystem {
   // Signals to log, and where; set before Initialize(). The sink must
   // outlive the run.
   void SetLog(std::vector<PortRef> signals, LogSink* sink);
+  // Where zero-crossing events go (none by default); set before Initialize().
+  void SetEventLog(EventSink* events) { events_ = events; }
   // "block.port[i]" names of the logged columns.
   std::vector<std::string> LogColumns() const;
 
@@ -90,13 +103,31 @@ class Simulator final : private OdeSystem {
 
   double time() const { return t_major_; }
   long num_major_steps() const { return major_steps_; }
+  // The solver's statistics; zero_crossings counts every event handled
+  // (located or found at a major step).
   SolverStats solver_stats() const;
+  std::string solver_notes() const { return solver_ ? solver_->notes() : std::string(); }
 
  private:
   int size() const override;
   void CalcRhs(double t, const double* x, double* xdot) override;
+  int num_zero_crossings() const override { return static_cast<int>(located_.size()); }
+  const int* zero_crossing_directions() const override { return located_directions_.data(); }
+  void CalcZeroCrossings(double t, const double* x, double* g) override;
 
-  void ComputeOutputs(double t, bool initial);
+  enum class Pass { kInitial, kMajor, kEvent };
+  void ComputeOutputs(double t, Pass pass);
+  // Zero crossings.
+  void BuildZeroCrossings();
+  void EvaluateZeroCrossings(double t, const double* x, double* g);
+  void InitializeModes();
+  // Handles the crossings in crossed_ at t, and those they cause; true
+  // when a block's modes or state may have changed.
+  bool Settle(double t, Pass pass);
+  // Marks in crossed_ the functions (of blocks not in `skip`) whose sign
+  // changed from `before` to `after`; true when one did.
+  bool Compare(const double* before, const double* after, bool located_too);
+  Advance Integrate(double t, double t_next, double* x);
   void CheckFinite(double t);
   double NextMajorTime() const;
   // Compares the held (discrete, inherited) outputs with their values at the
@@ -140,6 +171,27 @@ class Simulator final : private OdeSystem {
   std::vector<int> rhs_x_offsets_;
   std::vector<int> rhs_blocks_;
   std::unique_ptr<ContinuousSolver> solver_;
+
+  // Zero crossings: the blocks that declare them, in sorted order.
+  struct ZcBlock {
+    int block;
+    int g_offset, g_size;  // into g_ref_
+    bool located;          // the solver locates its functions
+  };
+  std::vector<ZcBlock> zc_blocks_;
+  std::vector<int> zc_of_g_;              // per function: index into zc_blocks_
+  std::vector<int> g_directions_;         // per function
+  std::vector<int> located_;              // the located functions (indices into g_ref_)
+  std::vector<int> located_directions_;
+  std::vector<double> g_ref_, g_now_, g_solver_;
+  std::vector<int> crossed_;
+  std::vector<int> crossed_at_t_;         // what crossed at the time Settle handles
+  std::vector<char> handled_;             // per zc block, in one round of Settle
+  std::vector<Call> continuous_calls_;    // the continuous outputs, in sorted order
+  EventSink* events_ = nullptr;
+  long events_handled_ = 0;
+  long consecutive_ = 0;                  // crossings in a row at one time
+  double last_event_time_ = 0.0;
 
   std::vector<PortRef> log_signals_;
   LogSink* sink_ = nullptr;

@@ -84,6 +84,28 @@ const std::vector<SolverOption>& SolverOptions() {
   return options;
 }
 
+const std::vector<SolverDescription>& SolverDescriptions() {
+  // In the order of the type option's choices.
+  static const std::vector<SolverDescription> solvers = {
+      {"auto", "variable", "explicit", "ode45, switching to ode15s when the problem proves stiff",
+       "ARKODE, CVODE"},
+      {"ode45", "variable", "explicit", "Dormand-Prince 5(4)", "ARKODE ERKStep"},
+      {"ode23", "variable", "explicit", "Bogacki-Shampine 3(2)", "ARKODE ERKStep"},
+      {"ode78", "variable", "explicit", "Fehlberg 8(7), 13 stages", "ARKODE ERKStep"},
+      {"ode15s", "variable", "implicit", "BDF, orders 1-5 (Newton, dense)", "CVODE"},
+      {"ode113", "variable", "implicit", "Adams-Moulton, orders 1-12", "CVODE"},
+      {"ode23tb", "variable", "implicit", "TR-BDF2 (ESDIRK, 3 stages, order 2)", "ARKODE ARKStep"},
+      {"cvode", "variable", "implicit", "CVODE with `method` (bdf or adams)", "CVODE"},
+      {"ode1", "fixed", "explicit", "Euler, order 1", "blockflow (table)"},
+      {"ode2", "fixed", "explicit", "Heun, order 2", "blockflow (ARKODE table)"},
+      {"ode3", "fixed", "explicit", "Bogacki-Shampine, order 3", "blockflow (ARKODE table)"},
+      {"ode4", "fixed", "explicit", "classical Runge-Kutta, order 4", "blockflow"},
+      {"ode5", "fixed", "explicit", "Dormand-Prince, order 5", "blockflow (ARKODE table)"},
+      {"ode8", "fixed", "explicit", "Fehlberg, order 8", "blockflow (ARKODE table)"},
+  };
+  return solvers;
+}
+
 const SolverOption* FindSolverOption(const std::string& name) {
   for (const SolverOption& o : SolverOptions())
     if (o.name == name) return &o;

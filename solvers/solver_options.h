@@ -34,6 +34,16 @@ struct SolverOption {
   std::function<void(SolverConfig&, double)> set_number;
 };
 
+// A solver by its `type` name, for `blockflow solvers` and the docs.
+struct SolverDescription {
+  std::string name;     // "ode45"
+  std::string step;     // "variable" or "fixed"
+  std::string kind;     // "explicit" or "implicit"
+  std::string method;   // "Dormand-Prince 5(4)"
+  std::string library;  // "ARKODE ERKStep", "CVODE", "blockflow"
+};
+const std::vector<SolverDescription>& SolverDescriptions();
+
 // Every option, in the order the docs list them.
 const std::vector<SolverOption>& SolverOptions();
 // The option of that name, or nullptr.

@@ -1,5 +1,7 @@
 #include "blockflow/blocks/nonlinear/saturation.h"
 
+#include "blockflow/blocks/nonlinear/dead_zone.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -20,7 +22,7 @@ const ParamSpec kUpper{.name = "upper",
 }  // namespace
 
 Saturation::Saturation(std::string name, std::vector<double> lower, std::vector<double> upper,
-                       int width)
+                       int width, bool locate_crossings)
     : Block(std::move(name), "saturation"), width_(width) {
   lower_ = DeclareParameter(kLower, std::move(lower), width);
   upper_ = DeclareParameter(kUpper, std::move(upper), width);
@@ -30,6 +32,7 @@ Saturation::Saturation(std::string name, std::vector<double> lower, std::vector<
                     "is above upper in channel " + std::to_string(i));
   const int u = DeclareInputPort("u", width);
   DeclareOutputPort("y", width, {u});
+  DeclareZeroCrossings(std::vector<int>(2 * width, 0), width, locate_crossings);
 }
 
 BlockDescriptor Saturation::Describe() {
@@ -41,6 +44,7 @@ BlockDescriptor Saturation::Describe() {
   d.params = {
       kLower,
       kUpper,
+      ZeroCrossingParam(),
   };
   d.inputs = {{.name = "u", .width = "width"}};
   d.outputs = {{.name = "y", .width = "width", .doc = "the limited signal"}};
@@ -49,16 +53,41 @@ BlockDescriptor Saturation::Describe() {
 
 std::unique_ptr<Block> Saturation::Make(const BlockArgs& args) {
   return std::make_unique<Saturation>(args.id(), args.Channels(kLower.name),
-                                      args.Channels(kUpper.name), args.width());
+                                      args.Channels(kUpper.name), args.width(), ZeroCrossingLocated(args));
 }
 
 void Saturation::CalcOutput(const BlockContext& c, int, double* y) const {
   const double* u = c.input(0);
   const double* lower = c.parameter(lower_);
   const double* upper = c.parameter(upper_);
+  const double* mode = c.mode();
   // Written with min/max rather than std::clamp, so that an override that
   // puts lower above upper is still defined (upper wins).
-  for (int i = 0; i < width_; ++i) y[i] = std::min(std::max(u[i], lower[i]), upper[i]);
+  for (int i = 0; i < width_; ++i)
+    y[i] = mode[i] > 0.0 ? upper[i] : mode[i] < 0.0 ? lower[i] : u[i];
+}
+
+void Saturation::CalcZeroCrossings(const BlockContext& c, double* g) const {
+  const double* u = c.input(0);
+  const double* lower = c.parameter(lower_);
+  const double* upper = c.parameter(upper_);
+  for (int i = 0; i < width_; ++i) {
+    g[2 * i] = u[i] - lower[i];
+    g[2 * i + 1] = u[i] - upper[i];
+  }
+}
+
+void Saturation::UpdateModes(const BlockContext& c, const int* crossed, double* mode, double*) const {
+  const double* u = c.input(0);
+  const double* lower = c.parameter(lower_);
+  const double* upper = c.parameter(upper_);
+  for (int i = 0; i < width_; ++i) {
+    if (!crossed) {
+      mode[i] = u[i] > upper[i] ? 1.0 : u[i] < lower[i] ? -1.0 : 0.0;
+      continue;
+    }
+    mode[i] = BandMode(mode[i], crossed[2 * i], crossed[2 * i + 1]);
+  }
 }
 
 }  // namespace blockflow

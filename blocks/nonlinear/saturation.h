@@ -6,7 +6,10 @@
 //   y = upper   if u > upper
 //   y = u       otherwise
 //
-// Direct feedthrough; inherits its sample time.
+// Direct feedthrough; inherits its sample time. Zero crossings at
+// u = lower and u = upper: a mode per channel (-1 at lower, 0 linear, +1
+// at upper) holds the branch between two crossings, so that in a solver's
+// evaluations y = u may pass a limit until the crossing is located.
 #pragma once
 
 #include <vector>
@@ -19,12 +22,15 @@ namespace blockflow {
 class Saturation final : public Block {
  public:
   // `lower` and `upper` have 1 or `width` values, lower <= upper.
-  Saturation(std::string name, std::vector<double> lower, std::vector<double> upper, int width);
+  Saturation(std::string name, std::vector<double> lower, std::vector<double> upper, int width,
+             bool locate_crossings = true);
 
   static BlockDescriptor Describe();
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  void CalcZeroCrossings(const BlockContext& c, double* g) const override;
+  void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 
  private:
   int width_;

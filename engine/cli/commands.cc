@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +21,8 @@
 #include "blockflow/engine/simulator.h"
 #include "blockflow/engine/study/sweep.h"
 #include "blockflow/engine/study/tune.h"
+#include "blockflow/engine/study/tolerance_check.h"
+#include "blockflow/solvers/solver_options.h"
 
 namespace blockflow {
 
@@ -39,43 +42,122 @@ std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions
   return inputs;
 }
 
+namespace {
+
+// Refuses to replace an input and makes the output's directory.
+void PrepareOutput(const std::string& out, const std::vector<std::string>& inputs) {
+  if (out == "-") return;
+  RefuseToOverwriteInput(out, inputs);
+  std::error_code ec;
+  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
+  if (ec) throw WriteError(out, "cannot create its directory: " + ec.message());
+}
+
+// A JSON string's body: quotes, backslashes and control characters escaped
+// (a diagram's name is the user's text).
+std::string JsonEscape(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+std::string SolverTypeName(const SolverConfig& config) { return FindSolverOption("type")->get(config); }
+
+void PrintRunStats(const RunArgs& args, const LoadedDiagram& loaded, const Simulator& sim, double wall,
+                   const std::string& out) {
+  const SolverStats s = sim.solver_stats();
+  const std::string name = loaded.name.empty() ? args.diagram : loaded.name;
+  if (args.stats == "json") {
+    std::ostringstream os;
+    os.precision(17);
+    os << "{\"diagram\": \"" << JsonEscape(name) << "\", \"t_end\": " << loaded.options.t_end
+       << ", \"solver\": \"" << SolverTypeName(loaded.options.solver) << "\", \"major_steps\": "
+       << sim.num_major_steps() << ", \"steps\": " << s.steps << ", \"rhs_evaluations\": "
+       << s.rhs_evaluations << ", \"jacobian_evaluations\": " << s.jacobian_evaluations
+       << ", \"restarts\": " << s.restarts << ", \"failed_steps\": " << s.failed_steps
+       << ", \"zero_crossings\": " << s.zero_crossings << ", \"wall_s\": " << wall << ", \"notes\": \""
+       << JsonEscape(sim.solver_notes()) << "\"}\n";
+    std::cout << os.str() << std::flush;
+    return;
+  }
+  if (args.stats == "none" || args.quiet) return;
+  std::cerr << "ran " << name << " to t = " << loaded.options.t_end << " s: " << sim.num_major_steps()
+            << " major steps; " << SolverTypeName(loaded.options.solver) << ": " << s.steps << " steps, "
+            << s.rhs_evaluations << " rhs evaluations, " << s.jacobian_evaluations << " Jacobians, "
+            << s.restarts << " restarts, " << s.failed_steps << " failed steps, " << s.zero_crossings
+            << " zero crossings; " << std::setprecision(3) << wall << " s wall";
+  if (out != "-") std::cerr << " -> " << out;
+  std::cerr << "\n";
+  if (const std::string notes = sim.solver_notes(); !notes.empty()) std::cerr << notes << "\n";
+}
+
+}  // namespace
+
 int RunCommand(RunArgs args, const BlockRegistry& registry) {
   if (args.t_end) args.load.t_end = args.t_end;
   LoadedDiagram loaded = LoadDiagram(args.diagram, registry, args.load);
   std::string out = args.out;
   if (out.empty()) out = (fs::path("out") / fs::path(args.diagram).stem()).string() + ".csv";
-  if (out != "-") {
-    RefuseToOverwriteInput(out, InputsOf(loaded, args.load));
-    std::error_code ec;
-    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
-    if (ec) throw WriteError(out, "cannot create its directory: " + ec.message());
+  if (out == "-" && args.stats == "json")
+    throw InputError(ErrorKind::kBadValue, SourceLoc{"--stats json"},
+                     "--stats json writes to standard output, which --out - takes for the log; "
+                     "write the log to a file");
+  const std::vector<std::string> inputs = InputsOf(loaded, args.load);
+  PrepareOutput(out, inputs);
+  if (!args.events.empty()) {
+    if (args.events == out) throw WriteError(args.events, "is the log's file too; name another");
+    PrepareOutput(args.events, inputs);
   }
   // The simulator (and its solver's memory) first: a failure there leaves
   // an existing log as it was.
   Simulator sim(*loaded.diagram, loaded.options);
   CsvSink sink(out);
   sink.SetLabels(loaded.column_labels);
-  sim.SetLog(loaded.log_signals, &sink);
+  MemorySink kept;  // the rows, for --check-tolerance
+  TeeSink both(sink, kept);
+  sim.SetLog(loaded.log_signals, args.check_tolerance ? static_cast<LogSink*>(&both) : &sink);
+  EventCsv events;
+  if (!args.events.empty()) sim.SetEventLog(&events);
+  // The events up to the end, or up to a failure, are written either way.
+  auto write_events = [&] {
+    if (args.events.empty()) return;
+    WriteFileAtomically(args.events, events.text());
+    if (!args.quiet) std::cerr << "wrote " << events.count() << " events to " << args.events << "\n";
+  };
   const auto start = std::chrono::steady_clock::now();
   try {
     sim.Run();
   } catch (const SimulationError& e) {
     std::cerr << "error: " << e.what() << "\n";
     if (out != "-") std::cerr << "the log up to the failure is in " << out << "\n";
+    write_events();
     return 1;
   } catch (const Interrupted& e) {
     std::cerr << e.what() << (out != "-" ? "; the log up to there is in " + out : std::string()) << "\n";
+    write_events();
     return InterruptExitCode(e.signal());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!args.quiet) {
-    SolverStats s = sim.solver_stats();
-    std::cerr << "ran " << (loaded.name.empty() ? args.diagram : loaded.name) << " to t = "
-              << loaded.options.t_end << " s: " << sim.num_major_steps() << " major steps, "
-              << s.steps << " solver steps, " << s.rhs_evaluations << " rhs evaluations, "
-              << std::setprecision(3) << wall << " s wall";
-    if (out != "-") std::cerr << " -> " << out;
-    std::cerr << "\n";
+  write_events();
+  PrintRunStats(args, loaded, sim, wall, out);
+  if (args.check_tolerance) {
+    try {
+      std::cerr << Describe(CheckTolerance(loaded, kept)) << "\n";
+    } catch (const SimulationError& e) {
+      std::cerr << "tolerance check: the run with tighter tolerances failed: " << e.what() << "\n";
+      return 1;
+    }
   }
   return 0;
 }

@@ -19,6 +19,9 @@ struct RunArgs {
   std::optional<double> t_end;
   std::string out;
   bool quiet = false;
+  std::string events;            // the zero-crossing events' CSV ("" none)
+  std::string stats = "text";    // text, json (on standard output) or none
+  bool check_tolerance = false;  // rerun at tolerances / 10 and report the difference
 };
 
 // The user's word on plugins, as the command line gives it: `allow` is

@@ -81,6 +81,17 @@ CLI::App* DeclareRun(CLI::App& app, RunArgs& run) {
                   "a port to log, block.port, in place of the diagram's log: list (repeatable)");
   cmd->add_option("--out", run.out, "the CSV to write ('-' for standard output; default out/<diagram>.csv)");
   cmd->add_flag("-q,--quiet", run.quiet, "print nothing but errors");
+  cmd->add_option("--events", run.events,
+                  "write the zero-crossing events (t, block, function, direction) to this CSV");
+  cmd->add_option("--stats", run.stats,
+                  "the solver's statistics: text (on standard error, the default), json (on standard output) "
+                  "or none")
+      ->check(CLI::IsMember({"text", "json", "none"}));
+  cmd->add_flag("--check-tolerance", run.check_tolerance,
+                "run again with rtol and atol (or a fixed step h) divided by 10 and report the largest "
+                "difference of the logged signals");
+  cmd->footer("Solvers and their options: blockflow solvers; set one with --set solver.type=ode45, "
+              "--set solver.rtol=1e-8 (docs/solvers.md).");
   return cmd;
 }
 
@@ -204,7 +215,7 @@ Subcommands Declare(CLI::App& app, Arguments& a) {
   c.sweep = DeclareSweep(app, a.sweep);
   c.plot = DeclarePlot(app, a);
   c.blocks = DeclareBlocks(app, a);
-  c.solvers = app.add_subcommand("solvers", "The solver options of a diagram's solver: section");
+  c.solvers = app.add_subcommand("solvers", "The solvers and the options of a diagram's solver: section");
   DeclarePluginOptions(c, a);
   return c;
 }

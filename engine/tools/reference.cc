@@ -52,6 +52,13 @@ Rows ParameterRows(const BlockDescriptor& d) {
   return rows;
 }
 
+Rows SolverTypeRows() {
+  Rows rows = {{"type", "step", "kind", "method", "library"}};
+  for (const SolverDescription& d : SolverDescriptions())
+    rows.push_back({d.name, d.step, d.kind, d.method, d.library});
+  return rows;
+}
+
 Rows SolverRows() {
   Rows rows = {{"option", "solver", "kind", "unit", "default", "constraint", "meaning"}};
   const SolverConfig defaults;
@@ -133,7 +140,9 @@ void PrintBlockReference(const BlockDescriptor& d, std::ostream& os) {
 }
 
 void PrintSolverReference(std::ostream& os) {
-  os << "solver options (a diagram's solver: section, or --set solver.NAME=VALUE):\n";
+  os << "solvers and their options (a diagram's solver: section, or --set solver.NAME=VALUE; "
+        "docs/solvers.md):\n";
+  PrintTable("solvers", SolverTypeRows(), os);
   PrintTable("options", SolverRows(), os);
 }
 
@@ -165,6 +174,8 @@ std::string ReferenceMarkdown(const BlockRegistry& registry) {
       MarkdownTable(ParameterRows(d), os);
     }
   }
+  os << "\n## Solvers\n\nThe choices of `solver: {type: ...}` (docs/solvers.md).\n";
+  MarkdownTable(SolverTypeRows(), os);
   os << "\n## Solver options\n\nA diagram's `solver:` section, or `--set solver.NAME=VALUE` on the command line.\n";
   MarkdownTable(SolverRows(), os);
   return os.str();
