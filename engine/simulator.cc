@@ -534,6 +534,7 @@ Advance Simulator::Integrate(double t, double t_next, double* x) {
     for (size_t i = 0; i < located_.size(); ++i) crossed_[located_[i]] = found[i];
     Settle(te, Pass::kEvent);
     CheckFinite(te);
+    solver_->ForgetStepSize();
     solver_->Reset(te, x);
     if (te >= t_next) break;
     a = solver_->AdvanceTo(t_next, x);

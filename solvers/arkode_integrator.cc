@@ -68,6 +68,7 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& system, const SolverConfig& config
           "ERKStepSetErrHandlerFn");
     Check(ERKStepSetUserData(mem, user_data), "ERKStepSetUserData");
     callback_->y_accepted = sundials::MakeVector(n_, ctx);
+    callback_->y_before = sundials::MakeVector(n_, ctx);
     Check(ERKStepSetPostprocessStepFn(mem, &ArkodeIntegrator::KeepAcceptedStep),
           "ERKStepSetPostprocessStepFn");
     Check(ERKStepSetTableNum(mem, erk_table), "ERKStepSetTableNum");
@@ -100,19 +101,8 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& system, const SolverConfig& config
     }
   }
   if (const int nz = system.num_zero_crossings(); nz > 0) {
-    Check(explicit_ ? ERKStepRootInit(mem, nz, &sundials::Roots)
-                    : ARKStepRootInit(mem, nz, &sundials::Roots),
-          explicit_ ? "ERKStepRootInit" : "ARKStepRootInit");
-    if (const int* dirs = system.zero_crossing_directions()) {
-      std::vector<int> d(dirs, dirs + nz);
-      Check(explicit_ ? ERKStepSetRootDirection(mem, d.data())
-                      : ARKStepSetRootDirection(mem, d.data()),
-            explicit_ ? "ERKStepSetRootDirection" : "ARKStepSetRootDirection");
-    }
-    // A function that is zero where the run starts is expected (a block
-    // that just switched), not worth a warning.
-    Check(explicit_ ? ERKStepSetNoInactiveRootWarn(mem) : ARKStepSetNoInactiveRootWarn(mem),
-          explicit_ ? "ERKStepSetNoInactiveRootWarn" : "ARKStepSetNoInactiveRootWarn");
+    if (const int* dirs = system.zero_crossing_directions()) root_directions_.assign(dirs, dirs + nz);
+    InitRoots(nz);
     crossings_.assign(nz, 0);
   }
 }
@@ -123,6 +113,35 @@ ArkodeIntegrator::~ArkodeIntegrator() = default;
 ArkodeIntegrator::ArkodeIntegrator(ArkodeIntegrator&&) noexcept = default;
 ArkodeIntegrator& ArkodeIntegrator::operator=(ArkodeIntegrator&&) noexcept = default;
 
+void ArkodeIntegrator::InitRoots(int nz) {
+  void* mem = arkode_.get();
+  Check(explicit_ ? ERKStepRootInit(mem, nz, nz > 0 ? &sundials::Roots : nullptr)
+                  : ARKStepRootInit(mem, nz, nz > 0 ? &sundials::Roots : nullptr),
+        explicit_ ? "ERKStepRootInit" : "ARKStepRootInit");
+  if (nz == 0) return;
+  if (!root_directions_.empty())
+    Check(explicit_ ? ERKStepSetRootDirection(mem, root_directions_.data())
+                    : ARKStepSetRootDirection(mem, root_directions_.data()),
+          explicit_ ? "ERKStepSetRootDirection" : "ARKStepSetRootDirection");
+  // A function that is zero where the run starts is expected (a block
+  // that just switched), not worth a warning.
+  Check(explicit_ ? ERKStepSetNoInactiveRootWarn(mem) : ARKStepSetNoInactiveRootWarn(mem),
+        explicit_ ? "ERKStepSetNoInactiveRootWarn" : "ARKStepSetNoInactiveRootWarn");
+}
+
+int ArkodeIntegrator::RefineRootState(double t_root, double t_stop, double* t_reached) {
+  void* mem = arkode_.get();
+  const double t_before = callback_->t_before;
+  if (!(t_before < t_root)) return ARK_ROOT_RETURN;  // the step started at the root
+  // Again from the step before the root, with a first step that ends at
+  // it: the root is found again at the end of a step, where the
+  // interpolant agrees with the step's solution.
+  Check(ERKStepSetInitStep(mem, t_root - t_before), "ERKStepSetInitStep");
+  Check(ERKStepReset(mem, t_before, callback_->y_before.get()), "ERKStepReset");
+  Check(ERKStepSetStopTime(mem, t_stop), "ERKStepSetStopTime");
+  return ERKStepEvolve(mem, t_stop, y_.get(), t_reached, ARK_NORMAL);
+}
+
 void ArkodeIntegrator::Check(int flag, const char* call) const {
   static const sundials::Callback kMovedFrom;
   if (flag < 0)
@@ -131,6 +150,8 @@ void ArkodeIntegrator::Check(int flag, const char* call) const {
 
 int ArkodeIntegrator::KeepAcceptedStep(double t, _generic_N_Vector* y, void* data) {
   auto* cb = static_cast<ArkCallback*>(static_cast<sundials::Callback*>(data));
+  std::swap(cb->y_before, cb->y_accepted);
+  cb->t_before = cb->t_accepted;
   cb->t_accepted = t;
   N_VScale(1.0, y, cb->y_accepted.get());
   return 0;
@@ -165,7 +186,13 @@ void ArkodeIntegrator::Reset(double t0, const double* x0) {
   // costs one step. Measured (tests/solvers/arkode_test.cc): ode45 and
   // ode78 cost 1 evaluation a restart either way, ode23 fewer with it
   // than without restarts at all, ode23tb 0.77 instead of 2.57.
-  if (stepped_ && config_.initial_step == 0.0) {
+  if (forget_step_) {
+    // After an event: the step is estimated again (0 asks ARKODE to), or
+    // is the user's initial_step.
+    Check(explicit_ ? ERKStepSetInitStep(mem, config_.initial_step) : ARKStepSetInitStep(mem, config_.initial_step),
+          explicit_ ? "ERKStepSetInitStep" : "ARKStepSetInitStep");
+    forget_step_ = false;
+  } else if (stepped_ && config_.initial_step == 0.0) {
     double h_next = 0.0;
     Check(explicit_ ? ERKStepGetCurrentStep(mem, &h_next) : ARKStepGetCurrentStep(mem, &h_next),
           explicit_ ? "ERKStepGetCurrentStep" : "ARKStepGetCurrentStep");
@@ -177,8 +204,9 @@ void ArkodeIntegrator::Reset(double t0, const double* x0) {
   Check(explicit_ ? ERKStepReset(mem, t0, y_.get()) : ARKStepReset(mem, t0, y_.get()),
         explicit_ ? "ERKStepReset" : "ARKStepReset");
   if (explicit_) {
-    callback_->t_accepted = t0;
+    callback_->t_accepted = callback_->t_before = t0;
     N_VScale(1.0, y_.get(), callback_->y_accepted.get());
+    N_VScale(1.0, y_.get(), callback_->y_before.get());
   }
   callback_->Clear();
   initialized_ = true;
@@ -228,6 +256,7 @@ Advance ArkodeIntegrator::Evolve(double t_stop, double* x, long max_steps, bool*
     flag = explicit_ ? ERKStepEvolve(mem, t_stop, y_.get(), &t_reached, ARK_NORMAL)
                      : ARKStepEvolve(mem, t_stop, y_.get(), &t_reached, ARK_NORMAL);
   } while (flag == ARK_UNREC_RHSFUNC_ERR && RetryAfterRecoverableError(&retries));
+  if (flag == ARK_ROOT_RETURN && explicit_) flag = RefineRootState(t_reached, t_stop, &t_reached);
   stepped_ = true;
   const double* y = N_VGetArrayPointer(y_.get());
   if (flag == ARK_TOO_MUCH_WORK && exhausted) {
@@ -253,15 +282,16 @@ Advance ArkodeIntegrator::Evolve(double t_stop, double* x, long max_steps, bool*
                               FlagName(flag), /* rhs_failed = */ false, *callback_,
                               WorstComponent());
   }
-  for (int i = 0; i < n_; ++i) x[i] = y[i];
   if (flag == ARK_ROOT_RETURN) {
     Check(explicit_ ? ERKStepGetRootInfo(mem, crossings_.data())
                     : ARKStepGetRootInfo(mem, crossings_.data()),
           explicit_ ? "ERKStepGetRootInfo" : "ARKStepGetRootInfo");
+    for (int i = 0; i < n_; ++i) x[i] = y[i];
     t_ = t_reached;
     ++crossings_found_;
     return {t_reached, true};
   }
+  for (int i = 0; i < n_; ++i) x[i] = y[i];
   t_ = t_stop;
   return {t_stop, false};
 }

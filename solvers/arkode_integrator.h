@@ -64,6 +64,7 @@ class ArkodeIntegrator final : public ContinuousSolver {
   ArkodeIntegrator& operator=(ArkodeIntegrator&&) noexcept;
 
   void Reset(double t0, const double* x0) override;
+  void ForgetStepSize() override { forget_step_ = true; }
   Advance AdvanceTo(double t_stop, double* x) override;
   const int* crossings() const override { return crossings_.data(); }
   SolverStats stats() const override;
@@ -88,6 +89,8 @@ class ArkodeIntegrator final : public ContinuousSolver {
   struct ArkCallback : sundials::Callback {
     double t_accepted = 0.0;
     sundials::VectorPtr y_accepted;
+    double t_before = 0.0;  // the accepted step before that
+    sundials::VectorPtr y_before;
   };
   // After each accepted ERK step: keeps (t, y) in the ArkCallback.
   static int KeepAcceptedStep(double t, _generic_N_Vector* y, void* data);
@@ -96,6 +99,14 @@ class ArkodeIntegrator final : public ContinuousSolver {
   int WorstComponent();
   bool RetryAfterRecoverableError(int* retries);
   Advance Evolve(double t_stop, double* x, long max_steps, bool* exhausted);
+  // Gives ARKODE the system's zero-crossing functions.
+  void InitRoots(int num);
+  // After an ERK root return at t_root: integrates again from the step
+  // before it, with a first step that ends at the root, so that the state
+  // at the root is not read off the middle of a long step's interpolant
+  // (of degree <= 5, too coarse over ode78's steps). Returns ERKStepEvolve's
+  // flag (a root return again, normally).
+  int RefineRootState(double t_root, double t_stop, double* t_reached);
 
   // On the heap: C callbacks hold its address (sundials_support.h).
   std::unique_ptr<ArkCallback> callback_;
@@ -104,6 +115,8 @@ class ArkodeIntegrator final : public ContinuousSolver {
   int n_ = 0;
   double t_ = 0.0;
   bool initialized_ = false;
+  std::vector<int> root_directions_;
+  bool forget_step_ = false;  // the next Reset estimates its first step
   bool stepped_ = false;  // a step was taken since the construction
   long restarts_ = 0;
   long crossings_found_ = 0;

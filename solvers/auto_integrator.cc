@@ -20,6 +20,11 @@ SolverConfig As(SolverConfig config, SolverConfig::Type type) {
 AutoIntegrator::AutoIntegrator(OdeSystem& system, const SolverConfig& config)
     : system_(&system), config_(config), ode45_(system, As(config, SolverConfig::Type::kOde45)) {}
 
+void AutoIntegrator::ForgetStepSize() {
+  ode45_.ForgetStepSize();
+  if (bdf_) bdf_->ForgetStepSize();
+}
+
 void AutoIntegrator::Reset(double t0, const double* x0) {
   // A restart before the switch is a new run: it starts with ode45 again.
   if (on_bdf_ && t0 < switch_time_) on_bdf_ = false;

@@ -34,6 +34,7 @@ class AutoIntegrator final : public ContinuousSolver {
   AutoIntegrator(OdeSystem& system, const SolverConfig& config);
 
   void Reset(double t0, const double* x0) override;
+  void ForgetStepSize() override;
   Advance AdvanceTo(double t_stop, double* x) override;
   const int* crossings() const override;
   SolverStats stats() const override;

@@ -82,6 +82,10 @@ class ContinuousSolver {
   virtual ~ContinuousSolver() = default;
   // Starts (or restarts) the integration at t0 from x0.
   virtual void Reset(double t0, const double* x0) = 0;
+  // The next Reset follows an event (a located zero crossing) that may
+  // change the problem's time scale (a bounce): the solver estimates its
+  // first step afresh rather than keep the one it had planned.
+  virtual void ForgetStepSize() {}
   // Integrates from the current time to exactly t_stop and writes the state
   // into x; stops earlier at the first zero crossing of the system it
   // locates (then crossings() says which). Throws SolverError on failure,
