@@ -53,6 +53,13 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& system, const SolverConfig& config
   sunctx_ = sundials::MakeContext();
   SUNContext ctx = sunctx_.get();
   y_ = sundials::MakeVector(n_, ctx);
+  // The serial vector's fused operations are off by default; without them
+  // N_VLinearCombination, which forms every stage and the solution, falls
+  // back to one N_VLinearSum per term, and on the Figure 3 loop (18 states)
+  // that fallback was about half of ode45's run time. ARKODE clones its
+  // vectors from this one, so they all have them.
+  if (N_VEnableFusedOps_Serial(y_.get(), SUNTRUE) != 0)
+    throw SolverError(0.0, "N_VEnableFusedOps_Serial failed");
   // ERKStep calls the system as the explicit right-hand side; ARKStep with
   // no explicit part and the system as the implicit one is fully implicit.
   void* mem = explicit_ ? ERKStepCreate(&sundials::Rhs, 0.0, y_.get(), ctx)
