@@ -22,6 +22,12 @@ namespace blockflow::bench {
 //   ns_blk_step  engine wall time per block per integration step, in ns
 //   rss_MB, peak_MB  resident memory before the run, and its peak during it
 //   threads, runs_per_s  the batch runner (batch_bench.cc)
+//   err, err_angles  max |x - x_ref| of the logged signals (of the angles)
+//                against a tight CVODE run (solvers_bench.cc)
+//   failed       rejected solver steps per run
+//   cvode_ms, speedup  the CVODE default's time beside ode45's, and their ratio
+//   objective, obj_diff, failed_runs  the tuned objective with the row's
+//                solver, its difference from CVODE's, failed evaluations
 
 using Clock = std::chrono::steady_clock;
 inline double Seconds(Clock::time_point a, Clock::time_point b) {

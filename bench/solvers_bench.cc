@@ -15,11 +15,13 @@
 // the hand-written loop: the row's time is ode45's, cvode_ms CVODE's over
 // the same iterations, and speedup = cvode / ode45.
 //
-// BM_TuneEvaluations runs the tuner's evaluations (the eq. 29 objective of
-// diagrams/tuning/smc_leso.tune.yaml through a BatchRunner, 1 thread) with
-// a solver: runs_per_s, and `objective`, the objective of the shipped tuned
-// gains (diagrams/tuned/smc_leso.params.yaml) with that solver, and
-// obj_diff, its difference from the CVODE default's.
+// BM_TuneEvaluations/<controller>/<solver> runs the tuner's evaluations
+// (the eq. 29 objective of diagrams/tuning/<controller>.tune.yaml through a
+// BatchRunner, 1 thread, the first tuned parameter swept over its bounds)
+// with a solver: runs_per_s, and `objective`, the objective of the shipped
+// tuned gains (diagrams/tuned/<controller>.params.yaml) with that solver,
+// and obj_diff, its difference from the CVODE default's; failed_runs
+// counts the evaluations whose run failed.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -229,19 +231,19 @@ void BM_Fig3Ode45VersusCvode(benchmark::State& state) {
 }
 BENCHMARK(BM_Fig3Ode45VersusCvode)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// The tuner's evaluations of smc_leso.tune.yaml with a solver (nullptr:
-// the diagram's own, cvode bdf at rtol 1e-6).
+// The tuner's evaluations of <controller>.tune.yaml with a solver
+// (nullptr: the diagram's own, cvode bdf at rtol 1e-6).
 struct TuneProblem {
   TuneSpec spec;
   LoadedDiagram loaded;
   std::unique_ptr<MeasureSet> measures;
 };
 
-TuneProblem LoadTuneProblem(const SolverCase* c) {
+TuneProblem LoadTuneProblem(const std::string& controller, const SolverCase* c) {
   TuneProblem t;
-  t.spec = LoadTuneSpec(kSource + "/diagrams/tuning/smc_leso.tune.yaml");
+  t.spec = LoadTuneSpec(kSource + "/diagrams/tuning/" + controller + ".tune.yaml");
   LoadOptions load = t.spec.base.load;
-  load.overlay_files.push_back(kSource + "/diagrams/tuned/smc_leso.params.yaml");
+  load.overlay_files.push_back(kSource + "/diagrams/tuned/" + controller + ".params.yaml");
   BlockRegistry registry = BuiltinBlockRegistry();
   t.loaded = LoadDiagram(t.spec.base.diagram, registry, load);
   if (c) t.loaded.options.solver = WithSolver(t.loaded.options.solver, *c);
@@ -260,29 +262,36 @@ double TunedObjective(const TuneProblem& t) {
   return sum;
 }
 
-void TuneEvaluations(benchmark::State& state, const SolverCase* c) {
-  const TuneProblem t = LoadTuneProblem(c);
+void TuneEvaluations(benchmark::State& state, const std::string& controller, const SolverCase* c) {
+  const TuneProblem t = LoadTuneProblem(controller, c);
   const double objective = TunedObjective(t);
-  const double cvode_objective = TunedObjective(LoadTuneProblem(nullptr));
+  const double cvode_objective = TunedObjective(LoadTuneProblem(controller, nullptr));
   BatchRunner::Options o;
   o.threads = 1;
   o.simulation = t.loaded.options;
   o.log = t.measures->log();
   BatchRunner runner(*t.loaded.diagram, o);
-  ParameterRef k = FindParameterRef(*t.loaded.diagram, "ctrl.k");
+  const TuneParameter& swept = t.spec.parameters.at(0);
+  ParameterRef ref = FindParameterRef(*t.loaded.diagram, swept.name);
   const size_t batch = 16;  // a tuner's phase: every run different
   size_t next = 0;
+  long failed_runs = 0;
   for (auto _ : state) {
     std::vector<RunOutcome> runs = runner.Run(
         next, next + batch,
-        [&](size_t i, Context& context) { SetParameter(context, k, 2.0 + 0.01 * static_cast<double>(i % 100)); },
+        [&](size_t i, Context& context) {
+          const double at = static_cast<double>(i % 100) / 100.0;
+          SetParameter(context, ref, swept.lower + at * (swept.upper - swept.lower));
+        },
         [&](size_t, const MemorySink& s) { return t.measures->Evaluate(s); });
+    for (const RunOutcome& run : runs) failed_runs += run.ok ? 0 : 1;
     benchmark::DoNotOptimize(runs);
     next += batch;
   }
   state.counters["runs_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * batch), benchmark::Counter::kIsRate);
   state.counters["threads"] = 1;
+  state.counters["failed_runs"] = static_cast<double>(failed_runs);
   state.counters["objective"] = objective;
   state.counters["obj_diff"] = objective - cvode_objective;
 }
@@ -298,19 +307,21 @@ void RegisterSolverRows() {
         ->Unit(benchmark::kMillisecond)
         ->MinTime(0.5);
   }
-  benchmark::RegisterBenchmark("BM_TuneEvaluations/cvode",
-                               [](benchmark::State& s) { TuneEvaluations(s, nullptr); })
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime()
-      ->MinTime(2.0);
-  for (const SolverCase& c : kCases) {
-    const std::string name = c.name;
-    if (name != "ode45" && name != "ode4/h:5ms" && name != "ode5/h:5ms") continue;
-    benchmark::RegisterBenchmark(("BM_TuneEvaluations/" + name).c_str(),
-                                 [&c](benchmark::State& s) { TuneEvaluations(s, &c); })
+  for (const std::string controller : {"smc_leso", "smc_neso", "ladrc"}) {
+    benchmark::RegisterBenchmark(("BM_TuneEvaluations/" + controller + "/cvode").c_str(),
+                                 [controller](benchmark::State& s) { TuneEvaluations(s, controller, nullptr); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MinTime(2.0);
+    for (const SolverCase& c : kCases) {
+      const std::string name = c.name;
+      if (name != "ode45" && name != "ode4/h:5ms" && name != "ode5/h:5ms") continue;
+      benchmark::RegisterBenchmark(("BM_TuneEvaluations/" + controller + "/" + name).c_str(),
+                                   [controller, &c](benchmark::State& s) { TuneEvaluations(s, controller, &c); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->MinTime(2.0);
+    }
   }
 }
 
