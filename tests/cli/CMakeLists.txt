@@ -294,3 +294,35 @@ cli_test(stats_unit_in_the_csv_header 0 "^signal,samples,AME \\(deg\\),STD \\(de
 # A column that does not exist: those that do are listed.
 cli_test(stats_lists_the_columns 2 "no column 'a\\.z'; the columns are: a\\.y\\[0\\], a\\.y\\[1\\]"
          -- ${CLI} stats ${HERE}/stats_fixture.csv --signal a.z)
+
+# Solvers, zero crossings and the run's statistics (docs/solvers.md).
+cli_test(solvers_lists_the_solvers 0 "^ +ode45 +variable +explicit +Dormand-Prince 5\\(4\\) +ARKODE ERKStep$"
+         "^ +ode4 +fixed +explicit +classical Runge-Kutta" "^ +ode15s +variable +implicit +BDF" -- ${CLI} solvers)
+cli_test(run_help_says_where_the_solvers_are 0 "blockflow solvers; set one with --set solver\\.type=ode45"
+         -- ${CLI} run --help)
+cli_test(run_events_writes_the_impacts 0 "wrote 12 events to .*ball\\.events\\.csv"
+         "ode45: [0-9]+ steps, [0-9]+ rhs evaluations, 0 Jacobians, 13 restarts, [0-9]+ failed steps, 12 zero crossings"
+         -- ${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --out ${OUT}/ball.csv
+            --events ${OUT}/ball.events.csv)
+# The first impact at sqrt(2 h / g) = 1.42784312292708..., to 1e-12.
+add_test(NAME cli.run_events_csv_has_the_first_impact COMMAND bash -c
+         "${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --quiet --out ${OUT}/ball2.csv --events ${OUT}/ball2.events.csv && head -1 ${OUT}/ball2.events.csv | grep -qx 't,block,function,direction' && sed -n 2p ${OUT}/ball2.events.csv | grep -Eq '^1\\.427843122927[0-9]*,vel,0,-1$'")
+cli_test(run_stats_json 0 "^\\{\"diagram\": \"bouncing_ball\", \"t_end\": 12, \"solver\": \"ode45\", \"major_steps\": 1201, .*\"zero_crossings\": 12, "
+         -- ${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --out ${OUT}/ball3.csv --stats json)
+add_test(NAME cli.run_stats_json_escapes_the_name COMMAND ${HERE}/json_stats.sh ${CLI} ${HERE} ${OUT})
+cli_test(run_stats_json_needs_the_log_in_a_file 2 "--stats json writes to standard output, which --out - takes"
+         -- ${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --out - --stats json)
+cli_test(run_stats_unknown_kind 2 "--stats" -- ${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --stats xml)
+# Figure 3 at rtol 1e-5: the sliding-mode sign flips, and the check says so.
+cli_test(check_tolerance_finds_a_loose_run 0 "tolerance check: ran again with rtol = 1e-06, atol = 1e-09: the largest difference is"
+         "warning: the result depends on the solver's tolerance"
+         -- ${CLI} run ${DIAGRAMS}/fig3_smc_leso.yaml --out ${OUT}/fig3_loose.csv --set solver.rtol=1e-5 --check-tolerance)
+cli_test(check_tolerance_passes_a_tight_run 0 "the result does not depend on the tolerance"
+         -- ${CLI} run ${DIAGRAMS}/fig3_smc_leso.yaml --out ${OUT}/fig3_tight.csv --set solver.type=ode45
+            --set solver.rtol=1e-8 --check-tolerance)
+cli_test(set_solver_type_checked 2 "solver type: expected one of auto, ode45, ode23"
+         -- ${CLI} run ${DIAGRAMS}/fig3_smc_leso.yaml --set solver.type=ode99)
+cli_test(zeno_run_stops_naming_the_block 1 "in block 'vel': more than max_consecutive_crossings = 5 zero crossings in a row"
+         "wrote [0-9]+ events"
+         -- ${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --t-end 20 --out ${OUT}/zeno.csv
+            --events ${OUT}/zeno.events.csv --set solver.max_consecutive_crossings=5)
