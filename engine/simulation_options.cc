@@ -56,7 +56,8 @@ std::vector<SimulationProblem> CheckSimulation(const Diagram& diagram, const Sim
                                 text(kMaxMajorSteps) + " allowed"});
   const double n = diagram.num_continuous_states();
   const SolverConfig::Type type = options.solver.type;
-  const bool implicit = IsCvode(type) || type == SolverConfig::Type::kOde23tb || type == SolverConfig::Type::kAuto;
+  // auto stays explicit rather than take a matrix that is too large.
+  const bool implicit = IsCvode(type) || type == SolverConfig::Type::kOde23tb;
   if (implicit &&
       options.solver.iteration == SolverConfig::Iteration::kNewton && n * n * 8.0 > kMaxDenseMatrixBytes)
     problems.push_back({Setting::kSolver, -1, "the implicit solvers' Newton iteration keeps a dense N x N matrix: " + text(n) +

@@ -28,8 +28,6 @@ constexpr double kMaxMajorSteps = 1e9;
 // (a hundred times the tolerance, 1e-12 of it, within which two hits are
 // one step).
 constexpr double kMinPeriodFraction = 1e-10;
-// The most memory CVODE's dense Newton matrix may take (N^2 doubles).
-constexpr double kMaxDenseMatrixBytes = double{1 << 30};
 
 // A reason a diagram cannot be run with some options, found before the
 // run: at block `block` (its rate), or in the options (block -1).

@@ -47,9 +47,17 @@ Advance AutoIntegrator::AdvanceTo(double t_stop, double* x) {
     const long steps = after.steps - before.steps;
     const long rejected = after.failed_steps - before.failed_steps;
     taken += steps;
-    if (rejected >= kMinRejected) {
+    const double n = system_->size();
+    if (rejected >= kMinRejected && n * n * 8.0 <= kMaxDenseMatrixBytes) {
       SwitchToBdf(reached.t, x, steps, rejected);
       return bdf_->AdvanceTo(t_stop, x);
+    }
+    if (rejected >= kMinRejected && notes_.empty()) {
+      std::ostringstream os;
+      os << "auto: the problem looks stiff at t = " << reached.t << " s (ode45 took " << steps
+         << " steps in one interval without finishing it), but " << system_->size()
+         << " states are too many for ode15s's dense Newton matrix; staying on ode45";
+      notes_ = os.str();
     }
     if (taken >= config_.max_num_steps) {
       std::ostringstream os;

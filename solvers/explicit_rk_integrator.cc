@@ -133,31 +133,8 @@ void ExplicitRkIntegrator::Step(double t, double h) {
 }
 
 Advance ExplicitRkIntegrator::AdvanceTo(double t_stop, double* x) {
-  const double span = t_stop - t_;
-  const size_t n = x_.size();
-  if (span > 0.0) {
-    const long steps = CountFixedSteps(name_, t_, t_stop, h_, max_num_steps_);
-    const double h = span / static_cast<double>(steps);
-    for (long s = 0; s < steps; ++s) {
-      const double t = t_ + static_cast<double>(s) * h;
-      Step(t, h);
-      stats_.rhs_evaluations += static_cast<long>(stages_.size());
-      ++stats_.steps;
-      if (s + 1 < steps && crossings_.Check(t + h, x_.data())) {
-        t_ = t + h;
-        ++stats_.zero_crossings;
-        for (size_t i = 0; i < n; ++i) x[i] = x_[i];
-        return {t_, true};
-      }
-    }
-  }
-  t_ = t_stop;
-  for (size_t i = 0; i < n; ++i) x[i] = x_[i];
-  if (span > 0.0 && crossings_.Check(t_stop, x_.data())) {
-    ++stats_.zero_crossings;
-    return {t_stop, true};
-  }
-  return {t_stop, false};
+  return AdvanceFixedSteps(name_, h_, max_num_steps_, t_stop, {t_, x_, stats_, crossings_},
+                           static_cast<long>(stages_.size()), x, [this](double t, double h) { Step(t, h); });
 }
 
 }  // namespace blockflow

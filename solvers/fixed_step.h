@@ -2,6 +2,11 @@
 // major steps into steps of at most h.
 #pragma once
 
+#include <vector>
+
+#include "blockflow/solvers/solver_config.h"
+#include "blockflow/solvers/step_crossings.h"
+
 namespace blockflow {
 
 // The number of equal steps from t to t_stop > t: (t_stop - t) / h when h
@@ -12,5 +17,49 @@ namespace blockflow {
 // any step is taken, as CVODE fails with the same option.
 long CountFixedSteps(const char* solver, double t, double t_stop, double h,
                      long max_num_steps);
+
+// What a fixed-step solver keeps between calls: its time and state (the
+// solver's own members), its statistics and its crossings.
+struct FixedStepState {
+  double& t;
+  std::vector<double>& x;
+  SolverStats& stats;
+  StepCrossings& crossings;
+};
+
+// ContinuousSolver::AdvanceTo for a fixed-step method: from s.t to t_stop
+// in CountFixedSteps' equal steps, each `step(t, h)` advancing s.x and
+// costing `evaluations` right-hand sides; stops at the end of a step where
+// s.crossings finds a zero crossing. Writes the state into x.
+template <class Step>
+Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, double t_stop,
+                          FixedStepState s, long evaluations, double* x, Step&& step) {
+  StepCrossings& crossings = s.crossings;
+  const double span = t_stop - s.t;
+  const size_t n = s.x.size();
+  if (span > 0.0) {
+    const long steps = CountFixedSteps(solver, s.t, t_stop, h_max, max_num_steps);
+    const double h = span / static_cast<double>(steps);
+    for (long k = 0; k < steps; ++k) {
+      const double t = s.t + static_cast<double>(k) * h;
+      step(t, h);
+      s.stats.rhs_evaluations += evaluations;
+      ++s.stats.steps;
+      if (k + 1 < steps && crossings.Check(t + h, s.x.data())) {
+        s.t = t + h;
+        ++s.stats.zero_crossings;
+        for (size_t i = 0; i < n; ++i) x[i] = s.x[i];
+        return {s.t, true};
+      }
+    }
+  }
+  s.t = t_stop;
+  for (size_t i = 0; i < n; ++i) x[i] = s.x[i];
+  if (span > 0.0 && crossings.Check(t_stop, s.x.data())) {
+    ++s.stats.zero_crossings;
+    return {t_stop, true};
+  }
+  return {t_stop, false};
+}
 
 }  // namespace blockflow

@@ -41,7 +41,7 @@ struct SolverConfig {
   enum class Method { kBdf, kAdams };
   enum class Iteration { kNewton, kFixedPoint };
 
-  Type type = Type::kCvode;
+  Type type = Type::kAuto;
   Method method = Method::kBdf;           // type cvode only
   Iteration iteration = Iteration::kNewton;  // implicit (CVODE, ode23tb); Newton uses a dense solver
   double rtol = 1e-6;
@@ -65,6 +65,11 @@ struct SolverConfig {
   // Throws std::invalid_argument saying what is wrong.
   void Validate() const;
 };
+
+// The most memory an implicit solver's dense Newton matrix may take (N^2
+// doubles): a diagram beyond it is refused one (engine/simulation_options.cc),
+// and auto does not switch to one.
+constexpr double kMaxDenseMatrixBytes = double{1 << 30};
 
 bool IsFixedStep(SolverConfig::Type type);
 // CVODE's method for a CVODE type (ode15s, ode113, cvode).

@@ -53,10 +53,15 @@ log: [r.y]
 }
 
 TEST(RampTest, RampEqualsTheIntegralOfAStepOfTheSameSize) {
+  // CVODE: a continuous step is a function of t with no zero crossing, and
+  // an explicit Runge-Kutta solver (ode45, the default) evaluates the
+  // stages at the end of the interval [0.9, 1] with the step already up,
+  // which puts 3e-6 into the integral (docs/solvers.md).
   auto log = Simulate(R"(
 file_format: 1
 t_end: 3
 log_dt: 0.1
+solver: {type: cvode}
 blocks:
   s:   {type: step, time: 1, final: 2}
   int: {type: integrator, initial: 0.5}

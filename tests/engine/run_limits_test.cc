@@ -98,13 +98,17 @@ TEST(RunLimitsTest, CvodeWithTooManyStatesForItsDenseMatrixSaysWhyAndWhatToUse) 
       "  many: {type: integrator, width: 20000}\n"
       "  decay: {type: gain, k: -1}\n"
       "connections: [many.y -> decay.u, decay.y -> many.u]\n";
-  Diagnostic d = LoadError(diagram);
-  EXPECT_EQ(d.kind, ErrorKind::kOutOfRange);
-  EXPECT_NE(d.message.find("dense N x N matrix: 20000 continuous states need 3.2 GB"), std::string::npos)
-      << d.message;
-  EXPECT_NE(d.message.find("type: ode4"), std::string::npos) << d.message;
-  // The same with an explicit solver loads.
+  for (const char* implicit : {"cvode", "ode15s", "ode113", "ode23tb"}) {
+    Diagnostic d = LoadError(diagram + "solver: {type: " + implicit + "}\n");
+    EXPECT_EQ(d.kind, ErrorKind::kOutOfRange) << implicit;
+    EXPECT_NE(d.message.find("dense N x N matrix: 20000 continuous states need 3.2 GB"), std::string::npos)
+        << d.message;
+    EXPECT_NE(d.message.find("type: ode4"), std::string::npos) << d.message;
+  }
+  // The same with an explicit solver loads, and so does auto (the
+  // default), which then never switches to ode15s.
   EXPECT_NO_THROW(Load(diagram + "solver: {type: ode4, h: 0.1}\n"));
+  EXPECT_NO_THROW(Load(diagram));
 }
 
 TEST(RunLimitsTest, AMaxNumStepsBeyondItsRangeIsBadInputNotUndefinedBehaviour) {
