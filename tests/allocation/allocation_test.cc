@@ -34,7 +34,8 @@ namespace blockflow {
 namespace {
 
 // Counts allocations over `steps` major steps after a warm-up.
-long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int steps) {
+long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int steps,
+                         long* crossings = nullptr) {
   BlockRegistry registry = BuiltinBlockRegistry();
   LoadedDiagram d = LoadDiagramFromString(yaml, "alloc.yaml", registry);
   d.options.solver.type = type;
@@ -45,8 +46,11 @@ long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int s
   sim.Initialize();
   for (int i = 0; i < 20; ++i) sim.StepOnce();  // warm-up
   const long before = g_allocations.load();
+  const long crossings_before = sim.solver_stats().zero_crossings;
   for (int i = 0; i < steps; ++i) sim.StepOnce();
-  return g_allocations.load() - before;
+  const long allocations = g_allocations.load() - before;
+  if (crossings) *crossings = sim.solver_stats().zero_crossings - crossings_before;
+  return allocations;
 }
 
 // A mixed continuous/discrete loop: a 50 Hz discrete gain controls a
@@ -72,6 +76,34 @@ log: [int2.y, law.y]
 
 TEST(AllocationTest, MajorStepWithCvodeAllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kCvode, 500), 0);
+}
+
+// Zero crossings in steady state: a relay oscillator switching every
+// 0.6 s, a saturation and a limited integrator, with their crossings
+// located, settled and restarted from (no event log: its text grows).
+const char* kCrossings = R"(
+file_format: 1
+log_dt: 0.05
+blocks:
+  r:   {type: relay, on_point: 0.3, off_point: -0.3, on_value: -1, off_value: 1}
+  x:   {type: integrator}
+  sat: {type: saturation, lower: -0.2, upper: 0.2}
+  lim: {type: integrator, lower: -0.05, upper: 0.05}
+connections:
+  - x.y -> r.u
+  - r.y -> x.u
+  - x.y -> sat.u
+  - sat.y -> lim.u
+log: [x.y, sat.y, lim.y]
+)";
+
+TEST(AllocationTest, MajorStepsThroughZeroCrossingsAllocateNothing) {
+  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde15s,
+                                  SolverConfig::Type::kOde23tb, SolverConfig::Type::kOde4}) {
+    long crossings = 0;
+    EXPECT_EQ(AllocationsPerSteps(kCrossings, type, 500, &crossings), 0) << static_cast<int>(type);
+    EXPECT_GT(crossings, 40) << static_cast<int>(type);  // 25 s: a relay switch every 0.6 s, and more
+  }
 }
 
 TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
