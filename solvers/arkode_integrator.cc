@@ -1,5 +1,7 @@
 #include "blockflow/solvers/arkode_integrator.h"
 
+#include "blockflow/solvers/fast_serial_vector.h"
+
 #include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
@@ -53,13 +55,12 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& system, const SolverConfig& config
   sunctx_ = sundials::MakeContext();
   SUNContext ctx = sunctx_.get();
   y_ = sundials::MakeVector(n_, ctx);
-  // The serial vector's fused operations are off by default; without them
-  // N_VLinearCombination, which forms every stage and the solution, falls
-  // back to one N_VLinearSum per term, and on the Figure 3 loop (18 states)
-  // that fallback was about half of ode45's run time. ARKODE clones its
-  // vectors from this one, so they all have them.
-  if (N_VEnableFusedOps_Serial(y_.get(), SUNTRUE) != 0)
-    throw SolverError(0.0, "N_VEnableFusedOps_Serial failed");
+  // Our compiled kernels for the serial vector's operations, fused ones
+  // included (solvers/fast_serial_vector.h): Debian's library is built
+  // without optimisation, and ARKODE's explicit methods spend much of their
+  // time in its loops. ARKODE clones its vectors from this one, so they all
+  // have them.
+  sundials::UseFastSerialOps(y_.get());
   // ERKStep calls the system as the explicit right-hand side; ARKStep with
   // no explicit part and the system as the implicit one is fully implicit.
   void* mem = explicit_ ? ERKStepCreate(&sundials::Rhs, 0.0, y_.get(), ctx)
@@ -76,6 +77,8 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& system, const SolverConfig& config
     Check(ERKStepSetUserData(mem, user_data), "ERKStepSetUserData");
     callback_->y_accepted = sundials::MakeVector(n_, ctx);
     callback_->y_before = sundials::MakeVector(n_, ctx);
+    sundials::UseFastSerialOps(callback_->y_accepted.get());
+    sundials::UseFastSerialOps(callback_->y_before.get());
     Check(ERKStepSetPostprocessStepFn(mem, &ArkodeIntegrator::KeepAcceptedStep),
           "ERKStepSetPostprocessStepFn");
     Check(ERKStepSetTableNum(mem, erk_table), "ERKStepSetTableNum");
