@@ -18,6 +18,11 @@ endfunction()
 blockflow_test_program(engine_tests engine)
 blockflow_test_program(blocks_tests blocks)
 blockflow_test_program(solver_tests solvers)
+# fast_serial_vector_test calls SUNDIALS itself: the library's serial
+# vector to compare with, and ERKStep.
+if(TARGET solver_tests)
+  target_link_libraries(solver_tests PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
+endif()
 blockflow_test_program(diagram_tests diagrams)
 # The hand-written Figure 3 loop against the engine (bench/hand_written_fig3.h).
 blockflow_test_program(bench_tests bench)
