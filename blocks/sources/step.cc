@@ -25,7 +25,7 @@ const ParamSpec kFinal{.name = "final",
 }  // namespace
 
 Step::Step(std::string name, std::vector<double> time, std::vector<double> initial,
-           std::vector<double> final_value, SampleTime sample_time)
+           std::vector<double> final_value, SampleTime sample_time, bool locate_crossings)
     : Block(std::move(name), "step"),
       width_(static_cast<int>(std::max({time.size(), initial.size(), final_value.size()}))) {
   time_ = DeclareParameter(kTime, std::move(time), width_);
@@ -36,6 +36,7 @@ Step::Step(std::string name, std::vector<double> time, std::vector<double> initi
   DeclareOutputPort("yddot", width_, {});
   DeclareSampleTime(sample_time);
   DeclareTimeVarying();
+  DeclareZeroCrossings(std::vector<int>(width_, 1), width_, locate_crossings);
 }
 
 BlockDescriptor Step::Describe() {
@@ -49,6 +50,7 @@ BlockDescriptor Step::Describe() {
       kInitial,
       kFinal,
       SampleTimeParam("continuous"),
+      ZeroCrossingParam(),
   };
   d.outputs = {{.name = "y", .width = "width", .doc = "the step"},
                {.name = "ydot", .width = "width", .doc = "its derivative (0)"},
@@ -58,7 +60,7 @@ BlockDescriptor Step::Describe() {
 
 std::unique_ptr<Block> Step::Make(const BlockArgs& args) {
   return std::make_unique<Step>(args.id(), args.Channels(kTime.name), args.Channels(kInitial.name),
-                                args.Channels(kFinal.name), args.sample_time());
+                                args.Channels(kFinal.name), args.sample_time(), ZeroCrossingLocated(args));
 }
 
 void Step::CalcOutput(const BlockContext& c, int port, double* y) const {
@@ -66,12 +68,27 @@ void Step::CalcOutput(const BlockContext& c, int port, double* y) const {
     for (int i = 0; i < width_; ++i) y[i] = 0.0;
     return;
   }
-  const double t = c.time();
-  const double* time = c.parameter(time_);
   const double* initial = c.parameter(initial_);
   const double* final_value = c.parameter(final_);
-  for (int i = 0; i < width_; ++i)
-    y[i] = (t >= time[i] || SameHit(t, time[i])) ? final_value[i] : initial[i];
+  const double* mode = c.mode();
+  for (int i = 0; i < width_; ++i) y[i] = mode[i] > 0.0 ? final_value[i] : initial[i];
+}
+
+void Step::CalcZeroCrossings(const BlockContext& c, double* g) const {
+  const double t = c.time();
+  const double* time = c.parameter(time_);
+  // Within 1e-12 of the step time is at it (a hit that rounding put a hair
+  // before it reaches it).
+  for (int i = 0; i < width_; ++i) g[i] = SameHit(t, time[i]) ? 0.0 : t - time[i];
+}
+
+void Step::UpdateModes(const BlockContext& c, const int* crossed, double* mode, double*) const {
+  const double t = c.time();
+  const double* time = c.parameter(time_);
+  for (int i = 0; i < width_; ++i) {
+    if (!crossed) mode[i] = (t >= time[i] || SameHit(t, time[i])) ? 1.0 : 0.0;
+    else if (crossed[i] > 0) mode[i] = 1.0;
+  }
 }
 
 }  // namespace blockflow

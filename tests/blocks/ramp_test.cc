@@ -53,15 +53,13 @@ log: [r.y]
 }
 
 TEST(RampTest, RampEqualsTheIntegralOfAStepOfTheSameSize) {
-  // CVODE: a continuous step is a function of t with no zero crossing, and
-  // an explicit Runge-Kutta solver (ode45, the default) evaluates the
-  // stages at the end of the interval [0.9, 1] with the step already up,
-  // which puts 3e-6 into the integral (docs/solvers.md).
+  // The step's mode switches at t = 1, a major step: the solver's stages
+  // at the end of [0.9, 1] still see the value before it (without the mode,
+  // ode45 put 3e-6 into the integral there).
   auto log = Simulate(R"(
 file_format: 1
 t_end: 3
 log_dt: 0.1
-solver: {type: cvode}
 blocks:
   s:   {type: step, time: 1, final: 2}
   int: {type: integrator, initial: 0.5}
@@ -75,7 +73,7 @@ log: [int.y, r.y]
   for (size_t k = 0; k < ramp.size(); ++k) {
     const double t = log->times()[k];
     EXPECT_NEAR(ramp[k], 0.5 + 2.0 * std::max(0.0, t - 1.0), 1e-12);
-    EXPECT_NEAR(integral[k], ramp[k], 1e-6) << t;
+    EXPECT_NEAR(integral[k], ramp[k], 1e-9) << t;
   }
 }
 
