@@ -151,8 +151,8 @@ void Simulator::Initialize() {
   }
 }
 
-void Simulator::ComputeOutputs(double t, Pass pass) {
-  const double* x = context_->continuous_state().data();
+void Simulator::ComputeOutputs(double t, Pass pass, const double* x) {
+  if (!x) x = context_->continuous_state().data();
   eval_time_ = t;
   for (Call& call : pass == Pass::kEvent ? continuous_calls_ : major_calls_) {
     if (pass == Pass::kMajor) {
@@ -338,7 +338,7 @@ bool Simulator::StepOnce() {
         solver_->Reset(t, x);
         solver_started_ = true;
       }
-      Integrate(t, t_next, x);
+      Integrate(t_next, x);
       CheckFinite(t_next);
     }
     t_major_ = t_next;
@@ -425,12 +425,7 @@ void Simulator::EvaluateZeroCrossings(double t, const double* x, double* g) {
 void Simulator::CalcZeroCrossings(double t, const double* x, double* g) {
   // The solver's x is not the context's: the continuous outputs are
   // computed from it first, as in an evaluation of the right-hand side.
-  eval_time_ = t;
-  for (Call& call : continuous_calls_) {
-    current_block_ = call.block_index;
-    call.view.Rebind(t, x + call.x_offset);
-    call.block->CalcOutput(call.view, call.port, call.y);
-  }
+  ComputeOutputs(t, Pass::kEvent, x);
   EvaluateZeroCrossings(t, x, g_solver_.data());
   for (size_t i = 0; i < located_.size(); ++i) g[i] = g_solver_[located_[i]];
 }
@@ -521,7 +516,7 @@ bool Simulator::Settle(double t, Pass pass) {
   return changed;
 }
 
-Advance Simulator::Integrate(double t, double t_next, double* x) {
+Advance Simulator::Integrate(double t_next, double* x) {
   Advance a = solver_->AdvanceTo(t_next, x);
   while (a.crossing && !g_ref_.empty()) {
     const double te = a.t;
@@ -539,7 +534,6 @@ Advance Simulator::Integrate(double t, double t_next, double* x) {
     if (te >= t_next) break;
     a = solver_->AdvanceTo(t_next, x);
   }
-  (void)t;
   return a;
 }
 

@@ -116,7 +116,8 @@ class Simulator final : private OdeSystem {
   void CalcZeroCrossings(double t, const double* x, double* g) override;
 
   enum class Pass { kInitial, kMajor, kEvent };
-  void ComputeOutputs(double t, Pass pass);
+  // From the context's continuous state, or from x (a solver's) when given.
+  void ComputeOutputs(double t, Pass pass, const double* x = nullptr);
   // Zero crossings.
   void BuildZeroCrossings();
   void EvaluateZeroCrossings(double t, const double* x, double* g);
@@ -127,7 +128,7 @@ class Simulator final : private OdeSystem {
   // Marks in crossed_ the functions (of blocks not in `skip`) whose sign
   // changed from `before` to `after`; true when one did.
   bool Compare(const double* before, const double* after, bool located_too);
-  Advance Integrate(double t, double t_next, double* x);
+  Advance Integrate(double t_next, double* x);
   void CheckFinite(double t);
   double NextMajorTime() const;
   // Compares the held (discrete, inherited) outputs with their values at the

@@ -143,6 +143,13 @@ void Integrator::CalcZeroCrossings(const BlockContext& c, double* g) const {
   }
 }
 
+namespace {
+// Held at a limit (+1 upper, -1 lower) when x is on it and u pushes it out.
+double LimitMode(double x, double u, double lo, double hi) {
+  return (x >= hi && u > 0.0) ? 1.0 : (x <= lo && u < 0.0) ? -1.0 : 0.0;
+}
+}  // namespace
+
 void Integrator::Restart(const BlockContext& c, double* mode, double* x) const {
   const double* x0 = x0_port_ >= 0 ? c.input(x0_port_) : c.parameter(initial_);
   const bool scalar = x0_port_ < 0 && parameter(initial_).value.size() == 1;
@@ -151,7 +158,7 @@ void Integrator::Restart(const BlockContext& c, double* mode, double* x) const {
   const double* u = c.input(0);
   for (int i = 0; i < width_; ++i) {
     x[i] = std::clamp(scalar ? x0[0] : x0[i], lo[i], hi[i]);
-    if (limited_) mode[i] = (x[i] >= hi[i] && u[i] > 0.0) ? 1.0 : (x[i] <= lo[i] && u[i] < 0.0) ? -1.0 : 0.0;
+    if (limited_) mode[i] = LimitMode(x[i], u[i], lo[i], hi[i]);
   }
 }
 
@@ -166,7 +173,7 @@ void Integrator::UpdateModes(const BlockContext& c, const int* crossed, double* 
       const double* hi = c.parameter(upper_);
       const double* u = c.input(0);
       for (int i = 0; i < width_; ++i)
-        mode[i] = (x[i] >= hi[i] && u[i] > 0.0) ? 1.0 : (x[i] <= lo[i] && u[i] < 0.0) ? -1.0 : 0.0;
+        mode[i] = LimitMode(x[i], u[i], lo[i], hi[i]);
     }
     return;
   }
