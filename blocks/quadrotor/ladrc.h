@@ -9,7 +9,15 @@
 // With a perfect observer the plant x'' = b u + f becomes
 // x'' + 2 omega_c x' + omega_c^2 x = omega_c^2 r: both poles at -omega_c.
 // rdot and rddot are declared, as in every law, so that diagrams swap
-// laws without rewiring, but unused: u feeds through from z and r only.
+// laws without rewiring, and unused by the paper's law (`feedforward:
+// none`): u feeds through from z and r only, so a moving reference is
+// tracked with a lag. `feedforward: reference` (not in the paper) is the
+// tracking form
+//
+//   u0 = omega_c^2 (r - z1) + 2 omega_c (rdot - z2) + rddot
+//
+// whose error e = x - r then obeys e'' + 2 omega_c e' + omega_c^2 e = 0
+// for any twice-differentiable r.
 // Inputs and sample time as in attitude_law.h.
 #pragma once
 
@@ -23,8 +31,11 @@ class Ladrc final : public AttitudeLaw {
  public:
   // Each gain has 1 value (used for every channel) or `width`;
   // omega_c > 0, b != 0. Throws std::invalid_argument otherwise.
+  enum class Feedforward { kNone, kReference };
+
   Ladrc(std::string name, int width, std::vector<double> omega_c, std::vector<double> b,
-        SampleTime sample_time = SampleTime::Discrete(0.02));
+        SampleTime sample_time = SampleTime::Discrete(0.02),
+        Feedforward feedforward = Feedforward::kNone);
 
   static BlockDescriptor Describe();
   static std::unique_ptr<Block> Make(const BlockArgs& args);
@@ -32,6 +43,7 @@ class Ladrc final : public AttitudeLaw {
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
 
  private:
+  Feedforward feedforward_;
   int omega_c_, b_;
 };
 

@@ -125,5 +125,60 @@ TEST(LadrcTest, LadrcStepErrorIsTheCriticallyDampedResponse) {
   }
 }
 
+// feedforward: reference adds 2 omega_c rdot + rddot to u0 (docs/paper_blocks.md#ladrc),
+// so that u now feeds through from all four inputs.
+TEST(LadrcTest, LadrcReferenceFeedforwardAddsTheReferenceRateAndAcceleration) {
+  BlockHarness h(std::make_unique<Ladrc>("ctrl", 3, kOmegaC, kB, SampleTime::Discrete(0.02),
+                                         Ladrc::Feedforward::kReference));
+  h.SetInput("z", kZ);
+  h.SetInput("r", kR);
+  const std::vector<double> rdot = {0.3, 0.5, 1.0}, rddot = {-2.0, 0.25, 0.5};
+  h.SetInput("rdot", rdot);
+  h.SetInput("rddot", rddot);
+  const std::vector<double> u = h.Output("u");
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(u[i], LadrcLaw(kOmegaC[i], kB[i], &kZ[3 * i], kR[i]) + (2.0 * kOmegaC[i] * rdot[i] + rddot[i]) / kB[i],
+                1e-12)
+        << "channel " << i;
+  EXPECT_EQ(h.block().output(h.block().FindOutput("u")).feedthrough, (std::vector<int>{0, 1, 2, 3}));
+}
+
+// A sine reference under a perfect observer, from rest at r(0) = 0: with
+// the feedforward the error obeys e'' + 2 omega_c e' + omega_c^2 e = 0 from
+// e(0) = 0, e'(0) = -rdot(0) = -2 pi f A, so e(t) = -2 pi f A t exp(-omega_c t)
+// up to the 1 ms hold; without it the error is the lag of the second-order
+// filter omega_c^2 / (s + omega_c)^2, here |1 - H(j 2 pi f)| A = 0.73 A, so
+// the same bound fails.
+TEST(LadrcTest, LadrcReferenceFeedforwardTracksASineWithNoLag) {
+  const double w = 6.0, amplitude = 0.5, f = 0.4;
+  for (const std::string feedforward : {"reference", "none"}) {
+    SCOPED_TRACE("feedforward: " + feedforward);
+    testing::PerfectObserverLoop loop;
+    loop.law = "{type: ladrc, sample_time: 0.001, omega_c: 6, b: 10, feedforward: " + feedforward + "}";
+    loop.reference = "{type: sine, amplitude: 0.5, frequency: 0.4}";
+    loop.disturbance = "{type: sine, amplitude: 2, frequency: 0.5, phase: 1}";
+    loop.b = {10.0};
+    loop.x0 = {0.0};
+    loop.v0 = {0.0};
+    loop.t_end = 5.0;
+    loop.log_dt = 0.005;
+    auto log = Simulate(testing::Yaml(loop));
+    const std::vector<double>& t = log->times();
+    const std::vector<double> x = Column(*log, "x.y[0]"), r = Column(*log, "ref.y[0]");
+    double worst = 0.0, late = 0.0;
+    for (size_t j = 0; j < t.size(); ++j) {
+      const double expected = -2.0 * M_PI * f * amplitude * t[j] * std::exp(-w * t[j]);
+      worst = std::max(worst, std::fabs((x[j] - r[j]) - expected));
+      if (t[j] >= 2.0) late = std::max(late, std::fabs(x[j] - r[j]));
+    }
+    if (feedforward == "reference") {
+      EXPECT_LE(worst, 0.01 * amplitude);
+      EXPECT_LE(late, 0.01 * amplitude);
+    } else {
+      EXPECT_GT(late, 0.5 * amplitude);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace blockflow
