@@ -5,7 +5,7 @@ description: >
   Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/case1_smc_leso.yaml --params diagrams/tuned/smc_leso.params.yaml
 t_end: 10
-solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}
+solver: {type: ode45, rtol: 1e-6, atol: 1e-8}
 
 parameters:
   m: 1.923
@@ -50,4 +50,4 @@ connections:
   - rotors.tau -> b_tau.u
   - b_tau.y    -> lumped.u1
 
-log: [plant.angles, ref.y, ctrl.u, rotors.tau, observer.z, lumped.y, wind.d]
+log: [plant.angles, ref.y, ctrl.u, rotors.tau, observer.z, lumped.y, wind.d, mixer.omega]

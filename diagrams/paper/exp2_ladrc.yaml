@@ -1,11 +1,11 @@
 file_format: 1
 name: exp2_ladrc
 description: >
-  Experiment analogue 2: the three stages of the flight test. Roll works in [35, 55] s, yaw in [80, 88] s, pitch in [300, 340] s (a 20 deg command on that axis); step gusts of 1 rad/s^2 arrive on roll at 46 s, on yaw at 82 s and on pitch at 307 s, over the wind gust of eq. 2. Controller: LADRC.
+  Experiment analogue 2: the three stages of the flight test. Roll works in [35, 55] s, yaw in [80, 88] s, pitch in [300, 340] s (a 20 deg command on that axis); step gusts of wind of 1.25 m/s on roll at 46 s, 2.75 m/s on yaw at 82 s and 3.5 m/s on pitch at 307 s (the paper's three wind speeds, mapped through the drag model), over the wind gust of eq. 2. Controller: LADRC.
   Gains: the starting values of docs/paper_blocks.md#starting-gains; the paper's runs use the
   tuned ones: blockflow run diagrams/paper/exp2_ladrc.yaml --params diagrams/tuned/ladrc.params.yaml
 t_end: 340
-solver: {type: cvode, method: bdf, rtol: 1e-6, atol: 1e-8}
+solver: {type: ode45, rtol: 1e-6, atol: 1e-8}
 
 parameters:
   m: 1.923
@@ -15,7 +15,16 @@ parameters:
   Izz: 0.086
   Ts: 0.02
   b: "= [1/Ixx, 1/Iyy, 1/Izz]"
-  gust: 1          # rad/s^2, the step gusts
+  # Wind through a drag model (docs/RESULTS.md, the experiments; our choice):
+  # the drag F = rho_air CdA v^2 / 2 acts at h_cp above the centre of mass,
+  # so a wind v gives the angular acceleration F h_cp / I on the axis it tilts.
+  rho_air: 1.225   # kg/m^3
+  CdA: 0.1         # m^2, the frame's drag area
+  h_cp: 0.05       # m, centre of pressure above the centre of mass
+  drag: "= rho_air * CdA * h_cp / 2"
+  v_roll: 1.25     # m/s, the gusts: the paper's three wind speeds, one a stage
+  v_yaw: 2.75
+  v_pitch: 3.5
   deg: "= pi / 180"
 
 blocks:
@@ -31,7 +40,7 @@ blocks:
   plant:    {type: quadrotor_attitude, Ixx: "= Ixx", Iyy: "= Iyy", Izz: "= Izz"}
   noise:    {type: band_limited_noise, width: 3, sample_time: 0.02, power: 1, seed: 1}
   wind:     {type: shaping_filter, width: 3, tau_s: 3.2, rho: 0.5}
-  gusts:    {type: step, width: 3, time: [46, 307, 82], initial: 0, final: "= gust"}
+  gusts:    {type: step, width: 3, time: [46, 307, 82], initial: 0, final: "= [drag * v_roll^2 / Ixx, drag * v_pitch^2 / Iyy, drag * v_yaw^2 / Izz]"}
   disturbance: {type: sum, width: 3, signs: "++"}
   # The true lumped disturbance the observer's z3 estimates:
   # f = accel - b * tau (tau the torque applied), per axis.
@@ -58,4 +67,4 @@ connections:
   - rotors.tau -> b_tau.u
   - b_tau.y    -> lumped.u1
 
-log: [plant.angles, ref.y, ctrl.u, rotors.tau, observer.z, lumped.y, disturbance.y]
+log: [plant.angles, ref.y, ctrl.u, rotors.tau, observer.z, lumped.y, disturbance.y, mixer.omega]

@@ -13,6 +13,29 @@
 
 namespace blockflow {
 
+double MeanAbsChange(const std::vector<double>& times, const std::vector<double>& values, double t0,
+                     double t1, double period) {
+  if (times.size() != values.size())
+    throw std::invalid_argument("times and values differ in length");
+  if (!(period >= 0.0) || !std::isfinite(period)) throw std::invalid_argument("a period is finite and >= 0");
+  double sum = 0.0, previous = 0.0;
+  size_t n = 0;
+  bool have_previous = false;
+  for (size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    if ((t < t0 && !SameHit(t, t0)) || (t > t1 && !SameHit(t, t1))) continue;
+    if (period > 0.0 && std::fabs(t / period - std::round(t / period)) * period > 1e-9) continue;
+    if (have_previous) {
+      sum += std::fabs(values[i] - previous);
+      ++n;
+    }
+    previous = values[i];
+    have_previous = true;
+  }
+  if (n == 0) throw std::invalid_argument("fewer than two samples in the window");
+  return sum / static_cast<double>(n);
+}
+
 ErrorStats WindowStats(const std::vector<double>& times, const std::vector<double>& values,
                        double t0, double t1) {
   if (times.size() != values.size())

@@ -22,6 +22,15 @@ struct ErrorStats {
 ErrorStats WindowStats(const std::vector<double>& times, const std::vector<double>& values,
                        double t0, double t1);
 
+// Chatter of a sampled signal: the mean of |y_k - y_(k-1)| over the
+// consecutive samples k-1, k with t0 <= t <= t1 (as WindowStats), counting
+// only the samples at t = j * period (within 1e-9 s) when period > 0 (the
+// hits of a law that runs at that period: samples the log took between
+// hits, at events, would otherwise dilute the mean). Throws
+// std::invalid_argument when fewer than two samples qualify.
+double MeanAbsChange(const std::vector<double>& times, const std::vector<double>& values, double t0,
+                     double t1, double period = 0.0);
+
 // Step-response figures of a signal y(t) that steps from `initial` to
 // `target`, as MATLAB's stepinfo: crossing times interpolated linearly
 // between samples. NaN where a figure does not exist (no step, never rises,

@@ -71,7 +71,7 @@ const std::map<std::string, Spec>& Kinds() {
       {"settling_time", {{"target", "max"}, {"initial", "band_percent", "step_time"}}},
       {"rise_time", {{"target", "max"}, {"initial", "from_percent", "to_percent"}}},
       {"bound", {{"max_abs"}, {"from", "to"}}},
-      {"metric", {{"of"}, {"minus", "from", "to", "min", "max"}}},
+      {"metric", {{"of"}, {"minus", "from", "to", "min", "max", "period"}}},
       {"golden", {{}, {"tol", "rtol", "columns"}}},
   };
   return kinds;
@@ -282,10 +282,12 @@ void CheckNumbers(const Expectation& x, Fields& f) {
 void CheckMetricName(const Expectation& x, const Fields& f, DiagnosticList& errors) {
   if (x.kind != "metric" || !f.Entry("of")) return;
   const std::string of = f.Text("of");
-  if (of != "itae" && of != "ame" && of != "std" && of != "rms")
+  if (of != "itae" && of != "ame" && of != "std" && of != "rms" && of != "chatter")
     errors.Add(ErrorKind::kBadValue, f.Loc("of"),
-               "metric of: is one of itae, ame, std, rms; got '" + of + "'" +
-                   DidYouMean(of, {"itae", "ame", "std", "rms"}));
+               "metric of: is one of itae, ame, std, rms, chatter; got '" + of + "'" +
+                   DidYouMean(of, {"itae", "ame", "std", "rms", "chatter"}));
+  else if (f.Entry("period") && of != "chatter")
+    errors.Add(ErrorKind::kUnknownKey, f.Loc("period"), "period: is a field of metric of: chatter only");
 }
 
 // Tolerances, bounds and percentages that no measurement could meet, or
@@ -293,7 +295,8 @@ void CheckMetricName(const Expectation& x, const Fields& f, DiagnosticList& erro
 void CheckBounds(const Expectation& x, Fields& f) {
   auto non_negative = [](double v) { return v >= 0; };
   auto percentage = [](double v) { return v >= 0 && v <= 100; };
-  for (const char* name : {"tol", "rtol", "within", "max_abs"}) f.Require(name, non_negative, "a number >= 0");
+  for (const char* name : {"tol", "rtol", "within", "max_abs", "period"})
+    f.Require(name, non_negative, "a number >= 0");
   if (x.kind == "overshoot") f.Require("max_percent", non_negative, "a percentage >= 0");
   if (x.kind == "settling_time" || x.kind == "rise_time") f.Require("max", non_negative, "a time >= 0");
   if (x.kind == "settling_time")
@@ -665,7 +668,16 @@ Evaluation Evaluate(const Expectation& x, const DiagramRun& run, Fields& f,
     auto [wt, wy] = window(from, to);
     if (wy.empty()) return BadInput(NoSampleIn(t, from, to), window_loc);
     double value = 0;
-    if (of == "itae") {
+    if (of == "chatter") {
+      const double period = f.Number("period", 0.0);
+      try {
+        value = MeanAbsChange(wt, wy, wt.front(), wt.back(), period);
+      } catch (const std::invalid_argument&) {
+        return BadInput("fewer than two samples" + std::string(period > 0 ? " at the period's hits" : "") +
+                            " in the window",
+                        window_loc);
+      }
+    } else if (of == "itae") {
       for (size_t i = 1; i < wt.size(); ++i)
         value += 0.5 * (wt[i] - wt[i - 1]) * (wt[i] * std::fabs(wy[i]) + wt[i - 1] * std::fabs(wy[i - 1]));
     } else {

@@ -113,6 +113,44 @@ expect:
   EXPECT_NEAR(Measured(r.expectations[3]), tau * tau * (1 - 11 * std::exp(-10.0)), 1e-6);
 }
 
+// chatter is the mean |y_k - y_(k-1)| over the samples at the period's hits:
+// x[k+1] = -x[k] from x[0] = 1 at 0.1 s flips by 2 every hit, while the
+// lag beside it makes the log sample between hits too (log_dt 0.025), where
+// y holds: without the period those samples count, 2 / 4 on average.
+TEST_F(DiagramTestTest, ChatterIsTheMeanChangePerSampleAtThePeriodsHits) {
+  std::ofstream(dir_ + "/flip.yaml") << "file_format: 1\nt_end: 2\nlog_dt: 0.025\nblocks:\n"
+                                        "  x: {type: discrete_state_space, A: [[-1]], B: [[0]], C: [[1]], "
+                                        "initial: 1, sample_time: 0.1}\n  u: {type: constant, value: 0}\n"
+                                        "connections: [u.y -> x.u]\nlog: [x.y]\n";
+  DiagramTestResult r = RunText(R"(
+file_format: 1
+diagram: flip.yaml
+expect:
+  - metric: x.y
+    of: chatter
+    period: 0.1
+    min: 1.999
+    max: 2.001
+  - metric: x.y
+    of: chatter
+    from: 0.5
+    to: 1.5
+    max: 0.51
+)");
+  ASSERT_TRUE(r.passed()) << r.failure;
+  EXPECT_DOUBLE_EQ(Measured(r.expectations[0]), 2.0);
+  EXPECT_NEAR(Measured(r.expectations[1]), 0.5, 1e-12);
+  for (const char* bad : {"    of: chatter\n    period: -0.1\n    max: 3\n", "    of: rms\n    period: 0.1\n    max: 3\n"}) {
+    try {
+      RunText(std::string("file_format: 1\ndiagram: flip.yaml\nexpect:\n  - metric: x.y\n") + bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("case.test.yaml:6:13: error"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("period"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(DiagramTestTest, ValuesArePrintedInTheUnitTheyAreWrittenIn) {
   // The lag ends at 1 - exp(-10) rad = 57.2932 deg; it settles into 2 %
   // at tau ln(50) = 1956.01 ms.

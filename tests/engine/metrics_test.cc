@@ -34,6 +34,36 @@ TEST(MetricsTest, RmsSquaredIsAmeSquaredPlusStdSquared) {
   EXPECT_THROW(WindowStats(t, e, 20, 30), std::invalid_argument);
 }
 
+TEST(MetricsTest, MeanAbsChangeOfASquareWaveIsItsJumpOverThePeriodsCounted) {
+  // A +-1 square wave sampled at 0.02 s, flipping every sample: each step
+  // changes it by 2. Extra samples between hits (events, logged at
+  // t = k * 0.02 + 0.007, holding the value) count only without a period.
+  std::vector<double> t, y;
+  for (int k = 0; k <= 100; ++k) {
+    t.push_back(k * 0.02);
+    y.push_back(k % 2 ? 1.0 : -1.0);
+    if (k % 10 == 5) {
+      t.push_back(k * 0.02 + 0.007);
+      y.push_back(y.back());
+    }
+  }
+  EXPECT_DOUBLE_EQ(MeanAbsChange(t, y, 0, 2, 0.02), 2.0);
+  // Without the period: 100 changes of 2 and 10 of 0 over 110 pairs.
+  EXPECT_DOUBLE_EQ(MeanAbsChange(t, y, 0, 2), 200.0 / 110.0);
+  // The window [0.5, 1] holds hits 25..50: 25 changes.
+  EXPECT_DOUBLE_EQ(MeanAbsChange(t, y, 0.5, 1.0, 0.02), 2.0);
+  // A smooth signal: the sum of |dy| is its total variation, for sin on
+  // [0, 10] 1 + 2 + 2 + (1 - sin 10), over 1000 pairs.
+  std::vector<double> ts, ys;
+  for (int k = 0; k <= 1000; ++k) {
+    ts.push_back(k * 0.01);
+    ys.push_back(std::sin(k * 0.01));
+  }
+  EXPECT_NEAR(MeanAbsChange(ts, ys, 0, 10), (6.0 - std::sin(10.0)) / 1000.0, 1e-7);
+  EXPECT_THROW(MeanAbsChange(t, y, 5, 6), std::invalid_argument);
+  EXPECT_THROW(MeanAbsChange(t, y, 0, 2, -1), std::invalid_argument);
+}
+
 TEST(MetricsTest, ReadsTheCsvThatRunWrites) {
   const std::string path = ::testing::TempDir() + "/m.csv";
   {
