@@ -165,5 +165,5 @@ target_link_libraries(example_build_in_cpp PRIVATE blockflow_engine)
 
 # The paper's reproduction (`make paper`): cases 1-3 and the experiment
 # analogues of diagrams/paper/, and docs/RESULTS.md written from their runs.
-add_executable(paper_reproduce examples/paper/reproduce.cc)
+add_executable(paper_reproduce examples/paper/reproduce.cc examples/paper/analysis.cc)
 target_link_libraries(paper_reproduce PRIVATE blockflow_engine CLI11::CLI11 yaml-cpp)

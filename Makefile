@@ -8,6 +8,7 @@
 #                       FUZZER=name runs one: loader, overlay, sweep, tune, test_file, csv)
 # and the paper's reproduction:
 #   make paper [TUNE=0] cases 1-3 and the experiments, out/paper/ and docs/RESULTS.md
+#   make paper-tests    rewrites the diagram tests of the page's figures from the shipped gains
 BUILD ?= build
 JOBS ?= $(shell nproc)
 DEMO ?= diagrams/fig3_smc_leso.yaml
@@ -31,7 +32,7 @@ FUZZ_RSS_MB ?= 2048
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all deps fuzz-deps configure build demo test test-sanitize fuzz bench paper clean
+.PHONY: all deps fuzz-deps configure build demo test test-sanitize fuzz bench paper paper-ship paper-tests clean
 
 all: build
 
@@ -90,11 +91,29 @@ bench: build
 # The paper's reproduction: cases 1-3 and the experiment analogues
 # (diagrams/paper/), CSVs and figures in out/paper/, and docs/RESULTS.md with
 # its figures in docs/paper/. TUNE=0 uses the shipped tuned gains
-# (diagrams/tuned/) instead of tuning the three controllers first.
+# (diagrams/tuned/) instead of tuning the four controllers first (five ABC
+# seeds each, into out/paper/tune/; `make paper-ship` then makes them the
+# shipped gains: the best seed's overlays to diagrams/tuned/, every seed's
+# overlay and history to docs/tuned/).
 TUNE ?= 1
 paper: build
 	$(BUILD)/bin/paper_reproduce --root . --out out/paper --results docs/RESULTS.md \
 	  --figures docs/paper $(if $(filter 0,$(TUNE)),,--tune)
+
+paper-ship:
+	@test -d out/paper/tune/seed1 || { echo "no out/paper/tune/seed1: run make paper first"; exit 1; }
+	cp out/paper/tune/*.params.yaml diagrams/tuned/
+	rm -rf docs/tuned && mkdir -p docs/tuned
+	cp out/paper/tune/*.params.yaml out/paper/tune/*.history.csv docs/tuned/
+	for d in out/paper/tune/seed*; do mkdir -p docs/tuned/$$(basename $$d); \
+	  cp $$d/*.params.yaml $$d/*.history.csv docs/tuned/$$(basename $$d)/; done
+
+# The diagram tests behind the page's rows (diagrams/tests/paper_*.test.yaml)
+# and the case 2 table of tests/diagrams/paper_case2_test.cc, rewritten from
+# a run with the shipped gains: after the gains or a paper diagram change.
+paper-tests: build
+	$(BUILD)/bin/paper_reproduce --root . --out out/paper --results docs/RESULTS.md \
+	  --figures docs/paper --tests diagrams/tests
 
 # The whole suite built with -fsanitize=address,undefined (gcc); undefined
 # behaviour, a memory error or a leak fails the test where it happens.

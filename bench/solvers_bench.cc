@@ -20,7 +20,8 @@
 // BatchRunner, 1 thread, the first tuned parameter swept over its bounds)
 // with a solver: runs_per_s, and `objective`, the objective of the shipped
 // tuned gains (diagrams/tuned/<controller>.params.yaml) with that solver,
-// and obj_diff, its difference from the CVODE default's; failed_runs
+// and obj_diff, its difference from the diagram's own solver's (ode45 at
+// rtol 1e-6: the tune files run diagrams/paper/case1_*); failed_runs
 // counts the evaluations whose run failed.
 #include <benchmark/benchmark.h>
 
@@ -232,7 +233,7 @@ void BM_Fig3Ode45VersusCvode(benchmark::State& state) {
 BENCHMARK(BM_Fig3Ode45VersusCvode)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The tuner's evaluations of <controller>.tune.yaml with a solver
-// (nullptr: the diagram's own, cvode bdf at rtol 1e-6).
+// (nullptr: the diagram's own, ode45 at rtol 1e-6).
 struct TuneProblem {
   TuneSpec spec;
   LoadedDiagram loaded;
@@ -265,7 +266,7 @@ double TunedObjective(const TuneProblem& t) {
 void TuneEvaluations(benchmark::State& state, const std::string& controller, const SolverCase* c) {
   const TuneProblem t = LoadTuneProblem(controller, c);
   const double objective = TunedObjective(t);
-  const double cvode_objective = TunedObjective(LoadTuneProblem(controller, nullptr));
+  const double own_objective = TunedObjective(LoadTuneProblem(controller, nullptr));
   BatchRunner::Options o;
   o.threads = 1;
   o.simulation = t.loaded.options;
@@ -293,7 +294,7 @@ void TuneEvaluations(benchmark::State& state, const std::string& controller, con
   state.counters["threads"] = 1;
   state.counters["failed_runs"] = static_cast<double>(failed_runs);
   state.counters["objective"] = objective;
-  state.counters["obj_diff"] = objective - cvode_objective;
+  state.counters["obj_diff"] = objective - own_objective;
 }
 
 void RegisterSolverRows() {

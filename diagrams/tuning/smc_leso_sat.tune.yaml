@@ -4,7 +4,7 @@ diagram: ../paper/case1_smc_leso.yaml
 params: [../paper/smc_leso_sat.params.yaml]
 t_end: 10
 tune:
-  ctrl.k: [0.5, 10]             # sliding surface slope, 1/s
+  ctrl.k: [0.5, 20]             # sliding surface slope, 1/s
   ctrl.eta: [0.05, 10]          # switching gain, N*m
   observer.omega_o: [10, 400]   # LESO bandwidth, rad/s
   ctrl.phi: [0.01, 10]          # boundary layer of sat(s / phi), rad/s

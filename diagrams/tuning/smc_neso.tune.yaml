@@ -3,7 +3,7 @@ name: SMC-NESO on the paper's case 1 (steps of 57, -86 and 115 deg, wind gust)
 diagram: ../paper/case1_smc_neso.yaml
 t_end: 10
 tune:
-  ctrl.c: [0.5, 10]             # sliding surface slope, 1/s
+  ctrl.c: [0.5, 20]             # sliding surface slope, 1/s
   ctrl.kk: [0.5, 20]            # reaching gain, 1/s
   observer.beta1: [30, 960]     # NESO gains, around the paper's 120, 480, 2025
   observer.beta2: [120, 7680]

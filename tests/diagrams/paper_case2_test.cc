@@ -2,8 +2,10 @@
 // diagrams/paper/case2_*.sweep.yaml, 200 runs each with the plant's inertia
 // drawn as I (1 + U[0, 0.25]) per axis, give the table's mean, worst and std
 // of the RMS tracking error and of the RMS torque. If the numbers drift,
-// this fails, not just the page. The figures below are the page's, rounded
-// as it prints them; the tolerances cover the rounding.
+// this fails, not just the page. The figures (paper_case2_table.inc) are the
+// page's, rounded as it prints them, written by `make paper-tests`; the
+// tolerances cover the rounding. Each controller runs with the overlays the
+// page runs it with (the sat law, LADRC's feedforward).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,21 +31,16 @@ struct Row {
 };
 
 struct Expected {
-  std::string controller;
-  Row error[3];   // deg, roll/pitch/yaw
-  Row torque[3];  // N m
+  std::string controller;             // the page's id
+  std::string diagram;                // diagrams/paper/case2_<diagram>.sweep.yaml
+  std::vector<std::string> overlays;  // diagrams/paper/..., before the tuned gains
+  std::string tuned;                  // diagrams/tuned/<tuned>.params.yaml
+  Row error[3];                       // deg, roll/pitch/yaw
+  Row torque[3];                      // N m
 };
 
 const Expected kTable[] = {
-    {"smc_leso",
-     {{0.2252, 0.2549, 0.0121}, {0.5425, 0.6074, 0.0268}, {0.5856, 0.7122, 0.0534}},
-     {{0.7874, 0.8038, 0.0059}, {0.7949, 0.8089, 0.0059}, {0.8002, 0.8007, 0.0003}}},
-    {"smc_neso",
-     {{0.3053, 0.3082, 0.0013}, {0.4005, 0.4041, 0.0017}, {0.2350, 0.2381, 0.0012}},
-     {{0.0923, 0.1025, 0.0061}, {0.1284, 0.1441, 0.0086}, {0.0514, 0.0576, 0.0035}}},
-    {"ladrc",
-     {{7.4601, 7.4645, 0.0022}, {9.1767, 9.1830, 0.0039}, {5.7209, 5.7224, 0.0007}},
-     {{0.0663, 0.0739, 0.0043}, {0.0963, 0.1084, 0.0065}, {0.0291, 0.0335, 0.0021}}},
+#include "paper_case2_table.inc"
 };
 
 // ctest lists a parameter by its controller, not by its bytes.
@@ -74,8 +71,11 @@ class PaperCase2 : public ::testing::TestWithParam<Expected> {};
 TEST_P(PaperCase2, MonteCarloTableRows) {
   const Expected& e = GetParam();
   const BlockRegistry registry = BuiltinBlockRegistry();
-  SweepSpec spec = LoadSweepSpec(std::string(BLOCKFLOW_SOURCE_DIR) + "/diagrams/paper/case2_" + e.controller +
-                                 ".sweep.yaml");
+  const std::string root = std::string(BLOCKFLOW_SOURCE_DIR) + "/diagrams/";
+  SweepSpec spec = LoadSweepSpec(root + "paper/case2_" + e.diagram + ".sweep.yaml");
+  spec.base.load.overlay_files.clear();
+  for (const std::string& o : e.overlays) spec.base.load.overlay_files.push_back(root + "paper/" + o);
+  spec.base.load.overlay_files.push_back(root + "tuned/" + e.tuned + ".params.yaml");
   ASSERT_EQ(spec.runs, 200u);
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const SweepOutcome o = RunSweep(spec, registry, threads, 0, SIZE_MAX, false);
