@@ -66,6 +66,9 @@ const std::vector<const Controller*> kRivals = {&kNeso, &kLadrc};
 constexpr int kSeeds = 5;
 
 using PerAxis = std::array<double, 3>;
+struct Agg {
+  double mean, worst, std;
+};
 using ByController = std::map<std::string, PerAxis>;
 
 struct Options {
@@ -179,7 +182,9 @@ class Reproduction {
   void Tuning();
   void Case1();
   void Case2();
+  void JudgeCase2();
   void Case3();
+  void JudgeCase3();
   void BoundaryLayer();
   void Experiment1();
   void Experiment2();
@@ -211,6 +216,12 @@ class Reproduction {
   ByController case1_estimate_ratio_;             // RMS(z3 - f) / RMS(f)
   ByController case3_estimate_ratio_;             // at dM = 3, the band-limited reading
   std::map<std::string, LawEffort> case1_effort_;
+  struct {
+    std::map<std::string, std::array<Agg, 3>> err, effort;  // over the Monte Carlo, by id
+    std::map<std::string, LawEffort> run0_effort;
+  } case2_;
+  std::map<std::string, double> case3_mean_err_;           // "<reading> <dM> <id>" -> deg
+  std::map<std::string, ByController> case3_est_ratio_;    // "<reading> <dM>" -> RMS(z3 - f) / RMS(f)
   // One figure a case and controller, lower is better, for the conclusion.
   std::map<std::string, std::map<std::string, double>> scores_;  // what -> id -> value
   std::string Winners(const Controller& lead) const;
@@ -524,26 +535,26 @@ void Reproduction::Case1() {
 // ---------------------------------------------------------------------------
 // Case 2.
 
+// Mean, worst and (population) std of one metric over a sweep's runs.
+Agg Aggregate(const SweepOutcome& o, size_t metric) {
+  std::vector<double> v;
+  for (const SweepRun& r : o.runs)
+    if (r.outcome.ok) v.push_back(r.outcome.values[metric]);
+  if (v.size() != o.runs.size()) throw std::runtime_error("a case 2 run failed");
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double var = 0.0;
+  for (double x : v) var += (x - mean) * (x - mean);
+  return Agg{mean, *std::max_element(v.begin(), v.end()), std::sqrt(var / static_cast<double>(v.size()))};
+}
+
 void Reproduction::Case2() {
-  struct Agg {
-    double mean, worst, std;
-  };
-  auto aggregate = [](const SweepOutcome& o, size_t metric) {
-    std::vector<double> v;
-    for (const SweepRun& r : o.runs)
-      if (r.outcome.ok) v.push_back(r.outcome.values[metric]);
-    if (v.size() != o.runs.size()) throw std::runtime_error("a case 2 run failed");
-    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-    double var = 0.0;
-    for (double x : v) var += (x - mean) * (x - mean);
-    return Agg{mean, *std::max_element(v.begin(), v.end()), std::sqrt(var / static_cast<double>(v.size()))};
-  };
   std::vector<const Controller*> five = kFour;
   five.push_back(&kLadrcFf);
   Table table({"controller", "axis", "RMS error mean (deg)", "worst", "std", "RMS torque mean (N m)", "worst", "std"});
-  std::map<std::string, std::array<Agg, 3>> err, effort;
+  std::map<std::string, std::array<Agg, 3>>& err = case2_.err;
+  std::map<std::string, std::array<Agg, 3>>& effort = case2_.effort;
   std::map<std::string, CsvTable> one_run;
-  std::map<std::string, LawEffort> run0_effort;
+  std::map<std::string, LawEffort>& run0_effort = case2_.run0_effort;
   std::map<std::string, std::vector<std::vector<double>>> per_run_error;  // [axis][run], deg
   size_t num_runs = 0;
   std::string inertia_of_run0, inertia_set;
@@ -561,8 +572,8 @@ void Reproduction::Case2() {
     for (size_t k = 0; k < c->overlays.size(); ++k) gtest << (k ? ", " : "") << "\"" << c->overlays[k] << "\"";
     gtest << "}, \"" << c->tuned << "\",\n     {";
     for (int a = 0; a < 3; ++a) {
-      err[c->id][a] = aggregate(o, a);
-      effort[c->id][a] = aggregate(o, 3 + a);
+      err[c->id][a] = Aggregate(o, a);
+      effort[c->id][a] = Aggregate(o, 3 + a);
       for (const SweepRun& r : o.runs) per_run_error[c->id][a].push_back(r.outcome.values[a] / kDeg);
       table.Row({c->title, kAxes[a], Fixed(err[c->id][a].mean / kDeg, 4), Fixed(err[c->id][a].worst / kDeg, 4),
                  Fixed(err[c->id][a].std / kDeg, 4), Fixed(effort[c->id][a].mean, 4), Fixed(effort[c->id][a].worst, 4),
@@ -661,6 +672,13 @@ void Reproduction::Case2() {
         << Fixed(err[kLadrcFf.id][2].mean / kDeg, 3) << " deg.\n\n"
         << fig8 << "\n" << fig9 << "\n" << fig_spread << "\n";
 
+}
+
+// The claims of case 2, from its Monte Carlo and run 0.
+void Reproduction::JudgeCase2() {
+  auto& err = case2_.err;
+  auto& effort = case2_.effort;
+  auto& run0_effort = case2_.run0_effort;
   Judge2("Case 2",
          "all the proposed controllers have the satisfied robustness even in the presence of parameters "
          "uncertainties",
@@ -716,8 +734,8 @@ void Reproduction::Case3() {
   const Reading readings[2] = {
       {"band", "white=0", "band-limited, variance (dM/3)^2 (the paper's covariance 0.01 at dM = 0.3)"},
       {"white", "white=1", "uniform white at 50 Hz, variance dM^2/3 (the first reading)"}};
-  std::map<std::string, double> mean_err;  // "<reading> <dM> <id>"
-  std::map<std::string, ByController> est_ratio;
+  auto& mean_err = case3_mean_err_;
+  auto& est_ratio = case3_est_ratio_;
   std::string sections;
   for (const Reading& reading : readings) {
     Table table({"dM (rad/s^2)", "controller", "roll RMS error (deg)", "pitch", "yaw", "mean of axes",
@@ -805,6 +823,12 @@ void Reproduction::Case3() {
            "disturbance, not the reference, moves it.\n\n"
         << sections;
 
+}
+
+// The claims of case 3, from its mean steady errors and estimate ratios.
+void Reproduction::JudgeCase3() {
+  auto& mean_err = case3_mean_err_;
+  auto& est_ratio = case3_est_ratio_;
   const std::string band = "band ";
   Judge2("Case 3", "both the SMC-NESO and SMC-LESO can estimate and compensate for the disturbances",
          "At dM = 3 (the paper's reading): each observer's estimate error is at most half the disturbance, "
@@ -1146,7 +1170,9 @@ int Reproduction::Main() {
   Tuning();
   Case1();
   Case2();
+  JudgeCase2();
   Case3();
+  JudgeCase3();
   BoundaryLayer();
   Experiment1();
   Experiment2();
