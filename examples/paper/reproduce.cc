@@ -848,24 +848,21 @@ void Reproduction::JudgeCase3() {
     return lead.title + " " + Fixed(mean_err[reading + " " + dm + " " + lead.id], 4) + ", SMC-NESO " +
            Fixed(mean_err[reading + " " + dm + " " + kNeso.id], 4) + " deg";
   };
+  // At one level, whether the lead (or SMC-NESO) has the lesser mean steady error.
+  auto at_level = [&](const std::string& dm, bool lead_wins, const Controller& lead) {
+    const double l = mean_err["band " + dm + " " + lead.id], n = mean_err["band " + dm + " " + kNeso.id];
+    Verdict v = FromCount(lead_wins ? l < n : n < l, 1,
+                          "mean steady RMS error: " + pair_text("band", dm, lead) +
+                              "; the white reading: " + pair_text("white", dm, lead));
+    v.reason.clear();
+    return v;
+  };
   Judge2("Case 3", "when the amplitude of the disturbance dM in [-3, 3], the ability of antidisturbance of LESO is stronger than that of NESO",
          "At dM = 3, the lead's mean steady RMS error (over the axes) below SMC-NESO's.",
-         [&](const Controller& lead) {
-           Verdict v = FromCount(mean_err["band 3 " + lead.id] < mean_err["band 3 " + kNeso.id], 1,
-                                 "mean steady RMS error: " + pair_text("band", "3", lead) +
-                                     "; the white reading: " + pair_text("white", "3", lead));
-           v.reason.clear();
-           return v;
-         });
+         [&](const Controller& lead) { return at_level("3", true, lead); });
   Judge2("Case 3", "when the disturbance is small, i.e., dM in [-0.3, 0.3], NESO has a better performance than LESO",
          "At dM = 0.3, SMC-NESO's mean steady RMS error below the lead's.",
-         [&](const Controller& lead) {
-           Verdict v = FromCount(mean_err["band 0.3 " + kNeso.id] < mean_err["band 0.3 " + lead.id], 1,
-                                 "mean steady RMS error: " + pair_text("band", "0.3", lead) +
-                                     "; the white reading: " + pair_text("white", "0.3", lead));
-           v.reason.clear();
-           return v;
-         });
+         [&](const Controller& lead) { return at_level("0.3", false, lead); });
   Judge2("Case 3", "the tracking performance of LESO hardly changes along with the amplitude of the disturbance",
          "Our threshold: the lead's mean steady RMS error grows at most 2 times when dM grows 10 times.",
          [&](const Controller& lead) {
