@@ -1153,10 +1153,12 @@ void Reproduction::WritePage() {
       << "## The model's own limits\n\n"
       << "- The 115 deg yaw step of Case 1 breaks the paper's assumption abs(psi) < pi/2 (90 deg), under "
          "which its model and laws are derived; the laws are run past it anyway, as the paper's case is.\n"
-      << "- The -86 deg pitch step ends 4 deg from the Euler-angle singularity at -90 deg, where the "
-         "attitude kinematics the model leaves out would blow up.\n"
-      << "- The plant, eq. 1, treats the Euler-angle rates as the body rates: exact only near level "
-         "attitude, so at these angles it is a model of a different vehicle than a quadrotor.\n\n"
+      << "- The -86 deg pitch step ends 4 deg from the Euler-angle singularity at -90 deg, where the map "
+         "from body rates to Euler-angle rates (which the model leaves out) is singular: the model does not "
+         "notice it, a vehicle would.\n"
+      << "- The plant, eq. 1, treats the Euler-angle rates as the body rates; that holds near level "
+         "attitude only, so at these angles its couplings are not a rigid body's, and the results are the "
+         "model's, not a quadrotor's.\n\n"
       << page_.str() << "## Details\n\n" << claims_.Details();
   WriteFileAtomically(o_.results, out.str());
 }
