@@ -107,6 +107,10 @@ paper-ship:
 	cp out/paper/tune/*.params.yaml out/paper/tune/*.history.csv docs/tuned/
 	for d in out/paper/tune/seed*; do mkdir -p docs/tuned/$$(basename $$d); \
 	  cp $$d/*.params.yaml $$d/*.history.csv docs/tuned/$$(basename $$d)/; done
+	# Each overlay's "Use:" comment names where it now is.
+	sed -i 's|--params out/paper/tune/seed[0-9]*/|--params diagrams/tuned/|' diagrams/tuned/*.params.yaml
+	sed -i 's|--params out/paper/tune/seed[0-9]*/|--params docs/tuned/|' docs/tuned/*.params.yaml
+	for d in docs/tuned/seed*; do sed -i "s|--params out/paper/tune/$$(basename $$d)/|--params $$d/|" $$d/*.params.yaml; done
 
 # The diagram tests behind the page's rows (diagrams/tests/paper_*.test.yaml)
 # and the case 2 table of tests/diagrams/paper_case2_test.cc, rewritten from

@@ -1,6 +1,7 @@
 #include "blockflow/engine/study/tune.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <climits>
 #include <csignal>
@@ -317,6 +318,41 @@ TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int thr
 
 namespace {
 
+// Text of the tune file (paths, set texts) in a comment of the overlay: on
+// one line, each control character shown as '?', so that none can end the
+// comment and add YAML to the overlay.
+std::string OneLine(const std::string& text) {
+  std::string s = text;
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return s;
+}
+
+// A word of a shell command as it is shown: bare when it holds only safe
+// characters, else in single quotes (a quote written '\'').
+std::string ShellWord(const std::string& text) {
+  const std::string s = OneLine(text);
+  const bool bare = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./=:,+-@%", c) != nullptr;
+  });
+  if (bare) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+std::string TuneUseCommand(const TuneSpec& spec, const std::string& overlay) {
+  std::string c = "blockflow run " + ShellWord(spec.base.diagram);
+  for (const std::string& o : spec.base.load.overlay_files) c += " --params " + ShellWord(o);
+  c += " --params " + ShellWord(overlay);
+  for (const std::string& set : spec.base.load.sets) c += " --set " + ShellWord(set);
+  return c;
+}
+
+namespace {
+
 // <dir>/<stem>: the tune file's name without .yaml and .tune.
 std::string TuneOutputBase(const TuneSpec& spec, const std::string& dir) {
   std::string stem = fs::path(spec.base.file).filename().string();
@@ -387,7 +423,7 @@ std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcom
   {
     std::ostringstream out;
     out << std::setprecision(17);
-    out << "# Tuned by `blockflow tune " << spec.base.file << "` (ABC: colony " << spec.abc.colony_size
+    out << "# Tuned by `blockflow tune " << OneLine(spec.base.file) << "` (ABC: colony " << spec.abc.colony_size
         << ", " << cycles << " cycles, seed " << spec.abc.seed << ").\n";
     if (outcome.interrupted)
       out << "# Interrupted by " << SignalName(outcome.interrupted) << " after " << cycles << " of "
@@ -398,7 +434,7 @@ std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcom
     else
       out << "# Objective " << outcome.before << " before, " << outcome.abc.best_cost << " after, "
           << outcome.abc.evaluations << " evaluations.\n";
-    out << "# Use: blockflow run " << spec.base.diagram << " --params " << overlay << "\n"
+    out << "# Use: " << TuneUseCommand(spec, overlay) << "\n"
         << "blocks:\n";
     for (const auto& [block, params] : blocks) {
       out << "  " << block << ":\n";

@@ -106,6 +106,12 @@ void RefuseToOverwriteTuneInputs(const TuneSpec& spec, const std::string& dir);
 // std::runtime_error when nothing was found (nothing_found()).
 std::vector<std::string> WriteTuneOutputs(const TuneSpec& spec, const TuneOutcome& outcome,
                                           const BlockRegistry& registry, const std::string& dir);
+// The command that runs the diagram as the search evaluated it, with the
+// overlay `overlay` of the tuned values: `blockflow run DIAGRAM` with the
+// study's own --params (before the overlay) and --set texts, each word
+// shown on one line and shell-quoted when it needs to be. The overlay's
+// comment holds it.
+std::string TuneUseCommand(const TuneSpec& spec, const std::string& overlay);
 // The gnuplot script of the history plot. Every text in it is a gnuplot
 // string literal made by GnuplotString (no command substitution, no macro).
 std::string TuneHistoryPlotScript(const std::string& title, const std::string& csv,

@@ -508,6 +508,36 @@ TEST_F(StudyTest, AWriteThatFailsIsReportedWithTheFileAndTheReason) {
   }
 }
 
+// The overlay's comment says how to run what the search evaluated: the
+// study's own --params before the tuned overlay, and its --set texts. A
+// word that the shell would split or expand is quoted, and text from the
+// tune file never leaves its comment line (no YAML can be added that way).
+TEST_F(StudyTest, TheOverlaysUseLineRunsWhatTheSearchEvaluated) {
+  const std::string dir = Dir();
+  std::ofstream(dir + "start.params.yaml") << "blocks:\n  p:\n    k: [2]\n";
+  const std::string path = Study("use.tune.yaml", "file_format: 1\ndiagram: " + kDir +
+                                                      "pd_loop.yaml\nparams: [start.params.yaml]\n"
+                                                      "set: [\"d.k=0.5\"]\n"
+                                                      "tune:\n  p.k: [0.1, 30]\n"
+                                                      "objective: [{itae: x.y, reference: ref.y}]\n"
+                                                      "abc: {colony_size: 4, max_cycles: 0}\n");
+  const TuneSpec spec = LoadTuneSpec(path);
+  const TuneOutcome outcome = RunTune(spec, registry_, 1, false);
+  WriteTuneOutputs(spec, outcome, registry_, dir + "out");
+  const std::string overlay = Slurp(dir + "out/use.params.yaml");
+  const std::string use = "# Use: blockflow run " + kDir + "pd_loop.yaml --params " + dir + "start.params.yaml --params " +
+                          dir + "out/use.params.yaml --set d.k=0.5\n";
+  EXPECT_NE(overlay.find(use), std::string::npos) << overlay;
+
+  TuneSpec odd = spec;
+  odd.base.diagram = "my diagrams/loop.yaml";
+  odd.base.load.overlay_files = {"it's.yaml"};
+  odd.base.load.sets = {"name=$(reboot)\nblocks: {}"};
+  EXPECT_EQ(TuneUseCommand(odd, "out/x.params.yaml"),
+            "blockflow run 'my diagrams/loop.yaml' --params 'it'\\''s.yaml' --params out/x.params.yaml "
+            "--set 'name=$(reboot)?blocks: {}'");
+}
+
 // A tune whose overlay would replace one of its own inputs (a --params file
 // it starts from) is refused, and the input is left as it was.
 TEST_F(StudyTest, ATuneNeverOverwritesItsInputs) {
