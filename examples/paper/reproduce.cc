@@ -893,7 +893,7 @@ void Reproduction::BoundaryLayer() {
   Table table({"b eta Ts / phi (roll)", "phi (rad/s)", "chatter 5-10 s, r/p/y (N m)", "ITAE r/p/y"});
   const CsvTable sign = ReadCsv(Out("case1_" + kSign.id + ".csv"));
   const LawEffort sign_effort = MeasureEffort(sign, 5, 10);
-  std::vector<std::pair<double, double>> measured;  // ratio, mean chatter
+  std::vector<std::pair<double, double>> measured;  // ratio (roll), chatter of the worst axis
   for (double ratio : {0.25, 0.5, 0.9, 1.5, 1.9, 2.1, 2.5, 4.0}) {
     // phi per axis so that b eta Ts / phi = ratio on the roll axis
     // (pitch has the same b, yaw's is 9 % larger).
@@ -906,7 +906,7 @@ void Reproduction::BoundaryLayer() {
     PerAxis itae{};
     for (int a = 0; a < 3; ++a) itae[a] = Itae(t.data[0], TrackingError(t, a));
     table.Row({Fixed(ratio, 2), Num(p, 4), Triple(e.chatter, 4), Triple(itae, 4)});
-    measured.push_back({ratio, e.mean_chatter()});
+    measured.push_back({ratio, *std::max_element(e.chatter.begin(), e.chatter.end())});
     if (ratio == 0.5 || ratio == 2.5) {
       TestFile test("paper_boundary_layer_" + Fixed(ratio, 1).replace(1, 1, "_"),
                     "SMC-LESO (sat) on case 1 with b eta Ts / phi = " + Fixed(ratio, 1) + " on roll: its chatter",
@@ -916,10 +916,18 @@ void Reproduction::BoundaryLayer() {
       Test(test);
     }
   }
-  double below = 0, above = INFINITY;
+  // Smooth: the worst axis chatters less than 10 times as much as at the
+  // smallest ratio. The largest smooth ratio below the first that is not.
+  const double floor = measured.front().second;
+  double smooth_upto = 0, smooth_chatter = 0, rough_from = NAN, rough_chatter = NAN;
   for (const auto& [ratio, chatter] : measured) {
-    if (ratio < 2) below = std::max(below, chatter);
-    if (ratio > 2) above = std::min(above, chatter);
+    if (chatter < 10 * floor && std::isnan(rough_from)) {
+      smooth_upto = ratio;
+      smooth_chatter = std::max(smooth_chatter, chatter);
+    } else if (std::isnan(rough_from)) {
+      rough_from = ratio;
+      rough_chatter = chatter;
+    }
   }
   page_ << "## The boundary layer: when sat stops chattering\n\n"
         << "Inside the layer abs(s) < phi the sat law is linear, u = u_eq - (eta / phi) s, and the law holds "
@@ -933,12 +941,14 @@ void Reproduction::BoundaryLayer() {
            "(`boundary_layer_*.csv`), the steady chatter over 5-10 s:\n\n"
         << table.str() << "\n"
         << "The sign law's steady chatter on the same case is " << Triple(sign_effort.chatter, 4)
-        << " N m. Below a ratio of 2 the sat law's mean steady chatter is at most " << Num(below, 3)
-        << " N m; above 2 at least " << Num(above, 3) << " N m"
-        << (below * 10 < above ? " (" + Fixed(above / below, 0) + " times as much)" : "")
-        << ". So the condition, as derived and measured: b eta Ts / phi < 2 or sat chatters again like sign; "
-           "below 1 the sliding variable does not even alternate in sign while it decays, which is the "
-           "margin to keep (the tuned gains keep it).\n\n";
+        << " N m. The sat law stays smooth up to a ratio of " << Num(smooth_upto, 3)
+        << " on roll (its worst axis chatters at most " << Num(smooth_chatter, 3) << " N m) and chatters from "
+        << Num(rough_from, 3) << " (" << Num(rough_chatter, 3)
+        << " N m on its worst axis), where yaw's ratio is already " << Num(rough_from * b[2] / b[0], 3)
+        << " (its b is " << Fixed(100 * (b[2] / b[0] - 1), 0)
+        << " % higher) and the axes share the rotors; the derivation also leaves out the observer. So the "
+           "condition to keep: b eta Ts / phi below 1 on every axis, where s does not even alternate in "
+           "sign while it decays; the tuned gains keep it.\n\n";
 }
 
 // ---------------------------------------------------------------------------
@@ -1191,8 +1201,8 @@ int Reproduction::Main() {
                    "across it by about b eta Ts, so the torque chatters by up to 2 eta, and a tuner that "
                    "charges the tracking error keeps eta (and with it the reaching speed) small. With "
                    "sat(s / phi) the law is linear inside the layer, so the tuner can raise eta and k for a "
-                   "fast reaching phase without chatter, as long as b eta Ts / phi stays below 2, and below 1 "
-                   "for a margin (the boundary-layer section).";
+                   "fast reaching phase without chatter, as long as b eta Ts / phi stays below 1 (the "
+                   "boundary-layer section measures where it chatters again).";
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   WritePage();
