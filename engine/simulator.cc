@@ -141,6 +141,11 @@ void Simulator::Initialize() {
   std::fill(next_hit_.begin(), next_hit_.end(), 0);
   finished_ = false;
   solver_started_ = false;
+  // A run starts afresh: the solver estimates its first step rather than
+  // keep the one a previous run (of this simulator, or of a batch worker's)
+  // had planned, so that a run's result does not depend on which runs came
+  // before it (docs/semantics.md#restarts).
+  if (solver_) solver_->ForgetStepSize();
   if (sink_) sink_->Begin(LogColumns());
   initialized_ = true;
   try {

@@ -162,6 +162,26 @@ TEST_F(StudyTest, TuningGivesBitIdenticalHistoriesWithOneAndTwoThreads) {
   EXPECT_LE(one.abc.best[0], 30);
 }
 
+// The same with the adaptive solvers: a worker's simulator runs many
+// candidates one after another, and each run starts its solver afresh (no
+// step size carried over from the worker's previous run), so one and two
+// threads, which hand the runs to workers differently, agree bitwise.
+TEST_F(StudyTest, TuningIsBitIdenticalWithOneAndTwoThreadsForEveryAdaptiveSolver) {
+  for (const char* type : {"ode45", "ode23", "ode23tb", "ode15s", "auto"}) {
+    SCOPED_TRACE(type);
+    TuneSpec spec = LoadTuneSpec(kDir + "pd.tune.yaml");
+    spec.base.load.sets.push_back(std::string("solver.type=") + type);
+    spec.abc.max_cycles = 4;
+    const TuneOutcome one = RunTune(spec, registry_, 1, false);
+    const TuneOutcome two = RunTune(spec, registry_, 2, false);
+    ASSERT_EQ(one.abc.history.size(), two.abc.history.size());
+    for (size_t i = 0; i < one.abc.history.size(); ++i) {
+      EXPECT_EQ(one.abc.history[i].best, two.abc.history[i].best) << i;
+      EXPECT_EQ(one.abc.history[i].mean, two.abc.history[i].mean) << i;
+    }
+  }
+}
+
 TEST_F(StudyTest, ACandidateThatMakesTheRunFailCostsInfinityAndTheSearchGoesOn) {
   TuneSpec spec = LoadTuneSpec(kDir + "fragile.tune.yaml");
   LoadedDiagram d = LoadDiagram(spec.base.diagram, registry_);
