@@ -118,6 +118,13 @@ class StudyTest : public ::testing::Test {
     std::ofstream(path) << text;
     return path;
   }
+  // A tune of pd_loop.yaml's p.k that evaluates only its first colony, with
+  // `header` (params:, set:) added.
+  std::string PdTune(const std::string& name, const std::string& header) {
+    return Study(name, "file_format: 1\ndiagram: " + kDir + "pd_loop.yaml\n" + header +
+                           "tune:\n  p.k: [0.1, 30]\nobjective: [{itae: x.y, reference: ref.y}]\n"
+                           "abc: {colony_size: 4, max_cycles: 0}\n");
+  }
   // The InputError that `f` throws, or a failure.
   template <class F>
   InputError ErrorOf(F&& f) {
@@ -535,12 +542,7 @@ TEST_F(StudyTest, AWriteThatFailsIsReportedWithTheFileAndTheReason) {
 TEST_F(StudyTest, TheOverlaysUseLineRunsWhatTheSearchEvaluated) {
   const std::string dir = Dir();
   std::ofstream(dir + "start.params.yaml") << "blocks:\n  p:\n    k: [2]\n";
-  const std::string path = Study("use.tune.yaml", "file_format: 1\ndiagram: " + kDir +
-                                                      "pd_loop.yaml\nparams: [start.params.yaml]\n"
-                                                      "set: [\"d.k=0.5\"]\n"
-                                                      "tune:\n  p.k: [0.1, 30]\n"
-                                                      "objective: [{itae: x.y, reference: ref.y}]\n"
-                                                      "abc: {colony_size: 4, max_cycles: 0}\n");
+  const std::string path = PdTune("use.tune.yaml", "params: [start.params.yaml]\nset: [\"d.k=0.5\"]\n");
   const TuneSpec spec = LoadTuneSpec(path);
   const TuneOutcome outcome = RunTune(spec, registry_, 1, false);
   WriteTuneOutputs(spec, outcome, registry_, dir + "out");
@@ -564,11 +566,7 @@ TEST_F(StudyTest, ATuneNeverOverwritesItsInputs) {
   const std::string dir = Dir();
   const std::string previous = "blocks:\n  p:\n    k: [2]\n";
   std::ofstream(dir + "retune.params.yaml") << previous;
-  const std::string path = Study("retune.tune.yaml", "file_format: 1\ndiagram: " + kDir +
-                                                         "pd_loop.yaml\nparams: [retune.params.yaml]\n"
-                                                         "tune:\n  p.k: [0.1, 30]\n"
-                                                         "objective: [{itae: x.y, reference: ref.y}]\n"
-                                                         "abc: {colony_size: 4, max_cycles: 0}\n");
+  const std::string path = PdTune("retune.tune.yaml", "params: [retune.params.yaml]\n");
   const TuneSpec spec = LoadTuneSpec(path);
   const TuneOutcome outcome = RunTune(spec, registry_, 1, false);
   try {
