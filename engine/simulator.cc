@@ -439,15 +439,28 @@ void Simulator::InitializeModes() {
   if (zc_blocks_.empty()) return;
   Context& c = *context_;
   double* x = c.continuous_state().data();
-  for (const ZcBlock& z : zc_blocks_) {
-    current_block_ = z.block;
-    const Block& block = diagram_.block(z.block);
-    block.UpdateModes(c.ViewOf(z.block), nullptr, c.modes().data() + c.mode_offset(z.block),
-                      x + diagram_.layout(z.block).x_offset);
+  // Each block sets its modes from its inputs, which the modes of the
+  // blocks before it set (a step at t = 0 into a saturation: the step's
+  // mode makes its output final, which puts the saturation at its limit).
+  // So the modes are set and the outputs computed again until no mode
+  // changes; each pass settles at least one more block of the chain, so
+  // there are at most as many passes as blocks with modes, and one more.
+  std::vector<double> before;  // at initialization only, not on the hot path
+  for (size_t pass = 0;; ++pass) {
+    before = c.modes();
+    for (const ZcBlock& z : zc_blocks_) {
+      current_block_ = z.block;
+      const Block& block = diagram_.block(z.block);
+      block.UpdateModes(c.ViewOf(z.block), nullptr, c.modes().data() + c.mode_offset(z.block),
+                        x + diagram_.layout(z.block).x_offset);
+    }
+    current_block_ = -1;
+    // What the modes (an external initial condition) change.
+    ComputeOutputs(0.0, Pass::kInitial);
+    if (c.modes() == before) break;
+    if (pass > zc_blocks_.size())
+      Fail(0.0, -1, "the blocks' modes at t = 0 do not settle: each setting of them changes another");
   }
-  current_block_ = -1;
-  // What the modes (an external initial condition) change.
-  ComputeOutputs(0.0, Pass::kInitial);
   EvaluateZeroCrossings(0.0, x, g_ref_.data());
   consecutive_ = 0;
   last_event_time_ = 0.0;

@@ -319,6 +319,48 @@ TEST(ZeroCrossingModesTest, ZenoBallStopsTheRunNamingTheBlock) {
   EXPECT_GT(run.sink.times().back(), zeno - 0.02);
 }
 
+// A step at t = 0 is already final at t = 0, so what it drives starts in
+// the modes that value puts it in: here both saturations at their limits
+// from the first sample, through a chain in which each block's mode
+// depends on the one before (the modes are set until they settle). With a
+// continuous state and without (no solver, no crossing ever located).
+TEST(ZeroCrossingModesTest, ModesAtTheStartSeeAStepAtTimeZero) {
+  for (const bool with_state : {false, true}) {
+    SCOPED_TRACE(with_state ? "with an integrator" : "without a continuous state");
+    std::string yaml = R"(name: step0
+t_end: 0.5
+log_dt: 0.1
+blocks:
+  u: {type: step, time: 0, final: 1}
+  g: {type: gain, k: 2}
+  s1: {type: saturation, upper: 0.5}
+  k: {type: gain, k: 4}
+  s2: {type: saturation, upper: 1}
+connections:
+  - u.y -> g.u
+  - g.y -> s1.u
+  - s1.y -> k.u
+  - k.y -> s2.u
+log: [s1.y, s2.y]
+)";
+    if (with_state) {
+      yaml.replace(yaml.find("log: ["), 6, "log: [area.y, ");
+      yaml += "";
+      yaml.replace(yaml.find("connections:\n"), 13, "connections:\n  - s2.y -> area.u\n");
+      yaml.replace(yaml.find("blocks:\n"), 8, "blocks:\n  area: {type: integrator}\n");
+    }
+    ZcRun run;
+    Simulate(yaml, "{type: ode45, rtol: 1e-10, atol: 1e-12}", run);
+    ASSERT_EQ(run.sink.num_rows(), 6u);
+    const int col = with_state ? 1 : 0;
+    for (size_t r = 0; r < run.sink.num_rows(); ++r) {
+      EXPECT_EQ(run.sink.value(r, col), 0.5) << "s1 at t = " << run.sink.times()[r];
+      EXPECT_EQ(run.sink.value(r, col + 1), 1.0) << "s2 at t = " << run.sink.times()[r];
+    }
+    if (with_state) EXPECT_NEAR(run.sink.value(5, 0), 0.5, 1e-12);  // the integral of s2 = 1 over 0.5 s
+  }
+}
+
 TEST(ZeroCrossingModesTest, SaturationHoldsItsBranchUntilTheCrossing) {
   // sin(pi t) limited to [-0.5, 0.5] and integrated over [0, 1]: the limit
   // holds from 1/6 to 5/6, so the area is
