@@ -12,6 +12,7 @@
 #include "blockflow/blocks/quadrotor/mixer.h"
 #include "blockflow/blocks/math/mux.h"
 #include "blockflow/blocks/quadrotor/neso.h"
+#include "blockflow/blocks/control/pid.h"
 #include "blockflow/blocks/sources/piecewise.h"
 #include "blockflow/blocks/math/product.h"
 #include "blockflow/blocks/quadrotor/quadrotor_attitude.h"
@@ -51,6 +52,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Neso::Describe(), &Neso::Make);
+  registry.Register(Pid::Describe(), &Pid::Make);
   registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);

@@ -79,7 +79,8 @@ TEST(AllocationTest, MajorStepWithCvodeAllocatesNothing) {
 }
 
 // Zero crossings in steady state: a relay oscillator switching every
-// 0.6 s, a saturation and a limited integrator, with their crossings
+// 0.6 s, a saturation, a limited integrator and a continuous pid with
+// output limits and clamping (and a discrete one), with their crossings
 // located, settled and restarted from (no event log: its text grows).
 const char* kCrossings = R"(
 file_format: 1
@@ -89,12 +90,17 @@ blocks:
   x:   {type: integrator}
   sat: {type: saturation, lower: -0.2, upper: 0.2}
   lim: {type: integrator, lower: -0.05, upper: 0.05}
+  pid: {type: pid, P: 2, I: 5, D: 0.1, upper: 0.5, lower: -0.5, anti_windup: clamping}
+  dpid: {type: pid, sample_time: 0.02, I: 1, D: 0.1, upper: 0.3, anti_windup: back_calculation,
+         integrator_method: trapezoidal, filter_method: backward_euler}
 connections:
   - x.y -> r.u
   - r.y -> x.u
   - x.y -> sat.u
   - sat.y -> lim.u
-log: [x.y, sat.y, lim.y]
+  - x.y -> pid.r
+  - x.y -> dpid.r
+log: [x.y, sat.y, lim.y, pid.u, dpid.u]
 )";
 
 TEST(AllocationTest, MajorStepsThroughZeroCrossingsAllocateNothing) {

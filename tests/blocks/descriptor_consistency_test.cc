@@ -41,6 +41,7 @@ const std::map<std::string, Case>& Cases() {
       {"mixer", {"", 0, {{"U", 4}}}},
       {"ladrc", {"width: 2, b: 10", 2, {{"z", 6}, {"r", 2}}}},
       {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
+      {"pid", {"width: 2, reset: rising, upper: 1, anti_windup: clamping", 2, {{"r", 2}, {"y", 2}, {"reset", 1}}}},
       {"piecewise", {"width: 2, points: [[0, 1], [1, 2]]", 2, {}}},
       {"leso", {"width: 2, omega_o: 40, b: 10.6", 2, {{"y", 2}, {"u", 2}}}},
       {"neso",
