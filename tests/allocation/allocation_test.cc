@@ -106,6 +106,30 @@ TEST(AllocationTest, MajorStepsThroughZeroCrossingsAllocateNothing) {
   }
 }
 
+// The nonlinear blocks of the general library, fed by a sine, with
+// their outputs summed into an integrator.
+const char* kNonlinear = R"(
+file_format: 1
+log_dt: 0.05
+blocks:
+  u:    {type: sine, amplitude: 2, frequency: 0.3}
+  rate: {type: rate_limiter, rising: 1, falling: -1.5, sample_time: 0.02}
+  sum:  {type: sum, signs: "+"}
+  x:    {type: integrator}
+connections:
+  - u.y -> rate.u
+  - rate.y -> sum.u0
+  - sum.y -> x.u
+log: [x.y, rate.y]
+)";
+
+TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {
+  for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
+    long crossings = 0;
+    EXPECT_EQ(AllocationsPerSteps(kNonlinear, type, 500, &crossings), 0) << static_cast<int>(type);
+  }
+}
+
 TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
 }
