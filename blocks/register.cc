@@ -15,6 +15,7 @@
 #include "blockflow/blocks/sources/piecewise.h"
 #include "blockflow/blocks/math/product.h"
 #include "blockflow/blocks/quadrotor/quadrotor_attitude.h"
+#include "blockflow/blocks/nonlinear/quantizer.h"
 #include "blockflow/blocks/sources/ramp.h"
 #include "blockflow/blocks/nonlinear/rate_limiter.h"
 #include "blockflow/blocks/quadrotor/rotors.h"
@@ -55,6 +56,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
+  registry.Register(Quantizer::Describe(), &Quantizer::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
   registry.Register(RateLimiter::Describe(), &RateLimiter::Make);
   registry.Register(Rotors::Describe(), &Rotors::Make);

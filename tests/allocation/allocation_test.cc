@@ -114,19 +114,23 @@ log_dt: 0.05
 blocks:
   u:    {type: sine, amplitude: 2, frequency: 0.3}
   rate: {type: rate_limiter, rising: 1, falling: -1.5, sample_time: 0.02}
-  sum:  {type: sum, signs: "+"}
+  q:    {type: quantizer, interval: 0.5}
+  sum:  {type: sum, signs: "++"}
   x:    {type: integrator}
 connections:
   - u.y -> rate.u
   - rate.y -> sum.u0
+  - u.y -> q.u
+  - q.y -> sum.u1
   - sum.y -> x.u
-log: [x.y, rate.y]
+log: [x.y, rate.y, q.y]
 )";
 
 TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {
   for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
     long crossings = 0;
     EXPECT_EQ(AllocationsPerSteps(kNonlinear, type, 500, &crossings), 0) << static_cast<int>(type);
+    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels
   }
 }
 

@@ -47,6 +47,7 @@ const std::map<std::string, Case>& Cases() {
        {"width: 2, beta1: 120, beta2: 480, beta3: 2025, b0: 10.6", 2, {{"y", 2}, {"u", 2}}}},
       {"product", {"width: 2", 2, {{"u0", 2}, {"u1", 2}}}},
       {"quadrotor_attitude", {"", 0, {{"tau", 3}, {"d", 3}}}},
+      {"quantizer", {"width: 2", 2, {{"u", 2}}}},
       {"ramp", {"width: 2", 2, {}}},
       {"rate_limiter", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
       {"rotors", {"tau_motor: 0.05", 0, {{"omega", 4}}}},
