@@ -1,6 +1,7 @@
 #include "blockflow/blocks/register.h"
 
 #include "blockflow/blocks/sources/band_limited_noise.h"
+#include "blockflow/blocks/nonlinear/backlash.h"
 #include "blockflow/blocks/sources/constant.h"
 #include "blockflow/blocks/math/demux.h"
 #include "blockflow/blocks/discrete/discrete_state_space.h"
@@ -41,6 +42,7 @@
 namespace blockflow {
 
 void RegisterBuiltinBlocks(BlockRegistry& registry) {
+  registry.Register(Backlash::Describe(), &Backlash::Make);
   registry.Register(BandLimitedNoise::Describe(), &BandLimitedNoise::Make);
   registry.Register(Constant::Describe(), &Constant::Make);
   registry.Register(Demux::Describe(), &Demux::Make);

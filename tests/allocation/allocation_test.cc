@@ -115,15 +115,18 @@ blocks:
   u:    {type: sine, amplitude: 2, frequency: 0.3}
   rate: {type: rate_limiter, rising: 1, falling: -1.5, sample_time: 0.02}
   q:    {type: quantizer, interval: 0.5}
-  sum:  {type: sum, signs: "++"}
+  lash: {type: backlash, deadband: 0.3, sample_time: 0.02}
+  sum:  {type: sum, signs: "+++"}
   x:    {type: integrator}
 connections:
   - u.y -> rate.u
   - rate.y -> sum.u0
   - u.y -> q.u
   - q.y -> sum.u1
+  - u.y -> lash.u
+  - lash.y -> sum.u2
   - sum.y -> x.u
-log: [x.y, rate.y, q.y]
+log: [x.y, rate.y, q.y, lash.y]
 )";
 
 TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {

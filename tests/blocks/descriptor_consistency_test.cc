@@ -25,6 +25,7 @@ struct Case {
 // Minimal parameters per type. A new block type needs an entry here.
 const std::map<std::string, Case>& Cases() {
   static const std::map<std::string, Case> cases = {
+      {"backlash", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
       {"band_limited_noise", {"width: 2, seed: 3", 2, {}}},
       {"constant", {"value: [1, 2]", 0, {}}},
       {"demux", {"widths: [1, 2]", 0, {{"u", 3}}}},
