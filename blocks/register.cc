@@ -3,6 +3,7 @@
 #include "blockflow/blocks/sources/band_limited_noise.h"
 #include "blockflow/blocks/nonlinear/backlash.h"
 #include "blockflow/blocks/sources/constant.h"
+#include "blockflow/blocks/nonlinear/coulomb_viscous_friction.h"
 #include "blockflow/blocks/math/demux.h"
 #include "blockflow/blocks/discrete/discrete_state_space.h"
 #include "blockflow/blocks/math/gain.h"
@@ -45,6 +46,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Backlash::Describe(), &Backlash::Make);
   registry.Register(BandLimitedNoise::Describe(), &BandLimitedNoise::Make);
   registry.Register(Constant::Describe(), &Constant::Make);
+  registry.Register(CoulombViscousFriction::Describe(), &CoulombViscousFriction::Make);
   registry.Register(Demux::Describe(), &Demux::Make);
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
   registry.Register(Gain::Describe(), &Gain::Make);

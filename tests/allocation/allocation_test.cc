@@ -116,7 +116,8 @@ blocks:
   rate: {type: rate_limiter, rising: 1, falling: -1.5, sample_time: 0.02}
   q:    {type: quantizer, interval: 0.5}
   lash: {type: backlash, deadband: 0.3, sample_time: 0.02}
-  sum:  {type: sum, signs: "+++"}
+  f:    {type: coulomb_viscous_friction, offset: 0.2, gain: 0.5}
+  sum:  {type: sum, signs: "++++"}
   x:    {type: integrator}
 connections:
   - u.y -> rate.u
@@ -125,15 +126,17 @@ connections:
   - q.y -> sum.u1
   - u.y -> lash.u
   - lash.y -> sum.u2
+  - u.y -> f.u
+  - f.y -> sum.u3
   - sum.y -> x.u
-log: [x.y, rate.y, q.y, lash.y]
+log: [x.y, rate.y, q.y, lash.y, f.y]
 )";
 
 TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {
   for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
     long crossings = 0;
     EXPECT_EQ(AllocationsPerSteps(kNonlinear, type, 500, &crossings), 0) << static_cast<int>(type);
-    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels
+    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels, friction
   }
 }
 

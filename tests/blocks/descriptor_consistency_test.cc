@@ -28,6 +28,7 @@ const std::map<std::string, Case>& Cases() {
       {"backlash", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
       {"band_limited_noise", {"width: 2, seed: 3", 2, {}}},
       {"constant", {"value: [1, 2]", 0, {}}},
+      {"coulomb_viscous_friction", {"width: 2", 2, {{"u", 2}}}},
       {"demux", {"widths: [1, 2]", 0, {{"u", 3}}}},
       {"discrete_state_space", {"A: 0.5, B: 1, C: 1, sample_time: 0.1", 0, {{"u", 1}}}},
       {"gain", {"width: 2, k: 3", 2, {{"u", 2}}}},
