@@ -13,6 +13,7 @@
 #include "blockflow/blocks/quadrotor/leso.h"
 #include "blockflow/blocks/quadrotor/mixer.h"
 #include "blockflow/blocks/math/mux.h"
+#include "blockflow/blocks/nonlinear/multiport_switch.h"
 #include "blockflow/blocks/quadrotor/neso.h"
 #include "blockflow/blocks/sources/piecewise.h"
 #include "blockflow/blocks/math/product.h"
@@ -55,6 +56,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);
+  registry.Register(MultiportSwitch::Describe(), &MultiportSwitch::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Neso::Describe(), &Neso::Make);
   registry.Register(Piecewise::Describe(), &Piecewise::Make);

@@ -117,7 +117,9 @@ blocks:
   q:    {type: quantizer, interval: 0.5}
   lash: {type: backlash, deadband: 0.3, sample_time: 0.02}
   f:    {type: coulomb_viscous_friction, offset: 0.2, gain: 0.5}
-  sum:  {type: sum, signs: "++++"}
+  ctl:  {type: sine, amplitude: 1.6, frequency: 0.2, bias: 2}
+  s:    {type: multiport_switch, inputs: 3, out_of_range: clip, width: 1}
+  sum:  {type: sum, signs: "+++++"}
   x:    {type: integrator}
 connections:
   - u.y -> rate.u
@@ -128,15 +130,20 @@ connections:
   - lash.y -> sum.u2
   - u.y -> f.u
   - f.y -> sum.u3
+  - ctl.y -> s.control
+  - u.y -> s.u0
+  - rate.y -> s.u1
+  - q.y -> s.u2
+  - s.y -> sum.u4
   - sum.y -> x.u
-log: [x.y, rate.y, q.y, lash.y, f.y]
+log: [x.y, rate.y, q.y, lash.y, f.y, s.y]
 )";
 
 TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {
   for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
     long crossings = 0;
     EXPECT_EQ(AllocationsPerSteps(kNonlinear, type, 500, &crossings), 0) << static_cast<int>(type);
-    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels, friction
+    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels, friction, switch
   }
 }
 
