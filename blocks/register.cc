@@ -1,7 +1,9 @@
 #include "blockflow/blocks/register.h"
 
 #include "blockflow/blocks/sources/band_limited_noise.h"
+#include "blockflow/blocks/nonlinear/backlash.h"
 #include "blockflow/blocks/sources/constant.h"
+#include "blockflow/blocks/nonlinear/coulomb_viscous_friction.h"
 #include "blockflow/blocks/math/demux.h"
 #include "blockflow/blocks/discrete/discrete_state_space.h"
 #include "blockflow/blocks/math/gain.h"
@@ -11,12 +13,15 @@
 #include "blockflow/blocks/quadrotor/leso.h"
 #include "blockflow/blocks/quadrotor/mixer.h"
 #include "blockflow/blocks/math/mux.h"
+#include "blockflow/blocks/nonlinear/multiport_switch.h"
 #include "blockflow/blocks/quadrotor/neso.h"
 #include "blockflow/blocks/control/pid.h"
 #include "blockflow/blocks/sources/piecewise.h"
 #include "blockflow/blocks/math/product.h"
 #include "blockflow/blocks/quadrotor/quadrotor_attitude.h"
+#include "blockflow/blocks/nonlinear/quantizer.h"
 #include "blockflow/blocks/sources/ramp.h"
+#include "blockflow/blocks/nonlinear/rate_limiter.h"
 #include "blockflow/blocks/quadrotor/rotors.h"
 #include "blockflow/blocks/nonlinear/saturation.h"
 #include "blockflow/blocks/nonlinear/dead_zone.h"
@@ -40,8 +45,10 @@
 namespace blockflow {
 
 void RegisterBuiltinBlocks(BlockRegistry& registry) {
+  registry.Register(Backlash::Describe(), &Backlash::Make);
   registry.Register(BandLimitedNoise::Describe(), &BandLimitedNoise::Make);
   registry.Register(Constant::Describe(), &Constant::Make);
+  registry.Register(CoulombViscousFriction::Describe(), &CoulombViscousFriction::Make);
   registry.Register(Demux::Describe(), &Demux::Make);
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
   registry.Register(Gain::Describe(), &Gain::Make);
@@ -50,13 +57,16 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);
+  registry.Register(MultiportSwitch::Describe(), &MultiportSwitch::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Neso::Describe(), &Neso::Make);
   registry.Register(Pid::Describe(), &Pid::Make);
   registry.Register(Piecewise::Describe(), &Piecewise::Make);
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
+  registry.Register(Quantizer::Describe(), &Quantizer::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
+  registry.Register(RateLimiter::Describe(), &RateLimiter::Make);
   registry.Register(Rotors::Describe(), &Rotors::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
   registry.Register(SignOrAbs::DescribeSign(), &SignOrAbs::MakeSign);

@@ -112,6 +112,47 @@ TEST(AllocationTest, MajorStepsThroughZeroCrossingsAllocateNothing) {
   }
 }
 
+// The nonlinear blocks of the general library, fed by a sine, with
+// their outputs summed into an integrator.
+const char* kNonlinear = R"(
+file_format: 1
+log_dt: 0.05
+blocks:
+  u:    {type: sine, amplitude: 2, frequency: 0.3}
+  rate: {type: rate_limiter, rising: 1, falling: -1.5, sample_time: 0.02}
+  q:    {type: quantizer, interval: 0.5}
+  lash: {type: backlash, deadband: 0.3, sample_time: 0.02}
+  f:    {type: coulomb_viscous_friction, offset: 0.2, gain: 0.5}
+  ctl:  {type: sine, amplitude: 1.6, frequency: 0.2, bias: 2}
+  s:    {type: multiport_switch, inputs: 3, out_of_range: clip, width: 1}
+  sum:  {type: sum, signs: "+++++"}
+  x:    {type: integrator}
+connections:
+  - u.y -> rate.u
+  - rate.y -> sum.u0
+  - u.y -> q.u
+  - q.y -> sum.u1
+  - u.y -> lash.u
+  - lash.y -> sum.u2
+  - u.y -> f.u
+  - f.y -> sum.u3
+  - ctl.y -> s.control
+  - u.y -> s.u0
+  - rate.y -> s.u1
+  - q.y -> s.u2
+  - s.y -> sum.u4
+  - sum.y -> x.u
+log: [x.y, rate.y, q.y, lash.y, f.y, s.y]
+)";
+
+TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {
+  for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
+    long crossings = 0;
+    EXPECT_EQ(AllocationsPerSteps(kNonlinear, type, 500, &crossings), 0) << static_cast<int>(type);
+    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels, friction, switch
+  }
+}
+
 TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLoop, SolverConfig::Type::kOde4, 500), 0);
 }

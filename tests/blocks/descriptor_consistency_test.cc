@@ -25,8 +25,10 @@ struct Case {
 // Minimal parameters per type. A new block type needs an entry here.
 const std::map<std::string, Case>& Cases() {
   static const std::map<std::string, Case> cases = {
+      {"backlash", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
       {"band_limited_noise", {"width: 2, seed: 3", 2, {}}},
       {"constant", {"value: [1, 2]", 0, {}}},
+      {"coulomb_viscous_friction", {"width: 2", 2, {{"u", 2}}}},
       {"demux", {"widths: [1, 2]", 0, {{"u", 3}}}},
       {"discrete_state_space", {"A: 0.5, B: 1, C: 1, sample_time: 0.1", 0, {{"u", 1}}}},
       {"gain", {"width: 2, k: 3", 2, {{"u", 2}}}},
@@ -40,6 +42,7 @@ const std::map<std::string, Case>& Cases() {
       {"itae", {"width: 2", 2, {{"e", 2}, {"u", 2}}}},
       {"mixer", {"", 0, {{"U", 4}}}},
       {"ladrc", {"width: 2, b: 10", 2, {{"z", 6}, {"r", 2}}}},
+      {"multiport_switch", {"width: 2, inputs: 2", 2, {{"control", 1}, {"u0", 2}, {"u1", 2}}}},
       {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
       {"pid", {"width: 2, reset: rising, upper: 1, anti_windup: clamping", 2, {{"r", 2}, {"y", 2}, {"reset", 1}}}},
       {"piecewise", {"width: 2, points: [[0, 1], [1, 2]]", 2, {}}},
@@ -48,7 +51,9 @@ const std::map<std::string, Case>& Cases() {
        {"width: 2, beta1: 120, beta2: 480, beta3: 2025, b0: 10.6", 2, {{"y", 2}, {"u", 2}}}},
       {"product", {"width: 2", 2, {{"u0", 2}, {"u1", 2}}}},
       {"quadrotor_attitude", {"", 0, {{"tau", 3}, {"d", 3}}}},
+      {"quantizer", {"width: 2", 2, {{"u", 2}}}},
       {"ramp", {"width: 2", 2, {}}},
+      {"rate_limiter", {"width: 2, sample_time: 0.1", 2, {{"u", 2}}}},
       {"rotors", {"tau_motor: 0.05", 0, {{"omega", 4}}}},
       {"saturation", {"width: 2", 2, {{"u", 2}}}},
       {"selector", {"width: 3, indices: [2]", 3, {{"u", 3}}}},
