@@ -9,6 +9,7 @@
 #include "blockflow/blocks/quadrotor/itae.h"
 #include "blockflow/blocks/quadrotor/ladrc.h"
 #include "blockflow/blocks/quadrotor/leso.h"
+#include "blockflow/blocks/math/math_function.h"
 #include "blockflow/blocks/quadrotor/mixer.h"
 #include "blockflow/blocks/math/mux.h"
 #include "blockflow/blocks/quadrotor/neso.h"
@@ -48,6 +49,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Itae::Describe(), &Itae::Make);
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
+  registry.Register(MathFunction::Describe(), &MathFunction::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Neso::Describe(), &Neso::Make);

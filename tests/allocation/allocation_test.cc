@@ -218,6 +218,35 @@ TEST(AllocationTest, MajorStepWithTheControlLawsAllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLaws, SolverConfig::Type::kCvode, 500), 0);
 }
 
+// The math and logic blocks, fed by a sine, some inside the solver's
+// evaluations (an integrator reads them), some at major steps only.
+const char* kMathLogic = R"(
+file_format: 1
+log_dt: 0.05
+blocks:
+  ref:   {type: sine, amplitude: 1, frequency: 0.5}
+  two:   {type: constant, value: 2}
+  exp:   {type: math, function: exp}
+  log:   {type: math, function: log}
+  atan2: {type: math, function: atan2}
+  pow:   {type: math, function: pow}
+  acc:   {type: integrator}
+connections:
+  - ref.y -> exp.u
+  - exp.y -> log.u
+  - ref.y -> atan2.u
+  - two.y -> atan2.v
+  - exp.y -> pow.u
+  - two.y -> pow.v
+  - pow.y -> acc.u
+log: [log.y, atan2.y, acc.y]
+)";
+
+TEST(AllocationTest, MajorStepWithTheMathAndLogicBlocksAllocatesNothing) {
+  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde4})
+    EXPECT_EQ(AllocationsPerSteps(kMathLogic, type, 500), 0) << static_cast<int>(type);
+}
+
 TEST(AllocationTest, CounterSeesAllocations) {
   // The counter works: a vector of doubles allocates.
   const long before = g_allocations.load();

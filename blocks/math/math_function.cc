@@ -1,0 +1,198 @@
+#include "blockflow/blocks/math/math_function.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "blockflow/solvers/ode_system.h"
+
+namespace blockflow {
+
+namespace {
+
+using F = MathFunction::Function;
+
+struct Named {
+  const char* name;
+  F function;
+};
+
+// The `function` choices, in the order the descriptor lists them.
+constexpr std::array<Named, 20> kFunctions{{
+    {"exp", F::kExp},     {"log", F::kLog},       {"log10", F::kLog10},
+    {"sqrt", F::kSqrt},   {"pow", F::kPow},       {"square", F::kSquare},
+    {"reciprocal", F::kReciprocal},               {"sin", F::kSin},
+    {"cos", F::kCos},     {"tan", F::kTan},       {"asin", F::kAsin},
+    {"acos", F::kAcos},   {"atan", F::kAtan},     {"atan2", F::kAtan2},
+    {"sinh", F::kSinh},   {"cosh", F::kCosh},     {"tanh", F::kTanh},
+    {"hypot", F::kHypot}, {"rem", F::kRem},       {"mod", F::kMod},
+}};
+
+std::vector<std::string> FunctionNames() {
+  std::vector<std::string> names;
+  for (const Named& f : kFunctions) names.emplace_back(f.name);
+  return names;
+}
+
+const ParamSpec kFunction{.name = "function",
+                          .type = ParamType::kChoice,
+                          .default_value = "exp",
+                          .choices = FunctionNames(),
+                          .doc = "the function; pow, atan2, hypot, rem and mod read u and v"};
+
+}  // namespace
+
+MathFunction::Function MathFunction::FunctionNamed(const std::string& name) {
+  for (const Named& f : kFunctions)
+    if (name == f.name) return f.function;
+  throw std::invalid_argument("unknown math function '" + name + "'");
+}
+
+bool MathFunction::TakesTwoInputs(Function function) {
+  return function == F::kPow || function == F::kAtan2 || function == F::kHypot ||
+         function == F::kRem || function == F::kMod;
+}
+
+MathFunction::MathFunction(std::string name, Function function, int width)
+    : Block(std::move(name), "math"), function_(function), width_(width) {
+  std::vector<int> inputs{DeclareInputPort("u", width)};
+  if (TakesTwoInputs(function)) inputs.push_back(DeclareInputPort("v", width));
+  DeclareOutputPort("y", width, inputs);
+}
+
+BlockDescriptor MathFunction::Describe() {
+  BlockDescriptor d;
+  d.type = "math";
+  d.summary = "An elementary function per channel (exp, log, sqrt, pow, trigonometric, rem, ...)";
+  d.equations =
+      "y = f(u): exp, log (u > 0), log10 (u > 0), sqrt (u >= 0), square u^2, reciprocal 1/u "
+      "(u != 0), sin, cos, tan, asin, acos (|u| <= 1), atan, sinh, cosh, tanh; "
+      "y = f(u, v): pow u^v, atan2(u, v) in [-pi, pi], hypot sqrt(u^2 + v^2), "
+      "rem u - fix(u/v) v (v != 0), mod u - floor(u/v) v (mod(u, 0) = u); "
+      "angles in rad; outside the domain the run stops naming the block";
+  d.width_rule = WidthRule::kFromInput;
+  d.params = {kFunction};
+  d.inputs = {{.name = "u", .width = "width", .doc = "the argument (rad for sin, cos, tan)"},
+              {.name = "v",
+               .width = "width",
+               .doc = "the second argument of pow (exponent), atan2 (abscissa), hypot, rem and "
+                      "mod (divisor); only for those"}};
+  d.outputs = {{.name = "y", .width = "width", .doc = "f(u) or f(u, v) (rad for asin, acos, "
+                                                      "atan, atan2)"}};
+  return d;
+}
+
+std::unique_ptr<Block> MathFunction::Make(const BlockArgs& args) {
+  return std::make_unique<MathFunction>(args.id(), FunctionNamed(args.Choice(kFunction.name)),
+                                        args.width());
+}
+
+void MathFunction::FailDomain(const char* problem, int channel, double u) const {
+  throw RecoverableRhsError(std::string(problem) + ": u[" + std::to_string(channel) +
+                            "] = " + std::to_string(u));
+}
+
+void MathFunction::CalcOutput(const BlockContext& c, int, double* y) const {
+  const double* u = c.input(0);
+  const double* v = TakesTwoInputs(function_) ? c.input(1) : nullptr;
+  const int n = width_;
+  switch (function_) {
+    case F::kExp:
+      for (int i = 0; i < n; ++i) y[i] = std::exp(u[i]);
+      return;
+    case F::kLog:
+      for (int i = 0; i < n; ++i) {
+        if (!(u[i] > 0.0)) FailDomain("log of an input <= 0", i, u[i]);
+        y[i] = std::log(u[i]);
+      }
+      return;
+    case F::kLog10:
+      for (int i = 0; i < n; ++i) {
+        if (!(u[i] > 0.0)) FailDomain("log10 of an input <= 0", i, u[i]);
+        y[i] = std::log10(u[i]);
+      }
+      return;
+    case F::kSqrt:
+      for (int i = 0; i < n; ++i) {
+        if (!(u[i] >= 0.0)) FailDomain("sqrt of an input < 0", i, u[i]);
+        y[i] = std::sqrt(u[i]);
+      }
+      return;
+    case F::kPow:
+      for (int i = 0; i < n; ++i) {
+        if (u[i] < 0.0 && v[i] != std::trunc(v[i]))
+          FailDomain("pow of an input < 0 to a power that is not a whole number", i, u[i]);
+        if (u[i] == 0.0 && v[i] < 0.0) FailDomain("pow of 0 to a power < 0", i, u[i]);
+        y[i] = std::pow(u[i], v[i]);
+      }
+      return;
+    case F::kSquare:
+      for (int i = 0; i < n; ++i) y[i] = u[i] * u[i];
+      return;
+    case F::kReciprocal:
+      for (int i = 0; i < n; ++i) {
+        if (u[i] == 0.0) FailDomain("reciprocal of 0", i, u[i]);
+        y[i] = 1.0 / u[i];
+      }
+      return;
+    case F::kSin:
+      for (int i = 0; i < n; ++i) y[i] = std::sin(u[i]);
+      return;
+    case F::kCos:
+      for (int i = 0; i < n; ++i) y[i] = std::cos(u[i]);
+      return;
+    case F::kTan:
+      for (int i = 0; i < n; ++i) y[i] = std::tan(u[i]);
+      return;
+    case F::kAsin:
+      for (int i = 0; i < n; ++i) {
+        if (!(std::abs(u[i]) <= 1.0)) FailDomain("asin of an input outside [-1, 1]", i, u[i]);
+        y[i] = std::asin(u[i]);
+      }
+      return;
+    case F::kAcos:
+      for (int i = 0; i < n; ++i) {
+        if (!(std::abs(u[i]) <= 1.0)) FailDomain("acos of an input outside [-1, 1]", i, u[i]);
+        y[i] = std::acos(u[i]);
+      }
+      return;
+    case F::kAtan:
+      for (int i = 0; i < n; ++i) y[i] = std::atan(u[i]);
+      return;
+    case F::kAtan2:
+      for (int i = 0; i < n; ++i) y[i] = std::atan2(u[i], v[i]);
+      return;
+    case F::kSinh:
+      for (int i = 0; i < n; ++i) y[i] = std::sinh(u[i]);
+      return;
+    case F::kCosh:
+      for (int i = 0; i < n; ++i) y[i] = std::cosh(u[i]);
+      return;
+    case F::kTanh:
+      for (int i = 0; i < n; ++i) y[i] = std::tanh(u[i]);
+      return;
+    case F::kHypot:
+      for (int i = 0; i < n; ++i) y[i] = std::hypot(u[i], v[i]);
+      return;
+    case F::kRem:
+      for (int i = 0; i < n; ++i) {
+        if (v[i] == 0.0) FailDomain("rem by a divisor v = 0", i, u[i]);
+        y[i] = std::fmod(u[i], v[i]);
+      }
+      return;
+    case F::kMod:
+      for (int i = 0; i < n; ++i) {
+        if (v[i] == 0.0) {
+          y[i] = u[i];
+          continue;
+        }
+        double r = std::fmod(u[i], v[i]);
+        if (r != 0.0 && (r < 0.0) != (v[i] < 0.0)) r += v[i];
+        y[i] = r;
+      }
+      return;
+  }
+}
+
+}  // namespace blockflow
