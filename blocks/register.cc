@@ -10,6 +10,7 @@
 #include "blockflow/blocks/quadrotor/ladrc.h"
 #include "blockflow/blocks/quadrotor/leso.h"
 #include "blockflow/blocks/math/math_function.h"
+#include "blockflow/blocks/math/min_max.h"
 #include "blockflow/blocks/quadrotor/mixer.h"
 #include "blockflow/blocks/math/mux.h"
 #include "blockflow/blocks/quadrotor/neso.h"
@@ -50,6 +51,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
   registry.Register(MathFunction::Describe(), &MathFunction::Make);
+  registry.Register(MinMax::Describe(), &MinMax::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
   registry.Register(Neso::Describe(), &Neso::Make);

@@ -231,7 +231,18 @@ blocks:
   atan2: {type: math, function: atan2}
   pow:   {type: math, function: pow}
   acc:   {type: integrator}
+  mm_zero: {type: constant, value: 0}
+  mm:      {type: min_max, function: max, inputs: 2}
+  mm_pair: {type: mux, widths: [1, 1]}
+  mm_peak: {type: min_max, inputs: 1}
+  mm_acc:  {type: integrator, width: 2}
 connections:
+  - ref.y -> mm.u0
+  - mm_zero.y -> mm.u1
+  - mm.y -> mm_pair.u0
+  - ref.y -> mm_pair.u1
+  - mm_pair.y -> mm_acc.u
+  - mm_pair.y -> mm_peak.u0
   - ref.y -> exp.u
   - exp.y -> log.u
   - ref.y -> atan2.u
@@ -243,8 +254,13 @@ log: [log.y, atan2.y, acc.y]
 )";
 
 TEST(AllocationTest, MajorStepWithTheMathAndLogicBlocksAllocatesNothing) {
-  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde4})
-    EXPECT_EQ(AllocationsPerSteps(kMathLogic, type, 500), 0) << static_cast<int>(type);
+  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde4}) {
+    long crossings = 0;
+    EXPECT_EQ(AllocationsPerSteps(kMathLogic, type, 500, &crossings), 0) << static_cast<int>(type);
+    // 25 s of a 2 s sine: min_max (and relational_operator and
+    // compare_to_constant) switch twice a period each.
+    EXPECT_GT(crossings, 20) << static_cast<int>(type);
+  }
 }
 
 TEST(AllocationTest, CounterSeesAllocations) {

@@ -39,6 +39,7 @@ const std::map<std::string, Case>& Cases() {
       {"hit_crossing", {"width: 2", 2, {{"u", 2}}}},
       {"itae", {"width: 2", 2, {{"e", 2}, {"u", 2}}}},
       {"math", {"width: 2, function: pow", 2, {{"u", 2}, {"v", 2}}}},
+      {"min_max", {"width: 2, function: max, inputs: 2", 2, {{"u0", 2}, {"u1", 2}}}},
       {"mixer", {"", 0, {{"U", 4}}}},
       {"ladrc", {"width: 2, b: 10", 2, {{"z", 6}, {"r", 2}}}},
       {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
