@@ -18,6 +18,7 @@
 #include "blockflow/blocks/math/product.h"
 #include "blockflow/blocks/quadrotor/quadrotor_attitude.h"
 #include "blockflow/blocks/sources/ramp.h"
+#include "blockflow/blocks/math/relational_operator.h"
 #include "blockflow/blocks/quadrotor/rotors.h"
 #include "blockflow/blocks/nonlinear/saturation.h"
 #include "blockflow/blocks/nonlinear/dead_zone.h"
@@ -59,6 +60,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Product::Describe(), &Product::Make);
   registry.Register(QuadrotorAttitude::Describe(), &QuadrotorAttitude::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
+  registry.Register(RelationalOperator::Describe(), &RelationalOperator::Make);
   registry.Register(Rotors::Describe(), &Rotors::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
   registry.Register(SignOrAbs::DescribeSign(), &SignOrAbs::MakeSign);

@@ -236,6 +236,9 @@ blocks:
   mm_pair: {type: mux, widths: [1, 1]}
   mm_peak: {type: min_max, inputs: 1}
   mm_acc:  {type: integrator, width: 2}
+  rel_half: {type: constant, value: 0.5}
+  rel:     {type: relational_operator, operator: ">"}
+  rel_acc: {type: integrator}
 connections:
   - ref.y -> mm.u0
   - mm_zero.y -> mm.u1
@@ -243,6 +246,9 @@ connections:
   - ref.y -> mm_pair.u1
   - mm_pair.y -> mm_acc.u
   - mm_pair.y -> mm_peak.u0
+  - ref.y -> rel.u1
+  - rel_half.y -> rel.u2
+  - rel.y -> rel_acc.u
   - ref.y -> exp.u
   - exp.y -> log.u
   - ref.y -> atan2.u

@@ -50,6 +50,7 @@ const std::map<std::string, Case>& Cases() {
       {"product", {"width: 2", 2, {{"u0", 2}, {"u1", 2}}}},
       {"quadrotor_attitude", {"", 0, {{"tau", 3}, {"d", 3}}}},
       {"ramp", {"width: 2", 2, {}}},
+      {"relational_operator", {"width: 2, operator: \"<\"", 2, {{"u1", 2}, {"u2", 2}}}},
       {"rotors", {"tau_motor: 0.05", 0, {{"omega", 4}}}},
       {"saturation", {"width: 2", 2, {{"u", 2}}}},
       {"selector", {"width: 3, indices: [2]", 3, {{"u", 3}}}},
