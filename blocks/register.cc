@@ -1,6 +1,7 @@
 #include "blockflow/blocks/register.h"
 
 #include "blockflow/blocks/sources/band_limited_noise.h"
+#include "blockflow/blocks/math/compare_to_constant.h"
 #include "blockflow/blocks/sources/constant.h"
 #include "blockflow/blocks/math/demux.h"
 #include "blockflow/blocks/discrete/discrete_state_space.h"
@@ -43,6 +44,7 @@ namespace blockflow {
 
 void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(BandLimitedNoise::Describe(), &BandLimitedNoise::Make);
+  registry.Register(CompareToConstant::Describe(), &CompareToConstant::Make);
   registry.Register(Constant::Describe(), &Constant::Make);
   registry.Register(Demux::Describe(), &Demux::Make);
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);

@@ -239,6 +239,8 @@ blocks:
   rel_half: {type: constant, value: 0.5}
   rel:     {type: relational_operator, operator: ">"}
   rel_acc: {type: integrator}
+  cmp:     {type: compare_to_constant, operator: "<", constant: -0.5}
+  cmp_acc: {type: integrator}
 connections:
   - ref.y -> mm.u0
   - mm_zero.y -> mm.u1
@@ -249,6 +251,8 @@ connections:
   - ref.y -> rel.u1
   - rel_half.y -> rel.u2
   - rel.y -> rel_acc.u
+  - ref.y -> cmp.u
+  - cmp.y -> cmp_acc.u
   - ref.y -> exp.u
   - exp.y -> log.u
   - ref.y -> atan2.u

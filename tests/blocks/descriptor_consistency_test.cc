@@ -26,6 +26,7 @@ struct Case {
 const std::map<std::string, Case>& Cases() {
   static const std::map<std::string, Case> cases = {
       {"band_limited_noise", {"width: 2, seed: 3", 2, {}}},
+      {"compare_to_constant", {"width: 2, operator: \">\", constant: [1, 2]", 2, {{"u", 2}}}},
       {"constant", {"value: [1, 2]", 0, {}}},
       {"demux", {"widths: [1, 2]", 0, {{"u", 3}}}},
       {"discrete_state_space", {"A: 0.5, B: 1, C: 1, sample_time: 0.1", 0, {{"u", 1}}}},
