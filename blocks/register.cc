@@ -10,6 +10,7 @@
 #include "blockflow/blocks/quadrotor/itae.h"
 #include "blockflow/blocks/quadrotor/ladrc.h"
 #include "blockflow/blocks/quadrotor/leso.h"
+#include "blockflow/blocks/math/logical_operator.h"
 #include "blockflow/blocks/math/math_function.h"
 #include "blockflow/blocks/math/min_max.h"
 #include "blockflow/blocks/quadrotor/mixer.h"
@@ -53,6 +54,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Itae::Describe(), &Itae::Make);
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
+  registry.Register(LogicalOperator::Describe(), &LogicalOperator::Make);
   registry.Register(MathFunction::Describe(), &MathFunction::Make);
   registry.Register(MinMax::Describe(), &MinMax::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);

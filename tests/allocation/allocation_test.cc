@@ -241,6 +241,8 @@ blocks:
   rel_acc: {type: integrator}
   cmp:     {type: compare_to_constant, operator: "<", constant: -0.5}
   cmp_acc: {type: integrator}
+  any:     {type: logical_operator, operator: OR}
+  any_acc: {type: integrator}
 connections:
   - ref.y -> mm.u0
   - mm_zero.y -> mm.u1
@@ -253,6 +255,9 @@ connections:
   - rel.y -> rel_acc.u
   - ref.y -> cmp.u
   - cmp.y -> cmp_acc.u
+  - rel.y -> any.u0
+  - cmp.y -> any.u1
+  - any.y -> any_acc.u
   - ref.y -> exp.u
   - exp.y -> log.u
   - ref.y -> atan2.u

@@ -43,6 +43,7 @@ const std::map<std::string, Case>& Cases() {
       {"min_max", {"width: 2, function: max, inputs: 2", 2, {{"u0", 2}, {"u1", 2}}}},
       {"mixer", {"", 0, {{"U", 4}}}},
       {"ladrc", {"width: 2, b: 10", 2, {{"z", 6}, {"r", 2}}}},
+      {"logical_operator", {"width: 2, operator: XOR, inputs: 3", 2, {{"u0", 2}, {"u1", 2}, {"u2", 2}}}},
       {"mux", {"widths: [1, 2]", 0, {{"u0", 1}, {"u1", 2}}}},
       {"piecewise", {"width: 2, points: [[0, 1], [1, 2]]", 2, {}}},
       {"leso", {"width: 2, omega_o: 40, b: 10.6", 2, {{"y", 2}, {"u", 2}}}},
