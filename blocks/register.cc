@@ -5,6 +5,7 @@
 #include "blockflow/blocks/sources/constant.h"
 #include "blockflow/blocks/math/demux.h"
 #include "blockflow/blocks/discrete/discrete_state_space.h"
+#include "blockflow/blocks/math/dot_product.h"
 #include "blockflow/blocks/math/gain.h"
 #include "blockflow/blocks/continuous/integrator.h"
 #include "blockflow/blocks/quadrotor/itae.h"
@@ -49,6 +50,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Constant::Describe(), &Constant::Make);
   registry.Register(Demux::Describe(), &Demux::Make);
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
+  registry.Register(DotProduct::Describe(), &DotProduct::Make);
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
   registry.Register(Itae::Describe(), &Itae::Make);

@@ -243,6 +243,8 @@ blocks:
   cmp_acc: {type: integrator}
   any:     {type: logical_operator, operator: OR}
   any_acc: {type: integrator}
+  dot:     {type: dot_product}
+  dot_acc: {type: integrator}
 connections:
   - ref.y -> mm.u0
   - mm_zero.y -> mm.u1
@@ -258,6 +260,9 @@ connections:
   - rel.y -> any.u0
   - cmp.y -> any.u1
   - any.y -> any_acc.u
+  - ref.y -> dot.u1
+  - exp.y -> dot.u2
+  - dot.y -> dot_acc.u
   - ref.y -> exp.u
   - exp.y -> log.u
   - ref.y -> atan2.u

@@ -30,6 +30,7 @@ const std::map<std::string, Case>& Cases() {
       {"constant", {"value: [1, 2]", 0, {}}},
       {"demux", {"widths: [1, 2]", 0, {{"u", 3}}}},
       {"discrete_state_space", {"A: 0.5, B: 1, C: 1, sample_time: 0.1", 0, {{"u", 1}}}},
+      {"dot_product", {"width: 3", 3, {{"u1", 3}, {"u2", 3}}}},
       {"gain", {"width: 2, k: 3", 2, {{"u", 2}}}},
       {"integrator", {"width: 2, reset: rising, initial_source: external", 2, {{"u", 2}, {"reset", 1}, {"x0", 2}}}},
       {"abs", {"width: 2", 2, {{"u", 2}}}},

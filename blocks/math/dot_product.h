@@ -1,0 +1,27 @@
+// dot_product: y = sum_i u1[i] u2[i] (Simulink's Dot Product, for real
+// signals).
+//
+//   u1 (width), u2 (width)  ->  y (1)
+//
+// Direct feedthrough; inherits its sample time.
+#pragma once
+
+#include "blockflow/engine/block.h"
+#include "blockflow/engine/descriptor.h"
+
+namespace blockflow {
+
+class DotProduct final : public Block {
+ public:
+  DotProduct(std::string name, int width);
+
+  static BlockDescriptor Describe();
+  static std::unique_ptr<Block> Make(const BlockArgs& args);
+
+  void CalcOutput(const BlockContext& c, int port, double* y) const override;
+
+ private:
+  int width_;
+};
+
+}  // namespace blockflow
