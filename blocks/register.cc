@@ -2,15 +2,20 @@
 
 #include "blockflow/blocks/sources/band_limited_noise.h"
 #include "blockflow/blocks/nonlinear/backlash.h"
+#include "blockflow/blocks/math/compare_to_constant.h"
 #include "blockflow/blocks/sources/constant.h"
 #include "blockflow/blocks/nonlinear/coulomb_viscous_friction.h"
 #include "blockflow/blocks/math/demux.h"
 #include "blockflow/blocks/discrete/discrete_state_space.h"
+#include "blockflow/blocks/math/dot_product.h"
 #include "blockflow/blocks/math/gain.h"
 #include "blockflow/blocks/continuous/integrator.h"
 #include "blockflow/blocks/quadrotor/itae.h"
 #include "blockflow/blocks/quadrotor/ladrc.h"
 #include "blockflow/blocks/quadrotor/leso.h"
+#include "blockflow/blocks/math/logical_operator.h"
+#include "blockflow/blocks/math/math_function.h"
+#include "blockflow/blocks/math/min_max.h"
 #include "blockflow/blocks/quadrotor/mixer.h"
 #include "blockflow/blocks/math/mux.h"
 #include "blockflow/blocks/nonlinear/multiport_switch.h"
@@ -22,6 +27,7 @@
 #include "blockflow/blocks/nonlinear/quantizer.h"
 #include "blockflow/blocks/sources/ramp.h"
 #include "blockflow/blocks/nonlinear/rate_limiter.h"
+#include "blockflow/blocks/math/relational_operator.h"
 #include "blockflow/blocks/quadrotor/rotors.h"
 #include "blockflow/blocks/nonlinear/saturation.h"
 #include "blockflow/blocks/nonlinear/dead_zone.h"
@@ -47,15 +53,20 @@ namespace blockflow {
 void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Backlash::Describe(), &Backlash::Make);
   registry.Register(BandLimitedNoise::Describe(), &BandLimitedNoise::Make);
+  registry.Register(CompareToConstant::Describe(), &CompareToConstant::Make);
   registry.Register(Constant::Describe(), &Constant::Make);
   registry.Register(CoulombViscousFriction::Describe(), &CoulombViscousFriction::Make);
   registry.Register(Demux::Describe(), &Demux::Make);
   registry.Register(DiscreteStateSpace::Describe(), &DiscreteStateSpace::Make);
+  registry.Register(DotProduct::Describe(), &DotProduct::Make);
   registry.Register(Gain::Describe(), &Gain::Make);
   registry.Register(Integrator::Describe(), &Integrator::Make);
   registry.Register(Itae::Describe(), &Itae::Make);
   registry.Register(Ladrc::Describe(), &Ladrc::Make);
   registry.Register(Leso::Describe(), &Leso::Make);
+  registry.Register(LogicalOperator::Describe(), &LogicalOperator::Make);
+  registry.Register(MathFunction::Describe(), &MathFunction::Make);
+  registry.Register(MinMax::Describe(), &MinMax::Make);
   registry.Register(Mixer::Describe(), &Mixer::Make);
   registry.Register(MultiportSwitch::Describe(), &MultiportSwitch::Make);
   registry.Register(Mux::Describe(), &Mux::Make);
@@ -67,6 +78,7 @@ void RegisterBuiltinBlocks(BlockRegistry& registry) {
   registry.Register(Quantizer::Describe(), &Quantizer::Make);
   registry.Register(Ramp::Describe(), &Ramp::Make);
   registry.Register(RateLimiter::Describe(), &RateLimiter::Make);
+  registry.Register(RelationalOperator::Describe(), &RelationalOperator::Make);
   registry.Register(Rotors::Describe(), &Rotors::Make);
   registry.Register(Saturation::Describe(), &Saturation::Make);
   registry.Register(SignOrAbs::DescribeSign(), &SignOrAbs::MakeSign);

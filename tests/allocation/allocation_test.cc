@@ -265,6 +265,71 @@ TEST(AllocationTest, MajorStepWithTheControlLawsAllocatesNothing) {
   EXPECT_EQ(AllocationsPerSteps(kLaws, SolverConfig::Type::kCvode, 500), 0);
 }
 
+// The math and logic blocks, fed by a sine, some inside the solver's
+// evaluations (an integrator reads them), some at major steps only.
+const char* kMathLogic = R"(
+file_format: 1
+log_dt: 0.05
+blocks:
+  ref:   {type: sine, amplitude: 1, frequency: 0.5}
+  two:   {type: constant, value: 2}
+  exp:   {type: math, function: exp}
+  log:   {type: math, function: log}
+  atan2: {type: math, function: atan2}
+  pow:   {type: math, function: pow}
+  acc:   {type: integrator}
+  mm_zero: {type: constant, value: 0}
+  mm:      {type: min_max, function: max, inputs: 2}
+  mm_pair: {type: mux, widths: [1, 1]}
+  mm_peak: {type: min_max, inputs: 1}
+  mm_acc:  {type: integrator, width: 2}
+  rel_half: {type: constant, value: 0.5}
+  rel:     {type: relational_operator, operator: ">"}
+  rel_acc: {type: integrator}
+  cmp:     {type: compare_to_constant, operator: "<", constant: -0.5}
+  cmp_acc: {type: integrator}
+  any:     {type: logical_operator, operator: OR}
+  any_acc: {type: integrator}
+  dot:     {type: dot_product}
+  dot_acc: {type: integrator}
+connections:
+  - ref.y -> mm.u0
+  - mm_zero.y -> mm.u1
+  - mm.y -> mm_pair.u0
+  - ref.y -> mm_pair.u1
+  - mm_pair.y -> mm_acc.u
+  - mm_pair.y -> mm_peak.u0
+  - ref.y -> rel.u1
+  - rel_half.y -> rel.u2
+  - rel.y -> rel_acc.u
+  - ref.y -> cmp.u
+  - cmp.y -> cmp_acc.u
+  - rel.y -> any.u0
+  - cmp.y -> any.u1
+  - any.y -> any_acc.u
+  - ref.y -> dot.u1
+  - exp.y -> dot.u2
+  - dot.y -> dot_acc.u
+  - ref.y -> exp.u
+  - exp.y -> log.u
+  - ref.y -> atan2.u
+  - two.y -> atan2.v
+  - exp.y -> pow.u
+  - two.y -> pow.v
+  - pow.y -> acc.u
+log: [log.y, atan2.y, acc.y]
+)";
+
+TEST(AllocationTest, MajorStepWithTheMathAndLogicBlocksAllocatesNothing) {
+  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde4}) {
+    long crossings = 0;
+    EXPECT_EQ(AllocationsPerSteps(kMathLogic, type, 500, &crossings), 0) << static_cast<int>(type);
+    // 25 s of a 2 s sine: min_max (and relational_operator and
+    // compare_to_constant) switch twice a period each.
+    EXPECT_GT(crossings, 20) << static_cast<int>(type);
+  }
+}
+
 TEST(AllocationTest, CounterSeesAllocations) {
   // The counter works: a vector of doubles allocates.
   const long before = g_allocations.load();
