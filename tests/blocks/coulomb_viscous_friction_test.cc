@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "crossing_events.h"
+#include "event_list_util.h"
 #include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
@@ -57,13 +57,13 @@ connections:
 log: [x.y]
 )",
                      run);
-  ASSERT_EQ(run.crossings.events.size(), 1u);
-  EXPECT_NEAR(run.crossings.events[0].t, 0.7, 1e-9);
-  EXPECT_EQ(run.crossings.events[0].direction, 1);
-  const V x = Column(run.log, "x.y[0]");
+  ASSERT_EQ(run.events.events.size(), 1u);
+  EXPECT_NEAR(run.events.events[0].t, 0.7, 1e-9);
+  EXPECT_EQ(run.events.events[0].direction, 1);
+  const V x = Column(*run.log, "x.y[0]");
   ASSERT_EQ(x.size(), 9u);
   for (size_t k = 0; k < x.size(); ++k) {
-    const double t = run.log.times()[k];
+    const double t = run.log->times()[k];
     const double expected = t < 0.7 ? t * t - 1.9 * t : t * t - 0.9 * t - 0.7;
     EXPECT_NEAR(x[k], expected, 1e-8) << "t = " << t;
   }

@@ -1,6 +1,8 @@
 // A run of a small YAML diagram that keeps its zero-crossing events, for
-// the tests of blocks whose outputs switch (min_max, relational_operator,
-// compare_to_constant, logical_operator).
+// the tests of blocks whose outputs switch or whose crossings must be
+// located at a known time (min_max, relational_operator,
+// compare_to_constant, logical_operator, quantizer, multiport_switch,
+// coulomb_viscous_friction).
 #pragma once
 
 #include <memory>
@@ -38,13 +40,19 @@ struct EventRun {
   EventList events;
 };
 
-inline EventRun SimulateWithEvents(const std::string& yaml) {
+// Runs `yaml` into `run` (what it logged and its events stay in `run`
+// when the run throws).
+inline void SimulateWithEvents(const std::string& yaml, EventRun& run) {
   LoadedDiagram d = Load(yaml);
-  EventRun run;
   Simulator sim(*d.diagram, d.options);
   sim.SetLog(d.log_signals, run.log.get());
   sim.SetEventLog(&run.events);
   sim.Run();
+}
+
+inline EventRun SimulateWithEvents(const std::string& yaml) {
+  EventRun run;
+  SimulateWithEvents(yaml, run);
   return run;
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "crossing_events.h"
+#include "event_list_util.h"
 #include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
@@ -115,12 +115,12 @@ connections:
 log: [x.y]
 )",
                      run);
-  ASSERT_EQ(run.crossings.events.size(), 2u);
-  EXPECT_NEAR(run.crossings.events[0].t, 0.4, 1e-9);
-  EXPECT_NEAR(run.crossings.events[1].t, 0.8, 1e-9);
-  const V x = Column(run.log, "x.y[0]");
+  ASSERT_EQ(run.events.events.size(), 2u);
+  EXPECT_NEAR(run.events.events[0].t, 0.4, 1e-9);
+  EXPECT_NEAR(run.events.events[1].t, 0.8, 1e-9);
+  const V x = Column(*run.log, "x.y[0]");
   for (size_t k = 0; k < x.size(); ++k) {
-    const double t = run.log.times()[k];
+    const double t = run.log->times()[k];
     const double expected = t <= 0.4 ? t : t <= 0.8 ? 0.4 + 2.0 * (t - 0.4) : 1.2 + 3.0 * (t - 0.8);
     EXPECT_NEAR(x[k], expected, 1e-8) << "t = " << t;
   }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "block_test_util.h"
-#include "crossing_events.h"
+#include "event_list_util.h"
 #include "blockflow/engine/block_harness.h"
 
 namespace blockflow {
@@ -68,16 +68,16 @@ log: [x.y, q.y]
 )",
                      run);
   const V edges{0.125, 0.375, 0.625, 0.875};
-  ASSERT_EQ(run.crossings.events.size(), edges.size());
+  ASSERT_EQ(run.events.events.size(), edges.size());
   for (size_t i = 0; i < edges.size(); ++i) {
-    EXPECT_NEAR(run.crossings.events[i].t, edges[i], 1e-9) << i;
-    EXPECT_EQ(run.crossings.events[i].function, 0);
-    EXPECT_EQ(run.crossings.events[i].direction, 1);
+    EXPECT_NEAR(run.events.events[i].t, edges[i], 1e-9) << i;
+    EXPECT_EQ(run.events.events[i].function, 0);
+    EXPECT_EQ(run.events.events[i].direction, 1);
   }
-  const V x = Column(run.log, "x.y[0]");
-  const V y = Column(run.log, "q.y[0]");
+  const V x = Column(*run.log, "x.y[0]");
+  const V y = Column(*run.log, "q.y[0]");
   for (size_t k = 0; k < x.size(); ++k) {
-    const double t = run.log.times()[k];
+    const double t = run.log->times()[k];
     double expected = 0.0;
     for (double edge : edges) expected += t > edge ? 0.25 * (t - edge) : 0.0;
     EXPECT_NEAR(x[k], expected, 1e-8) << "t = " << t;
