@@ -297,6 +297,9 @@ Pid::Channel Pid::Signals(const BlockContext& c, int i, double xf) const {
     s.a = p * (e_p + d);
     s.g = p;
   }
+  const double gain_i = c.parameter(i_)[i];
+  s.w = gain_i * s.e_i;
+  s.push = s.g * gain_i * s.e_i;
   return s;
 }
 
@@ -306,8 +309,8 @@ void Pid::DiscreteHit(const BlockContext& c, int i, double s, double f, double* 
   const double lo = c.parameter(lower_)[i];
   const double hi = c.parameter(upper_)[i];
   const double alpha = Alpha(options_.integrator_method);
-  const double w_free = c.parameter(i_)[i] * sg.e_i;
-  const double v0 = sg.a + sg.g * (s + alpha * period_ * w_free);
+  const double w_free = sg.w;
+  const double v0 = sg.V(s + alpha * period_ * w_free);
   double w = w_free, v = v0;
   if (options_.anti_windup == AntiWindup::kClamping) {
     const double push = sg.g * w_free;
@@ -334,26 +337,31 @@ bool Pid::ResetRises(const BlockContext& c) const {
   return (before <= 0.0 && now > 0.0) || (before < 0.0 && now >= 0.0);
 }
 
-void Pid::CalcOutput(const BlockContext& c, int, double* u) const {
-  if (discrete_) {
-    const double* xd = c.discrete_state();
-    const bool reset = ResetRises(c);
-    const double* xi0 = c.parameter(initial_integrator_);
-    const double* xf0 = c.parameter(initial_filter_);
-    for (int i = 0; i < width_; ++i) {
-      double s_next, f_next;
-      DiscreteHit(c, i, reset ? xi0[i] : xd[2 * i], reset ? xf0[i] : xd[2 * i + 1], &u[i],
-                  &s_next, &f_next);
+void Pid::DiscreteHits(const BlockContext& c, double* u, double* xd_next) const {
+  const double* xd = c.discrete_state();
+  const bool reset = ResetRises(c);
+  const double* xi0 = c.parameter(initial_integrator_);
+  const double* xf0 = c.parameter(initial_filter_);
+  for (int i = 0; i < width_; ++i) {
+    double u_i, s_next, f_next;
+    DiscreteHit(c, i, reset ? xi0[i] : xd[2 * i], reset ? xf0[i] : xd[2 * i + 1], &u_i, &s_next, &f_next);
+    if (u) u[i] = u_i;
+    if (xd_next) {
+      xd_next[2 * i] = s_next;
+      xd_next[2 * i + 1] = f_next;
     }
-    return;
   }
+}
+
+void Pid::CalcOutput(const BlockContext& c, int, double* u) const {
+  if (discrete_) return DiscreteHits(c, u, nullptr);
   const double* x = c.continuous_state();
   const double* lo = c.parameter(lower_);
   const double* hi = c.parameter(upper_);
   const double* mode = c.mode();
   for (int i = 0; i < width_; ++i) {
     const Channel sg = Signals(c, i, x[2 * i + 1]);
-    const double v = sg.a + sg.g * x[2 * i];
+    const double v = sg.V(x[2 * i]);
     u[i] = !limited_ ? v : mode[2 * i] > 0.0 ? hi[i] : mode[2 * i] < 0.0 ? lo[i] : v;
   }
 }
@@ -363,17 +371,14 @@ void Pid::CalcDerivatives(const BlockContext& c, double* xdot) const {
   const double* x = c.continuous_state();
   const double* lo = c.parameter(lower_);
   const double* hi = c.parameter(upper_);
-  const double* gain_i = c.parameter(i_);
   const double* kb = c.parameter(kb_);
   const double* mode = c.mode();
   for (int i = 0; i < width_; ++i) {
     const Channel sg = Signals(c, i, x[2 * i + 1]);
-    double w = gain_i[i] * sg.e_i;
+    double w = sg.w;
     if (options_.anti_windup == AntiWindup::kClamping && mode[2 * i + 1] != 0.0) w = 0.0;
-    if (options_.anti_windup == AntiWindup::kBackCalculation && mode[2 * i] != 0.0) {
-      const double v = sg.a + sg.g * x[2 * i];
-      w += kb[i] * ((mode[2 * i] > 0.0 ? hi[i] : lo[i]) - v);
-    }
+    if (options_.anti_windup == AntiWindup::kBackCalculation && mode[2 * i] != 0.0)
+      w += kb[i] * ((mode[2 * i] > 0.0 ? hi[i] : lo[i]) - sg.V(x[2 * i]));
     xdot[2 * i] = w;
     xdot[2 * i + 1] = sg.d;
   }
@@ -381,26 +386,21 @@ void Pid::CalcDerivatives(const BlockContext& c, double* xdot) const {
 
 void Pid::CalcDiscreteUpdate(const BlockContext& c, double* xd_next, AbstractState*) const {
   if (!discrete_) return;
-  const double* xd = c.discrete_state();
-  const bool reset = ResetRises(c);
-  const double* xi0 = c.parameter(initial_integrator_);
-  const double* xf0 = c.parameter(initial_filter_);
-  for (int i = 0; i < width_; ++i) {
-    double u;
-    DiscreteHit(c, i, reset ? xi0[i] : xd[2 * i], reset ? xf0[i] : xd[2 * i + 1], &u,
-                &xd_next[2 * i], &xd_next[2 * i + 1]);
-  }
+  DiscreteHits(c, nullptr, xd_next);
   if (reset_port_ >= 0) xd_next[2 * width_] = c.input(reset_port_)[0];
 }
 
-void Pid::SetInitialState(const BlockContext& c, double* x0, double* xd0, AbstractState*) const {
-  double* x = discrete_ ? xd0 : x0;
+void Pid::InitialStates(const BlockContext& c, double* x) const {
   const double* xi0 = c.parameter(initial_integrator_);
   const double* xf0 = c.parameter(initial_filter_);
   for (int i = 0; i < width_; ++i) {
     x[2 * i] = xi0[i];
     x[2 * i + 1] = xf0[i];
   }
+}
+
+void Pid::SetInitialState(const BlockContext& c, double* x0, double* xd0, AbstractState*) const {
+  InitialStates(c, discrete_ ? xd0 : x0);
   if (discrete_ && reset_port_ >= 0) xd0[2 * width_] = 0.0;  // the reset signal before t = 0
 }
 
@@ -410,56 +410,43 @@ void Pid::CalcZeroCrossings(const BlockContext& c, double* g) const {
   const double* x = c.continuous_state();
   const double* lo = c.parameter(lower_);
   const double* hi = c.parameter(upper_);
-  const double* gain_i = c.parameter(i_);
   for (int i = 0; i < width_; ++i) {
     const Channel sg = Signals(c, i, x[2 * i + 1]);
-    const double v = sg.a + sg.g * x[2 * i];
+    const double v = sg.V(x[2 * i]);
     double* gi = g + limit_g_ + per_channel_ * i;
     // An infinite limit is never reached.
     gi[0] = std::isfinite(lo[i]) ? v - lo[i] : 1.0;
     gi[1] = std::isfinite(hi[i]) ? v - hi[i] : -1.0;
-    if (per_channel_ == 3) gi[2] = sg.g * gain_i[i] * sg.e_i;  // the integrator's push on v
+    if (per_channel_ == 3) gi[2] = sg.push;
   }
 }
 
 void Pid::ModesFromSignals(const BlockContext& c, const double* x, double* mode) const {
   const double* lo = c.parameter(lower_);
   const double* hi = c.parameter(upper_);
-  const double* gain_i = c.parameter(i_);
   for (int i = 0; i < width_; ++i) {
     const Channel sg = Signals(c, i, x[2 * i + 1]);
-    const double v = sg.a + sg.g * x[2 * i];
+    const double v = sg.V(x[2 * i]);
     const double band = v > hi[i] ? 1.0 : v < lo[i] ? -1.0 : 0.0;
-    const double push = sg.g * gain_i[i] * sg.e_i;
     mode[2 * i] = band;
-    mode[2 * i + 1] = options_.anti_windup == AntiWindup::kClamping && band * push > 0.0 ? 1.0 : 0.0;
+    mode[2 * i + 1] = options_.anti_windup == AntiWindup::kClamping && band * sg.push > 0.0 ? 1.0 : 0.0;
   }
 }
 
 void Pid::UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const {
   if (reset_port_ >= 0 && crossed && crossed[0] != 0) {
-    const double* xi0 = c.parameter(initial_integrator_);
-    const double* xf0 = c.parameter(initial_filter_);
-    for (int i = 0; i < width_; ++i) {
-      x[2 * i] = xi0[i];
-      x[2 * i + 1] = xf0[i];
-    }
+    InitialStates(c, x);
     if (limited_) ModesFromSignals(c, x, mode);
     return;
   }
   if (!limited_) return;
   if (!crossed) return ModesFromSignals(c, x, mode);
-  const double* gain_i = c.parameter(i_);
   for (int i = 0; i < width_; ++i) {
     const int* ci = crossed + limit_g_ + per_channel_ * i;
     mode[2 * i] = BandMode(mode[2 * i], ci[0], ci[1]);
     if (per_channel_ < 3) continue;
     // The push's sign after the crossing: its direction when it crossed.
-    double push = ci[2];
-    if (ci[2] == 0) {
-      const Channel sg = Signals(c, i, x[2 * i + 1]);
-      push = sg.g * gain_i[i] * sg.e_i;
-    }
+    const double push = ci[2] != 0 ? ci[2] : Signals(c, i, x[2 * i + 1]).push;
     mode[2 * i + 1] = mode[2 * i] * push > 0.0 ? 1.0 : 0.0;
   }
 }

@@ -95,8 +95,16 @@ class Pid final : public Block {
     double a;     // v without the integrator's share: P e_p + d (ideal: P (e_p + d))
     double g;     // v = a + g * integrator output
     double d;     // the derivative term
+    double w;     // the integrator's free input, I e_i
+    double push;  // the integrator's push on v, g I e_i
+    // The unlimited output with the integrator's output xi.
+    double V(double xi) const { return a + g * xi; }
   };
   Channel Signals(const BlockContext& c, int i, double xf) const;
+  // Every channel's discrete hit: u and the next states (either may be null).
+  void DiscreteHits(const BlockContext& c, double* u, double* xd_next) const;
+  // The states at the start and after a reset: xi, xf per channel.
+  void InitialStates(const BlockContext& c, double* x) const;
   // One discrete hit of channel i from states (s, f): u, and the next states.
   void DiscreteHit(const BlockContext& c, int i, double s, double f, double* u, double* s_next,
                    double* f_next) const;

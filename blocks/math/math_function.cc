@@ -93,106 +93,57 @@ void MathFunction::FailDomain(const char* problem, int channel, double u) const 
                             "] = " + std::to_string(u));
 }
 
+double MathFunction::Evaluate(double u, double v, int i) const {
+  switch (function_) {
+    case F::kExp: return std::exp(u);
+    case F::kLog:
+      if (!(u > 0.0)) FailDomain("log of an input <= 0", i, u);
+      return std::log(u);
+    case F::kLog10:
+      if (!(u > 0.0)) FailDomain("log10 of an input <= 0", i, u);
+      return std::log10(u);
+    case F::kSqrt:
+      if (!(u >= 0.0)) FailDomain("sqrt of an input < 0", i, u);
+      return std::sqrt(u);
+    case F::kPow:
+      if (u < 0.0 && v != std::trunc(v)) FailDomain("pow of an input < 0 to a power that is not a whole number", i, u);
+      if (u == 0.0 && v < 0.0) FailDomain("pow of 0 to a power < 0", i, u);
+      return std::pow(u, v);
+    case F::kSquare: return u * u;
+    case F::kReciprocal:
+      if (u == 0.0) FailDomain("reciprocal of 0", i, u);
+      return 1.0 / u;
+    case F::kSin: return std::sin(u);
+    case F::kCos: return std::cos(u);
+    case F::kTan: return std::tan(u);
+    case F::kAsin:
+      if (!(std::abs(u) <= 1.0)) FailDomain("asin of an input outside [-1, 1]", i, u);
+      return std::asin(u);
+    case F::kAcos:
+      if (!(std::abs(u) <= 1.0)) FailDomain("acos of an input outside [-1, 1]", i, u);
+      return std::acos(u);
+    case F::kAtan: return std::atan(u);
+    case F::kAtan2: return std::atan2(u, v);
+    case F::kSinh: return std::sinh(u);
+    case F::kCosh: return std::cosh(u);
+    case F::kTanh: return std::tanh(u);
+    case F::kHypot: return std::hypot(u, v);
+    case F::kRem:
+      if (v == 0.0) FailDomain("rem by a divisor v = 0", i, u);
+      return std::fmod(u, v);
+    case F::kMod: {
+      if (v == 0.0) return u;
+      const double r = std::fmod(u, v);
+      return r != 0.0 && (r < 0.0) != (v < 0.0) ? r + v : r;
+    }
+  }
+  return NAN;  // not reached: every function is a case
+}
+
 void MathFunction::CalcOutput(const BlockContext& c, int, double* y) const {
   const double* u = c.input(0);
   const double* v = TakesTwoInputs(function_) ? c.input(1) : nullptr;
-  const int n = width_;
-  switch (function_) {
-    case F::kExp:
-      for (int i = 0; i < n; ++i) y[i] = std::exp(u[i]);
-      return;
-    case F::kLog:
-      for (int i = 0; i < n; ++i) {
-        if (!(u[i] > 0.0)) FailDomain("log of an input <= 0", i, u[i]);
-        y[i] = std::log(u[i]);
-      }
-      return;
-    case F::kLog10:
-      for (int i = 0; i < n; ++i) {
-        if (!(u[i] > 0.0)) FailDomain("log10 of an input <= 0", i, u[i]);
-        y[i] = std::log10(u[i]);
-      }
-      return;
-    case F::kSqrt:
-      for (int i = 0; i < n; ++i) {
-        if (!(u[i] >= 0.0)) FailDomain("sqrt of an input < 0", i, u[i]);
-        y[i] = std::sqrt(u[i]);
-      }
-      return;
-    case F::kPow:
-      for (int i = 0; i < n; ++i) {
-        if (u[i] < 0.0 && v[i] != std::trunc(v[i]))
-          FailDomain("pow of an input < 0 to a power that is not a whole number", i, u[i]);
-        if (u[i] == 0.0 && v[i] < 0.0) FailDomain("pow of 0 to a power < 0", i, u[i]);
-        y[i] = std::pow(u[i], v[i]);
-      }
-      return;
-    case F::kSquare:
-      for (int i = 0; i < n; ++i) y[i] = u[i] * u[i];
-      return;
-    case F::kReciprocal:
-      for (int i = 0; i < n; ++i) {
-        if (u[i] == 0.0) FailDomain("reciprocal of 0", i, u[i]);
-        y[i] = 1.0 / u[i];
-      }
-      return;
-    case F::kSin:
-      for (int i = 0; i < n; ++i) y[i] = std::sin(u[i]);
-      return;
-    case F::kCos:
-      for (int i = 0; i < n; ++i) y[i] = std::cos(u[i]);
-      return;
-    case F::kTan:
-      for (int i = 0; i < n; ++i) y[i] = std::tan(u[i]);
-      return;
-    case F::kAsin:
-      for (int i = 0; i < n; ++i) {
-        if (!(std::abs(u[i]) <= 1.0)) FailDomain("asin of an input outside [-1, 1]", i, u[i]);
-        y[i] = std::asin(u[i]);
-      }
-      return;
-    case F::kAcos:
-      for (int i = 0; i < n; ++i) {
-        if (!(std::abs(u[i]) <= 1.0)) FailDomain("acos of an input outside [-1, 1]", i, u[i]);
-        y[i] = std::acos(u[i]);
-      }
-      return;
-    case F::kAtan:
-      for (int i = 0; i < n; ++i) y[i] = std::atan(u[i]);
-      return;
-    case F::kAtan2:
-      for (int i = 0; i < n; ++i) y[i] = std::atan2(u[i], v[i]);
-      return;
-    case F::kSinh:
-      for (int i = 0; i < n; ++i) y[i] = std::sinh(u[i]);
-      return;
-    case F::kCosh:
-      for (int i = 0; i < n; ++i) y[i] = std::cosh(u[i]);
-      return;
-    case F::kTanh:
-      for (int i = 0; i < n; ++i) y[i] = std::tanh(u[i]);
-      return;
-    case F::kHypot:
-      for (int i = 0; i < n; ++i) y[i] = std::hypot(u[i], v[i]);
-      return;
-    case F::kRem:
-      for (int i = 0; i < n; ++i) {
-        if (v[i] == 0.0) FailDomain("rem by a divisor v = 0", i, u[i]);
-        y[i] = std::fmod(u[i], v[i]);
-      }
-      return;
-    case F::kMod:
-      for (int i = 0; i < n; ++i) {
-        if (v[i] == 0.0) {
-          y[i] = u[i];
-          continue;
-        }
-        double r = std::fmod(u[i], v[i]);
-        if (r != 0.0 && (r < 0.0) != (v[i] < 0.0)) r += v[i];
-        y[i] = r;
-      }
-      return;
-  }
+  for (int i = 0; i < width_; ++i) y[i] = Evaluate(u[i], v ? v[i] : 0.0, i);
 }
 
 }  // namespace blockflow

@@ -51,6 +51,8 @@ class MathFunction final : public Block {
 
  private:
   [[noreturn]] void FailDomain(const char* problem, int channel, double u) const;
+  // f(u) or f(u, v) of channel i; outside the domain, FailDomain.
+  double Evaluate(double u, double v, int i) const;
 
   Function function_;
   int width_;

@@ -24,7 +24,7 @@ double MeanAbsChange(const std::vector<double>& times, const std::vector<double>
   for (size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
     if ((t < t0 && !SameHit(t, t0)) || (t > t1 && !SameHit(t, t1))) continue;
-    if (period > 0.0 && std::fabs(t / period - std::round(t / period)) * period > 1e-9) continue;
+    if (period > 0.0 && !AtPeriodHit(t, period)) continue;
     if (have_previous) {
       sum += std::fabs(values[i] - previous);
       ++n;

@@ -1,6 +1,7 @@
 // Statistics of a logged signal (docs/paper_blocks.md#error-statistics).
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +22,11 @@ struct ErrorStats {
 // inside). Throws std::invalid_argument when the window holds no sample.
 ErrorStats WindowStats(const std::vector<double>& times, const std::vector<double>& values,
                        double t0, double t1);
+
+// Whether t is a hit of a rate of `period` (t = j * period within 1e-9 s).
+inline bool AtPeriodHit(double t, double period) {
+  return std::fabs(t / period - std::round(t / period)) * period <= 1e-9;
+}
 
 // Chatter of a sampled signal: the mean of |y_k - y_(k-1)| over the
 // consecutive samples k-1, k with t0 <= t <= t1 (as WindowStats), counting

@@ -83,9 +83,7 @@ LawEffort MeasureEffort(const CsvTable& t, double from, double to, double omega_
   std::array<std::vector<double>, 4> omega;
   for (int r = 0; r < 4; ++r) omega[r] = Col(t, "mixer.omega[" + std::to_string(r) + "]");
   for (size_t i = 0; i < time.size(); ++i) {
-    const double k = time[i] / kLawPeriod;
-    if (time[i] < from - 1e-12 || time[i] > to + 1e-12 || std::fabs(k - std::round(k)) * kLawPeriod > 1e-9)
-      continue;
+    if (time[i] < from - 1e-12 || time[i] > to + 1e-12 || !AtPeriodHit(time[i], kLawPeriod)) continue;
     ++out.hits;
     bool clamped = false;
     for (int r = 0; r < 4; ++r) clamped = clamped || omega[r][i] <= 0.0 || omega[r][i] >= omega_max * (1 - 1e-12);
