@@ -21,6 +21,33 @@ find_package(SUNDIALS 6.4 REQUIRED
 find_package(yaml-cpp REQUIRED)
 find_package(muparser REQUIRED)
 find_package(CLI11 REQUIRED)
+# Log formats besides CSV (docs/outputs.md), each optional: MAT files through
+# libmatio, HDF5 through libhdf5's C API. -DBLOCKFLOW_MATIO=OFF or
+# -DBLOCKFLOW_HDF5=OFF builds without one even when it is installed.
+option(BLOCKFLOW_MATIO "Write MAT logs when libmatio is found" ON)
+option(BLOCKFLOW_HDF5 "Write HDF5 logs when libhdf5 is found" ON)
+if(BLOCKFLOW_MATIO)
+  find_path(MATIO_INCLUDE_DIR matio.h)
+  find_library(MATIO_LIBRARY matio)
+endif()
+if(BLOCKFLOW_MATIO AND MATIO_INCLUDE_DIR AND MATIO_LIBRARY)
+  set(BLOCKFLOW_HAVE_MATIO ON)
+  message(STATUS "MAT logs (--out x.mat): on, through ${MATIO_LIBRARY}")
+else()
+  set(BLOCKFLOW_HAVE_MATIO OFF)
+  message(STATUS "MAT logs (--out x.mat): off, libmatio not found (Debian: apt-get install libmatio-dev)")
+endif()
+if(BLOCKFLOW_HDF5)
+  enable_language(C)  # FindHDF5 compiles a C test
+  find_package(HDF5 COMPONENTS C QUIET)
+endif()
+if(BLOCKFLOW_HDF5 AND HDF5_FOUND)
+  set(BLOCKFLOW_HAVE_HDF5 ON)
+  message(STATUS "HDF5 logs (--out x.h5): on, HDF5 ${HDF5_VERSION}")
+else()
+  set(BLOCKFLOW_HAVE_HDF5 OFF)
+  message(STATUS "HDF5 logs (--out x.h5): off, libhdf5 not found (Debian: apt-get install libhdf5-dev)")
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -58,6 +85,7 @@ endif()
 file(GLOB BLOCKFLOW_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/engine/*.cc
      ${CMAKE_SOURCE_DIR}/engine/load/*.cc
+     ${CMAKE_SOURCE_DIR}/engine/logs/*.cc
      ${CMAKE_SOURCE_DIR}/engine/study/*.cc
      ${CMAKE_SOURCE_DIR}/engine/tools/*.cc
      ${CMAKE_SOURCE_DIR}/solvers/*.cc
@@ -66,6 +94,15 @@ file(GLOB BLOCKFLOW_ENGINE_SOURCES CONFIGURE_DEPENDS
 # The program's main, which hands the command line the built-in blocks.
 set(BLOCKFLOW_MAIN ${CMAKE_SOURCE_DIR}/blocks/blockflow_main.cc)
 list(REMOVE_ITEM BLOCKFLOW_ENGINE_SOURCES ${BLOCKFLOW_MAIN})
+# The MAT and HDF5 writers are built when their library is found.
+if(NOT BLOCKFLOW_HAVE_MATIO)
+  list(REMOVE_ITEM BLOCKFLOW_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/logs/mat_sink.cc
+       ${CMAKE_SOURCE_DIR}/engine/logs/mat_writer.cc ${CMAKE_SOURCE_DIR}/engine/logs/mat_table.cc)
+endif()
+if(NOT BLOCKFLOW_HAVE_HDF5)
+  list(REMOVE_ITEM BLOCKFLOW_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/logs/hdf5_sink.cc
+       ${CMAKE_SOURCE_DIR}/engine/logs/hdf5_support.cc ${CMAKE_SOURCE_DIR}/engine/logs/hdf5_table.cc)
+endif()
 add_library(blockflow_engine SHARED ${BLOCKFLOW_ENGINE_SOURCES})
 add_library(blockflow::engine ALIAS blockflow_engine)
 set_target_properties(blockflow_engine PROPERTIES
@@ -90,6 +127,16 @@ target_link_libraries(blockflow_engine
   PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
           yaml-cpp muparser::muparser ${CMAKE_DL_LIBS})
+if(BLOCKFLOW_HAVE_MATIO)
+  target_compile_definitions(blockflow_engine PUBLIC BLOCKFLOW_HAVE_MATIO)
+  target_include_directories(blockflow_engine PRIVATE ${MATIO_INCLUDE_DIR})
+  target_link_libraries(blockflow_engine PRIVATE ${MATIO_LIBRARY})
+endif()
+if(BLOCKFLOW_HAVE_HDF5)
+  target_compile_definitions(blockflow_engine PUBLIC BLOCKFLOW_HAVE_HDF5)
+  target_include_directories(blockflow_engine PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(blockflow_engine PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+endif()
 
 # The command-line program: build/bin/blockflow.
 file(GLOB BLOCKFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/cli/*.cc)
@@ -114,7 +161,9 @@ install(DIRECTORY engine blocks solvers DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/
         PATTERN "cli" EXCLUDE
         PATTERN "raw.h" EXCLUDE
         PATTERN "values.h" EXCLUDE
-        PATTERN "study_file.h" EXCLUDE)
+        PATTERN "study_file.h" EXCLUDE
+        PATTERN "mat_writer.h" EXCLUDE
+        PATTERN "hdf5_support.h" EXCLUDE)
 set(BLOCKFLOW_DIAGRAMS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/blockflow/diagrams)
 # The diagrams' own tests cite files of the source tree (golden CSVs).
 install(DIRECTORY diagrams/ DESTINATION ${BLOCKFLOW_DIAGRAMS_INSTALL_DIR}

@@ -15,7 +15,8 @@ DEMO ?= diagrams/fig3_smc_leso.yaml
 
 # Debian packages the build needs (found by CMake's find_package).
 PACKAGES = cmake ninja-build g++ make libeigen3-dev libsundials-dev libyaml-cpp-dev \
-           libgtest-dev libcli11-dev libmuparser-dev libbenchmark-dev gnuplot-nox graphviz
+           libgtest-dev libcli11-dev libmuparser-dev libbenchmark-dev gnuplot-nox graphviz \
+           libmatio-dev libhdf5-dev python3-scipy python3-h5py
 # What `make fuzz` needs besides: clang, and its libFuzzer and sanitizer runtimes.
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 

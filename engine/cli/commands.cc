@@ -14,6 +14,7 @@
 #include "blockflow/engine/tools/graph.h"
 #include "blockflow/engine/interrupt.h"
 #include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/logs/log_formats.h"
 #include "blockflow/engine/study/metrics.h"
 #include "blockflow/engine/tools/plot.h"
 #include "blockflow/engine/tools/reference.h"
@@ -109,12 +110,23 @@ void PrintRunStats(const RunArgs& args, const LoadedDiagram& loaded, const Simul
 
 }  // namespace
 
+LogMetadata MetadataOf(const LoadedDiagram& loaded) {
+  LogMetadata meta;
+  meta.diagram_file = loaded.file;
+  meta.diagram_name = loaded.name;
+  // The file as it was read (overlays and --set are not in it).
+  meta.diagram_yaml = ReadRegularFile(loaded.file, kMaxLoggedYamlBytes).text;
+  meta.column_labels = loaded.column_labels;
+  return meta;
+}
+
 int RunCommand(RunArgs args, const BlockRegistry& registry) {
   if (args.t_end) args.load.t_end = args.t_end;
   LoadedDiagram loaded = LoadDiagram(args.diagram, registry, args.load);
   PrintWarnings(loaded);
   std::string out = args.out;
   if (out.empty()) out = (fs::path("out") / fs::path(args.diagram).stem()).string() + ".csv";
+  const std::string format = ResolveLogFormat(out, args.format);  // an unknown one before the run
   if (out == "-" && args.stats == "json")
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--stats json"},
                      "--stats json writes to standard output, which --out - takes for the log; "
@@ -128,11 +140,10 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
   // The simulator (and its solver's memory) first: a failure there leaves
   // an existing log as it was.
   Simulator sim(*loaded.diagram, loaded.options);
-  CsvSink sink(out);
-  sink.SetLabels(loaded.column_labels);
+  std::unique_ptr<LogSink> sink = MakeLogSink(out, format, MetadataOf(loaded));
   MemorySink kept;  // the rows, for --check-tolerance
-  TeeSink both(sink, kept);
-  sim.SetLog(loaded.log_signals, args.check_tolerance ? static_cast<LogSink*>(&both) : &sink);
+  TeeSink both(*sink, kept);
+  sim.SetLog(loaded.log_signals, args.check_tolerance ? static_cast<LogSink*>(&both) : sink.get());
   EventCsv events;
   if (!args.events.empty()) sim.SetEventLog(&events);
   // The events up to the end, or up to a failure, are written either way.
@@ -443,9 +454,12 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   std::string runs_dir = args.save_runs;
   if (runs_dir.empty() && spec.save_runs)
     runs_dir = (fs::path(out).parent_path() / fs::path(out).stem()).string() + ".runs";
-  SweepOutcome outcome = RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir);
+  const std::string summary_format = ResolveLogFormat(out, "");
+  const std::string runs_format = ResolveLogFormat(out, args.format.empty() ? summary_format : args.format);
+  SweepOutcome outcome =
+      RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, runs_format);
   PrintSweepAggregate(outcome, os);
-  WriteSweepSummary(outcome, out);
+  WriteSweepSummary(outcome, out, summary_format);
   os << "wrote " << out << "\n";
   if (outcome.interrupted) {
     std::cerr << "sweep interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/logs/log_formats.h"
 #include "blockflow/engine/tools/plot.h"
 #include "blockflow/engine/registry.h"
 
@@ -18,6 +19,7 @@ struct RunArgs {
   LoadOptions load;
   std::optional<double> t_end;
   std::string out;
+  std::string format;            // the log's format, "" by the extension (engine/logs/log_formats.h)
   bool quiet = false;
   std::string events;            // the zero-crossing events' CSV ("" none)
   std::string stats = "text";    // text, json (on standard output) or none
@@ -32,6 +34,11 @@ void GivePluginConsent(LoadOptions& load, bool allow);
 // The files a loaded diagram was read from (the diagram, its overlays, its
 // subsystems): what an output must never replace.
 std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load);
+
+// What a log file says of the diagram (engine/logs/log_formats.h): its
+// file, name, text (at most kMaxLoggedYamlBytes of it) and channel labels.
+inline constexpr size_t kMaxLoggedYamlBytes = size_t{16} << 20;
+LogMetadata MetadataOf(const LoadedDiagram& loaded);
 
 int RunCommand(RunArgs args, const BlockRegistry& registry);
 int CheckCommand(const std::string& diagram, const LoadOptions& load, const BlockRegistry& registry);
@@ -94,8 +101,9 @@ struct SweepArgs {
   std::string file;
   int threads = 0;
   std::string runs;  // "A:B" (a range of run indices), or all
-  std::string out;   // the summary CSV (default out/<sweep>.summary.csv)
-  std::string save_runs;  // a directory for one CSV per run
+  std::string out;   // the summary: .csv (default out/<sweep>.summary.csv), .mat or .h5
+  std::string save_runs;  // a directory for one log per run
+  std::string format;     // the run logs' format ("" the summary's: csv, or .mat/.h5 by --out)
   bool quiet = false;
   bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
 };

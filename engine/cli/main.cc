@@ -1,14 +1,15 @@
 // blockflow: the command line.
 //
 //   blockflow run DIAGRAM.yaml [--set block.param=value ...] [--params FILE.yaml]
-//                              [--t-end T] [--log block.port ...] [--out FILE.csv]
+//                              [--t-end T] [--log block.port ...] [--out FILE.csv|mat|h5] [--format F]
 //   blockflow check DIAGRAM.yaml
 //   blockflow graph DIAGRAM.yaml --out FIG.svg|png|dot
 //   blockflow blocks [TYPE] [--markdown]
 //   blockflow solvers
 //   blockflow test PATH... [--junit FILE.xml] [--update-golden [--golden-dir DIR]]
 //   blockflow tune FILE.tune.yaml [--threads N] [--out-dir DIR]
-//   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv]
+//   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv|mat|h5]
+//                                   [--save-runs DIR [--format F]]
 //   blockflow plot FILE.csv --signal NAME ... [--panel NAME,NAME ...] [--reference NAME]
 //                           [--legend TEXT ...] [--steps NAME] [--logx] [--logy]
 //                           [--vs FILE2.csv] --out FIG.png|svg
@@ -73,13 +74,16 @@ void AddLoadOptions(CLI::App& cmd, LoadOptions& load) {
 }
 
 CLI::App* DeclareRun(CLI::App& app, RunArgs& run) {
-  CLI::App* cmd = app.add_subcommand("run", "Simulate a diagram and write its log as CSV");
+  CLI::App* cmd = app.add_subcommand("run", "Simulate a diagram and write its log (CSV, MAT or HDF5)");
   cmd->add_option("diagram", run.diagram, "the diagram (YAML)")->required();
   AddLoadOptions(*cmd, run.load);
   cmd->add_option("--t-end", run.t_end, "final time in s");
   cmd->add_option("--log", run.load.log,
                   "a port to log, block.port, in place of the diagram's log: list (repeatable)");
-  cmd->add_option("--out", run.out, "the CSV to write ('-' for standard output; default out/<diagram>.csv)");
+  cmd->add_option("--out", run.out,
+                  "the log to write: .csv ('-' for standard output; default out/<diagram>.csv), .mat or .h5");
+  cmd->add_option("--format", run.format,
+                  "the log's format, when not by --out's extension: csv, mat (= mat73), mat73, mat5 or h5");
   cmd->add_flag("-q,--quiet", run.quiet, "print nothing but errors");
   cmd->add_option("--events", run.events,
                   "write the zero-crossing events (t, block, function, direction) to this CSV");
@@ -155,8 +159,11 @@ CLI::App* DeclareSweep(CLI::App& app, SweepArgs& sweep) {
   cmd->add_option("file", sweep.file, "a sweep file (YAML)")->required();
   cmd->add_option("--threads", sweep.threads, "worker threads (default: all cores)");
   cmd->add_option("--runs", sweep.runs, "run indices [A, B) as A:B, or A: to the end; digits only (default: all)");
-  cmd->add_option("--out", sweep.out, "the summary CSV (default out/<sweep>.summary.csv)");
-  cmd->add_option("--save-runs", sweep.save_runs, "write each run's CSV into this directory");
+  cmd->add_option("--out", sweep.out,
+                  "the summary: .csv (default out/<sweep>.summary.csv), .mat or .h5 (by its extension)");
+  cmd->add_option("--save-runs", sweep.save_runs, "write each run's log into this directory");
+  cmd->add_option("--format", sweep.format,
+                  "the run logs' format: csv, mat (= mat73), mat73, mat5 or h5 (default: the summary's)");
   cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");
   return cmd;
 }

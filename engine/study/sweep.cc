@@ -20,6 +20,7 @@
 #include "blockflow/engine/integers.h"
 #include "blockflow/engine/interrupt.h"
 #include "blockflow/engine/load/values.h"
+#include "blockflow/engine/logs/log_formats.h"
 #include "blockflow/engine/random.h"
 #include "blockflow/engine/signal_ref.h"
 #include "blockflow/engine/study/diagram_parameters.h"
@@ -421,6 +422,15 @@ class SweepPlan {
   }
 
   const Diagram& diagram() const { return d_; }
+  // What each saved run's log says of the diagram (engine/logs/log_formats.h).
+  LogMetadata LogMetadataOfRuns() const {
+    LogMetadata meta;
+    meta.diagram_file = loaded_.file;
+    meta.diagram_name = loaded_.name;
+    meta.diagram_yaml = ReadRegularFile(loaded_.file, size_t{16} << 20).text;
+    meta.column_labels = loaded_.column_labels;
+    return meta;
+  }
   const SimulationOptions& options() const { return loaded_.options; }
   const MeasureSet& measures() const { return *measures_; }
   const std::vector<PortRef>& log() const { return log_; }
@@ -516,11 +526,13 @@ void CheckRange(const SweepSpec& spec, size_t begin, size_t end) {
                          std::to_string(kMaxRunsPerInvocation) + " (split the sweep with --runs A:B)");
 }
 
-// Writes each run's CSV into `dir`; a file that cannot be written does not
-// lose the run's metrics: the first failure is kept for the command.
+// Writes each run's log into `dir` (run_N.csv, .mat or .h5, in `format`);
+// a file that cannot be written does not lose the run's metrics: the first
+// failure is kept for the command.
 class RunSaver {
  public:
-  RunSaver(std::string dir, SweepOutcome& outcome) : dir_(std::move(dir)), outcome_(outcome) {
+  RunSaver(std::string dir, std::string format, LogMetadata meta, SweepOutcome& outcome)
+      : dir_(std::move(dir)), format_(std::move(format)), meta_(std::move(meta)), outcome_(outcome) {
     if (dir_.empty()) return;
     std::error_code ec;
     fs::create_directories(dir_, ec);
@@ -528,16 +540,17 @@ class RunSaver {
   }
   void Save(size_t index, const MemorySink& sink) {
     if (dir_.empty()) return;
-    const std::string path = (fs::path(dir_) / ("run_" + std::to_string(index) + ".csv")).string();
+    const std::string extension = format_ == "csv" ? ".csv" : format_ == "h5" ? ".h5" : ".mat";
+    const std::string path = (fs::path(dir_) / ("run_" + std::to_string(index) + extension)).string();
     try {
-      CsvSink csv(path);
-      csv.Begin(sink.columns());
+      std::unique_ptr<LogSink> log = MakeLogSink(path, format_, meta_);
+      log->Begin(sink.columns());
       std::vector<double> row(sink.columns().size());
       for (size_t r = 0; r < sink.num_rows(); ++r) {
         for (size_t c = 0; c < row.size(); ++c) row[c] = sink.value(r, c);
-        csv.Record(sink.times()[r], row.data(), static_cast<int>(row.size()));
+        log->Record(sink.times()[r], row.data(), static_cast<int>(row.size()));
       }
-      csv.Finish("");
+      log->Finish(sink.failure());
     } catch (const WriteError& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (outcome_.save_failures++ == 0) outcome_.save_failure = e.what();
@@ -546,6 +559,8 @@ class RunSaver {
 
  private:
   std::string dir_;
+  std::string format_;
+  LogMetadata meta_;
   SweepOutcome& outcome_;
   std::mutex mutex_;
 };
@@ -563,7 +578,7 @@ void KeepFinished(SweepOutcome& outcome) {
 }  // namespace
 
 SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads, size_t begin,
-                      size_t end, bool progress, const std::string& runs_dir) {
+                      size_t end, bool progress, const std::string& runs_dir, const std::string& runs_format) {
   const auto start = std::chrono::steady_clock::now();
   end = std::min(end, spec.runs);
   CheckRange(spec, begin, end);
@@ -582,7 +597,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
   plan.CheckValues(outcome);
   plan.DeriveDiagramParameters(outcome);
 
-  RunSaver saver(runs_dir, outcome);
+  RunSaver saver(runs_dir, ResolveLogFormat("", runs_format), plan.LogMetadataOfRuns(), outcome);
   auto setup = [&](size_t index, Context& c) { plan.SetUp(outcome.runs[index - begin], c); };
   auto measure = [&](size_t index, const MemorySink& sink) {
     std::vector<double> values = plan.measures().Evaluate(sink);
@@ -603,7 +618,34 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
   return outcome;
 }
 
-void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path) {
+namespace {
+
+// The summary as a table of columns, for the MAT and HDF5 writers.
+ColumnTable SummaryTable(const SweepOutcome& outcome) {
+  ColumnTable table;
+  table.names = {"run", "seed"};
+  table.names.insert(table.names.end(), outcome.parameter_columns.begin(), outcome.parameter_columns.end());
+  table.names.insert(table.names.end(), outcome.metric_names.begin(), outcome.metric_names.end());
+  table.columns.assign(table.names.size(), {});
+  for (const SweepRun& r : outcome.runs) {
+    size_t c = 0;
+    table.columns[c++].push_back(static_cast<double>(r.index));
+    table.columns[c++].push_back(static_cast<double>(r.seed));
+    for (double v : r.values) table.columns[c++].push_back(v);
+    for (size_t m = 0; m < outcome.metric_names.size(); ++m)
+      table.columns[c++].push_back(r.outcome.ok ? r.outcome.values[m] : NAN);
+    table.status.push_back(r.outcome.ok ? "ok" : "failed: " + r.outcome.failure);
+  }
+  if (outcome.interrupted)
+    table.stopped = "interrupted by " + SignalName(outcome.interrupted) + " after " +
+                    std::to_string(outcome.runs.size()) + " of " + std::to_string(outcome.planned) + " runs";
+  return table;
+}
+
+}  // namespace
+
+void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, const std::string& format) {
+  if (format != "csv") return WriteColumnTable(SummaryTable(outcome), path, format);
   std::ostringstream out;
   out << std::setprecision(17) << "run,seed";
   for (const std::string& c : outcome.parameter_columns) out << ',' << c;

@@ -77,7 +77,7 @@ struct SweepSpec {
   bool noise_per_run = true;
   SourceLoc noise_loc;  // the noise: entry, or the file
   std::vector<Measure> metrics;
-  bool save_runs = false;  // `blockflow sweep` saves them in <summary>.runs/
+  bool save_runs = false;  // `blockflow sweep` saves them in <summary>.runs/, run_N.csv (.mat, .h5)
 };
 
 struct SweepRun {
@@ -115,11 +115,14 @@ std::pair<size_t, size_t> ParseRunRange(const std::string& text, size_t runs);
 // sweep after the runs in progress: the outcome keeps the finished runs.
 SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads,
                       size_t begin = 0, size_t end = SIZE_MAX, bool progress = true,
-                      const std::string& runs_dir = "");
+                      const std::string& runs_dir = "", const std::string& runs_format = "csv");
 // One row per run: run, seed, parameters, metrics, status; an interrupted
 // sweep ends with "# stopped: interrupted by SIGINT after N of M runs".
+// In `format` "csv" (the default), or "mat73"/"mat5"/"h5" as
+// WriteColumnTable writes them (engine/logs/log_formats.h): a column vector
+// per column, NaN for a failed run's metrics, and the status of each run.
 // Written whole (engine/files.h); throws WriteError.
-void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path);
+void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, const std::string& format = "csv");
 // Mean, std (two passes), min, max and the worst run of each metric.
 void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os);
 

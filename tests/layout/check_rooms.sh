@@ -20,8 +20,9 @@ check() {
 core_headers=$(cd engine && ls *.h | sed 's|^|engine/|')
 check engine $core_headers solvers/
 check engine/load engine/load/ $core_headers solvers/
-check engine/study engine/study/ engine/load/ $core_headers solvers/
-check engine/tools engine/tools/ engine/study/ engine/load/ $core_headers solvers/
+check engine/logs engine/logs/ $core_headers
+check engine/study engine/study/ engine/load/ engine/logs/ $core_headers solvers/
+check engine/tools engine/tools/ engine/study/ engine/load/ engine/logs/ $core_headers solvers/
 check engine/cli engine/ solvers/
 check solvers solvers/ engine/constraint.h
 for family in blocks/*/; do check "${family%/}" blocks/ $core_headers solvers/; done

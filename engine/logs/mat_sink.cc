@@ -1,0 +1,57 @@
+#include "blockflow/engine/logs/mat_sink.h"
+
+#include <matio.h>
+
+#include <cstring>
+
+#include "blockflow/engine/files.h"
+#include "blockflow/engine/logs/mat_writer.h"
+#include "blockflow/engine/logs/names.h"
+
+namespace blockflow {
+
+MatSink::MatSink(const std::string& path, Version version, LogMetadata meta)
+    : file_(std::make_unique<OutputFile>(path)), version_(version), meta_(std::move(meta)) {}
+
+void MatSink::Begin(const std::vector<std::string>& columns) {
+  columns_ = columns;
+  times_.clear();
+  values_.clear();
+}
+
+void MatSink::Record(double t, const double* values, int n) {
+  times_.push_back(t);
+  values_.insert(values_.end(), values, values + n);
+}
+
+void MatSink::Finish(std::string_view failure) {
+  std::lock_guard<std::mutex> lock(LogLibraryMutex());
+  MatWriter writer(*file_, version_ == Version::kMat73);
+  const size_t rows = times_.size();
+  const size_t width = columns_.size();
+  MatlabNames names({"blockflow_run"});
+  std::vector<double> block;
+  for (const LoggedSignal& s : GroupSignals(columns_)) {
+    block.resize(rows * s.width);
+    for (int j = 0; j < s.width; ++j)
+      for (size_t r = 0; r < rows; ++r) block[j * rows + r] = values_[r * width + s.first + j];
+    std::vector<MatField> fields;
+    fields.push_back({"time", MatWriter::Doubles(times_.data(), rows, 1)});
+    fields.push_back({"values", MatWriter::Doubles(block.data(), rows, s.width)});
+    fields.push_back({"name", MatWriter::Text(s.name)});
+    auto unit = meta_.column_units.find(columns_[s.first]);
+    if (unit != meta_.column_units.end()) fields.push_back({"unit", MatWriter::Text(unit->second)});
+    writer.WriteStruct(names.Unique(s.name), std::move(fields));
+  }
+  std::vector<MatField> run;
+  run.push_back({"name", MatWriter::Text(meta_.diagram_name)});
+  run.push_back({"file", MatWriter::Text(meta_.diagram_file)});
+  run.push_back({"yaml", MatWriter::Text(meta_.diagram_yaml)});
+  run.push_back({"columns", MatWriter::Texts(columns_)});
+  run.push_back({"stopped", MatWriter::Text(std::string(failure))});
+  writer.WriteStruct("blockflow_run", std::move(run));
+  writer.Close();
+  file_->Commit();
+}
+
+}  // namespace blockflow
