@@ -24,6 +24,15 @@ if(TARGET solver_tests)
   target_link_libraries(solver_tests PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
 endif()
 blockflow_test_program(diagram_tests diagrams)
+# The log writers of engine/logs, read back through matio and HDF5's own
+# calls: built when both libraries are (docs/outputs.md).
+if(BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5)
+  blockflow_test_program(logs_tests logs)
+  target_include_directories(logs_tests PRIVATE ${MATIO_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(logs_tests PRIVATE ${MATIO_LIBRARY} ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+  target_compile_definitions(logs_tests PRIVATE BLOCKFLOW_CLI="$<TARGET_FILE:blockflow>")
+  add_dependencies(logs_tests blockflow)
+endif()
 # The hand-written Figure 3 loop against the engine (bench/hand_written_fig3.h).
 blockflow_test_program(bench_tests bench)
 if(TARGET bench_tests)

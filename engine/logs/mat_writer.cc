@@ -1,5 +1,6 @@
 #include "blockflow/engine/logs/mat_writer.h"
 
+#include <cerrno>
 #include <cstring>
 
 #include "blockflow/engine/files.h"
@@ -61,9 +62,43 @@ std::u16string Utf16FromUtf8(const std::string& utf8) {
   return out;
 }
 
-MatWriter::MatWriter(const OutputFile& file, bool v73) : path_(file.path()) {
+namespace {
+
+// Whether `read` holds what `wrote` did: class, dimensions, fields, cells
+// and the bytes of the data (text read back in another encoding is
+// compared by its length).
+bool SameVar(matvar_t* wrote, matvar_t* read) {
+  if (!wrote || !read || wrote->class_type != read->class_type || wrote->rank != read->rank) return false;
+  size_t n = 1;
+  for (int k = 0; k < wrote->rank; ++k) {
+    if (wrote->dims[k] != read->dims[k]) return false;
+    n *= wrote->dims[k];
+  }
+  if (wrote->class_type == MAT_C_STRUCT) {
+    const unsigned fields = Mat_VarGetNumberOfFields(wrote);
+    if (fields != Mat_VarGetNumberOfFields(read)) return false;
+    for (unsigned f = 0; f < fields; ++f)
+      if (!SameVar(Mat_VarGetStructFieldByIndex(wrote, f, 0), Mat_VarGetStructFieldByIndex(read, f, 0))) return false;
+    return true;
+  }
+  if (wrote->class_type == MAT_C_CELL) {
+    for (size_t i = 0; i < n; ++i)
+      if (!SameVar(Mat_VarGetCell(wrote, static_cast<int>(i)), Mat_VarGetCell(read, static_cast<int>(i))))
+        return false;
+    return true;
+  }
+  if (n == 0) return true;
+  if (!read->data) return false;
+  if (wrote->data_size != read->data_size) return wrote->class_type == MAT_C_CHAR;
+  return std::memcmp(wrote->data, read->data, n * static_cast<size_t>(wrote->data_size)) == 0;
+}
+
+}  // namespace
+
+MatWriter::MatWriter(const OutputFile& file, bool v73) : path_(file.path()), temp_(file.temp()), v73_(v73) {
   InstallMatioLog();
   LastMatioMessage().clear();
+  errno = 0;
   mat_ = Mat_CreateVer(file.temp().c_str(), "MATLAB file written by blockflow",
                        v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
   if (!mat_) Fail("Mat_CreateVer");
@@ -107,6 +142,7 @@ MatVar MatWriter::Texts(const std::vector<std::string>& texts) {
 }
 
 void MatWriter::WriteStruct(const std::string& name, std::vector<MatField> fields) {
+  errno = 0;
   std::vector<const char*> names;
   for (const MatField& f : fields) {
     if (!f.var) Fail("Mat_VarCreate of field '" + f.name + "'");
@@ -117,18 +153,36 @@ void MatWriter::WriteStruct(const std::string& name, std::vector<MatField> field
   if (!s) Fail("Mat_VarCreateStruct of '" + name + "'");
   for (MatField& f : fields) Mat_VarSetStructFieldByName(s.get(), f.name.c_str(), 0, f.var.release());
   if (Mat_VarWrite(mat_, s.get(), MAT_COMPRESSION_NONE) != 0) Fail("Mat_VarWrite of '" + name + "'");
+  if (!v73_) written_.push_back(std::move(s));
 }
 
 void MatWriter::Write(const std::string& name, MatVar var) {
   if (!var) Fail("Mat_VarCreate of '" + name + "'");
+  errno = 0;
   var->name = strdup(name.c_str());
   if (Mat_VarWrite(mat_, var.get(), MAT_COMPRESSION_NONE) != 0) Fail("Mat_VarWrite of '" + name + "'");
+  if (!v73_) written_.push_back(std::move(var));
 }
 
 void MatWriter::Close() {
   mat_t* mat = mat_;
   mat_ = nullptr;
   if (Mat_Close(mat) != 0) Fail("Mat_Close");
+  if (!v73_) Verify(temp_);
+}
+
+void MatWriter::Verify(const std::string& temp) {
+  mat_t* mat = Mat_Open(temp.c_str(), MAT_ACC_RDONLY);
+  if (!mat) Fail("reading the file back (Mat_Open)");
+  for (const MatVar& wrote : written_) {
+    MatVar read(Mat_VarRead(mat, wrote->name));
+    if (!SameVar(wrote.get(), read.get())) {
+      Mat_Close(mat);
+      throw WriteError(path_, "matio: the file read back differs from what was written in '" + std::string(wrote->name) +
+                                  "' (a full disk?)");
+    }
+  }
+  Mat_Close(mat);
 }
 
 }  // namespace blockflow

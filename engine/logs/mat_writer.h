@@ -24,7 +24,11 @@ struct MatField {
 };
 
 // Writes variables into the temporary file of an OutputFile; every failure
-// is a WriteError naming the target, with matio's own message.
+// is a WriteError naming the target, with matio's own message. libmatio
+// does not report a failed write of a v5 file (a full disk gives a short
+// file and no error), so Close() reads a v5 file back and compares every
+// variable with what was written: the data a variable points at must live
+// until Close().
 class MatWriter {
  public:
   MatWriter(const OutputFile& file, bool v73);
@@ -51,8 +55,13 @@ class MatWriter {
 
  private:
   void Fail(const std::string& what);
+  // Reads the closed file back; throws WriteError when a variable differs.
+  void Verify(const std::string& temp);
   std::string path_;
+  std::string temp_;
+  bool v73_;
   mat_t* mat_ = nullptr;
+  std::vector<MatVar> written_;  // kept for Verify (v5)
 };
 
 // `utf8` as UTF-16 code units; a byte that is not UTF-8 becomes U+FFFD.
