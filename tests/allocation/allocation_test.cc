@@ -9,6 +9,11 @@
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/simulator.h"
+#ifdef BLOCKFLOW_HAVE_HDF5
+#include <filesystem>
+
+#include "blockflow/engine/logs/hdf5_sink.h"
+#endif
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -478,6 +483,30 @@ TEST(AllocationTest, MajorStepsThroughTheDelaysAllocateNothing) {
                                   SolverConfig::Type::kOde4})
     EXPECT_EQ(AllocationsPerSteps(kDelays, type, 500), 0) << static_cast<int>(type);
 }
+
+#ifdef BLOCKFLOW_HAVE_HDF5
+// The HDF5 log's Record copies the row into its block; every kBlockRows
+// rows the block goes to the file through libhdf5 (C, malloc), and nothing
+// on blockflow's side allocates: memory stays flat however long the run.
+TEST(AllocationTest, Hdf5SinkRecordAllocatesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / "blockflow_allocation_hdf5";
+  std::filesystem::create_directories(dir);
+  {
+    Hdf5Sink sink((dir / "run.h5").string(), {});
+    sink.Begin({"plant.angles[0]", "plant.angles[1]", "plant.angles[2]", "ctrl.u[0]"});
+    double row[4] = {1, 2, 3, 4};
+    for (int r = 0; r < 10; ++r) sink.Record(r, row, 4);  // warm-up
+    const long before = g_allocations.load();
+    for (size_t r = 0; r < 20 * Hdf5Sink::kBlockRows; ++r) {
+      row[0] = static_cast<double>(r);
+      sink.Record(static_cast<double>(r), row, 4);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    sink.Finish("");
+  }
+  std::filesystem::remove_all(dir);
+}
+#endif
 
 TEST(AllocationTest, CounterSeesAllocations) {
   // The counter works: a vector of doubles allocates.
