@@ -79,3 +79,30 @@ endforeach()
 add_test(NAME layout.rooms COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_rooms.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME layout.function_length COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_function_length.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME layout.citations COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_citations.sh ${CMAKE_SOURCE_DIR})
+
+# ---- Log formats read from Python (issue 17, docs/outputs.md) ----------------
+# tests/python/test_log_formats.py reads the .mat and .h5 logs of `blockflow
+# run` with scipy.io and h5py, under Debian's /usr/bin/python3 (where
+# python3-pytest, python3-scipy and python3-h5py install); without pytest
+# the test is registered as skipped, saying why.
+set(BLOCKFLOW_LOG_FORMATS_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "the Python that runs tests/python/test_log_formats.py (with pytest, scipy, h5py)")
+execute_process(COMMAND ${BLOCKFLOW_LOG_FORMATS_PYTHON} -c "import pytest"
+                RESULT_VARIABLE log_formats_no_pytest OUTPUT_QUIET ERROR_QUIET)
+if(log_formats_no_pytest EQUAL 0 AND BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5)
+  add_test(NAME python.log_formats
+           COMMAND ${BLOCKFLOW_LOG_FORMATS_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_log_formats.py)
+  set_tests_properties(python.log_formats PROPERTIES
+    ENVIRONMENT "BLOCKFLOW_CLI=$<TARGET_FILE:blockflow>;BLOCKFLOW_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    TIMEOUT 300)
+else()
+  set(log_formats_why "pytest is not installed for ${BLOCKFLOW_LOG_FORMATS_PYTHON} (Debian: python3-pytest)")
+  if(NOT (BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5))
+    set(log_formats_why "this build has no MAT or no HDF5 support")
+  endif()
+  message(STATUS "python.log_formats: skipped, ${log_formats_why}")
+  add_test(NAME python.log_formats COMMAND ${CMAKE_COMMAND} -E echo "skipped: ${log_formats_why}")
+  set_tests_properties(python.log_formats PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+# ---- end of the log formats' Python test -------------------------------------

@@ -59,7 +59,7 @@ bool AppendRows(hid_t set, hsize_t written, hsize_t rows, hsize_t width, const d
 Hdf5Sink::Hdf5Sink(const std::string& path, LogMetadata meta)
     : file_(std::make_unique<OutputFile>(path)), meta_(std::move(meta)) {
   std::lock_guard<std::mutex> lock(LogLibraryMutex());
-  QuietHdf5();
+  PrepareHdf5();
   h5file_ = H5Fcreate(file_->temp().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (h5file_ < 0) ThrowHdf5Error(path, "H5Fcreate");
   if (!WriteStringAttribute(h5file_, "diagram_name", meta_.diagram_name) ||

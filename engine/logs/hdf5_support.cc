@@ -11,6 +11,17 @@ herr_t KeepInnermost(unsigned n, const H5E_error2_t* error, void* data) {
   return 0;
 }
 
+// A low-level failure's description holds the system's reason,
+// "..., errno = 28, error message = 'No space left on device', ...": that
+// reason alone, else the whole description.
+std::string Reason(const std::string& desc) {
+  const std::string key = "error message = '";
+  const size_t start = desc.find(key);
+  if (start == std::string::npos) return desc;
+  const size_t end = desc.find('\'', start + key.size());
+  return desc.substr(start + key.size(), end == std::string::npos ? std::string::npos : end - start - key.size());
+}
+
 // A variable-length UTF-8 string type; -1 on failure.
 hid_t StringType() {
   const hid_t type = H5Tcopy(H5T_C_S1);
@@ -30,9 +41,10 @@ std::vector<const char*> Pointers(const std::vector<std::string>& values) {
 
 }  // namespace
 
-void QuietHdf5() {
+void PrepareHdf5() {
   static bool done = false;
   if (done) return;
+  H5dont_atexit();  // fails, harmlessly, when the library is already in use
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   done = true;
 }
@@ -41,7 +53,7 @@ void ThrowHdf5Error(const std::string& path, const std::string& call) {
   std::string innermost;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, KeepInnermost, &innermost);
   H5Eclear2(H5E_DEFAULT);
-  throw WriteError(path, "HDF5: " + call + " failed" + (innermost.empty() ? "" : ": " + innermost));
+  throw WriteError(path, "HDF5: " + call + " failed" + (innermost.empty() ? "" : ": " + Reason(innermost)));
 }
 
 bool WriteStringAttribute(hid_t object, const char* name, const std::string& value) {

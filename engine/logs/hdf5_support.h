@@ -10,9 +10,12 @@
 
 namespace blockflow {
 
-// Turns off libhdf5's printing of its error stack (once per process): the
-// errors become WriteErrors.
-void QuietHdf5();
+// Called before any other call into libhdf5 (once per process): turns off
+// its printing of the error stack (the errors become WriteErrors), and its
+// clean-up at exit (H5dont_atexit), which in HDF5 1.10 crashes the process
+// when a file's H5Fclose failed (a full disk): a file that could not be
+// written is abandoned, and every other one is closed by its writer.
+void PrepareHdf5();
 
 // Throws WriteError(path, "HDF5: CALL failed: <the innermost message>").
 [[noreturn]] void ThrowHdf5Error(const std::string& path, const std::string& call);

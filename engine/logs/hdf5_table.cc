@@ -26,7 +26,7 @@ bool WriteColumn(hid_t file, const std::string& link, const std::string& name, c
 void WriteHdf5Table(const ColumnTable& table, const std::string& path) {
   OutputFile out(path);
   std::lock_guard<std::mutex> lock(LogLibraryMutex());
-  QuietHdf5();
+  PrepareHdf5();
   const hid_t file = H5Fcreate(out.temp().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) ThrowHdf5Error(path, "H5Fcreate");
   auto fail = [&](const std::string& call) {

@@ -4,6 +4,9 @@
 #include <cstring>
 
 #include "blockflow/engine/files.h"
+#ifdef BLOCKFLOW_HAVE_HDF5
+#include "blockflow/engine/logs/hdf5_support.h"
+#endif
 
 namespace blockflow {
 
@@ -96,6 +99,9 @@ bool SameVar(matvar_t* wrote, matvar_t* read) {
 }  // namespace
 
 MatWriter::MatWriter(const OutputFile& file, bool v73) : path_(file.path()), temp_(file.temp()), v73_(v73) {
+#ifdef BLOCKFLOW_HAVE_HDF5
+  PrepareHdf5();  // matio calls libhdf5 (v7.3, and Mat_LogInitFunc)
+#endif
   InstallMatioLog();
   LastMatioMessage().clear();
   errno = 0;
@@ -109,9 +115,12 @@ MatWriter::~MatWriter() {
 }
 
 void MatWriter::Fail(const std::string& what) {
+  // The system's reason when there is one (a full disk); else matio's
+  // message, its first line (the rest is libhdf5's error stack).
   std::string reason = "matio: " + what + " failed";
-  if (!LastMatioMessage().empty()) reason += ": " + LastMatioMessage();
-  else if (errno) reason += ": " + std::string(std::strerror(errno));
+  const std::string message = LastMatioMessage().substr(0, LastMatioMessage().find('\n'));
+  if (errno) reason += ": " + std::string(std::strerror(errno));
+  else if (!message.empty()) reason += ": " + message;
   throw WriteError(path_, reason);
 }
 

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <filesystem>
 
+#include "blockflow/engine/external.h"
 #include "blockflow/engine/files.h"
 #include "blockflow/engine/logs/log_formats.h"
 #include "readback.h"
@@ -71,6 +72,24 @@ TEST(LogWriteErrorsTest, TheSameRowsUnderTheLimitAreWritten) {
   EXPECT_EQ(WriteUnderLimit(dir + "/run.h5", "h5", 10), "");
   EXPECT_EQ(WriteUnderLimit(dir + "/run.mat", "mat5", 10), "");
   EXPECT_EQ(testing::Entries(dir).size(), 2u);
+}
+
+TEST(LogWriteErrorsTest, TheCommandLineSaysTheWriteFailedAndExits1) {
+  // The limit and the ignored SIGXFSZ are inherited by the program.
+  const std::string dir = testing::FreshDirectory("cli_write_error");
+  const std::string diagram = std::string(BLOCKFLOW_SOURCE_DIR) + "/diagrams/fig3_smc_leso.yaml";
+  for (const std::string format : {"h5", "mat73", "mat5"}) {
+    const std::string out = dir + "/run." + (format == "h5" ? "h5" : "mat");
+    ProgramResult r;
+    {
+      FileSizeLimit limit(512 * 1024);
+      r = RunProgram({BLOCKFLOW_CLI, "run", diagram, "--out", out, "--format", format, "--t-end", "200"});
+    }
+    EXPECT_EQ(r.exit_code, 1) << format << ": " << r.error;
+    EXPECT_NE(r.error.find("error: could not write " + out + ": "), std::string::npos) << r.error;
+    EXPECT_EQ(r.error.find(" -> " + out), std::string::npos) << r.error;  // no "ran ... -> FILE"
+    EXPECT_TRUE(testing::Entries(dir).empty()) << format;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,137 @@
+"""`blockflow run --out` in MAT and HDF5, read the way a Python user reads
+them (scipy.io.loadmat for MAT v5, h5py for MAT v7.3 and HDF5), against the
+CSV parsed with float(): the same numbers, bit for bit (docs/outputs.md).
+
+ctest runs this with /usr/bin/python3 -m pytest and sets BLOCKFLOW_CLI (the
+program) and BLOCKFLOW_SOURCE_DIR (the source tree).
+"""
+import os
+import subprocess
+
+import pytest
+
+np = pytest.importorskip("numpy")
+
+CLI = os.environ.get("BLOCKFLOW_CLI", "")
+SOURCE = os.environ.get("BLOCKFLOW_SOURCE_DIR", "")
+FIG3 = os.path.join(SOURCE, "diagrams", "fig3_smc_leso.yaml")
+FAILING = os.path.join(SOURCE, "tests", "failing_runs", "diverging_servo.yaml")
+
+pytestmark = pytest.mark.skipif(not os.path.exists(CLI), reason="BLOCKFLOW_CLI is not set to the blockflow program")
+
+
+def run(diagram, out, *extra):
+    """Runs `blockflow run DIAGRAM --out OUT`; its exit code."""
+    return subprocess.run([CLI, "run", diagram, "--out", str(out), "--quiet", *extra],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+
+
+def read_csv(path):
+    """The columns (after t), t, the values (rows x columns) and the
+    '# stopped:' reason of a CSV log, numbers parsed with float()."""
+    columns, rows, stopped = None, [], ""
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if line.startswith("# stopped: "):
+                stopped = line[len("# stopped: "):]
+            if not line or line.startswith("#"):
+                continue
+            fields = line.split(",")
+            if columns is None:
+                columns = fields[1:]
+                continue
+            rows.append([float(x) for x in fields])
+    table = np.array(rows, dtype=np.float64)
+    return columns, table[:, 0], table[:, 1:], stopped
+
+
+def signals(columns):
+    """{"plant.angles": [column indices]} in order."""
+    out = {}
+    for i, c in enumerate(columns):
+        out.setdefault(c[:c.rindex("[")], []).append(i)
+    return out
+
+
+def same_bits(a, b):
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    b = np.ascontiguousarray(b, dtype=np.float64)
+    return a.shape == b.shape and np.array_equal(a.view(np.uint64), b.view(np.uint64))
+
+
+def mat73_text(dataset):
+    """A MATLAB char array of a v7.3 file (UTF-16 code units) as str."""
+    units = np.asarray(dataset[()]).astype(np.uint16).flatten(order="F")
+    if dataset.attrs.get("MATLAB_empty", 0):
+        return ""
+    return units.tobytes().decode("utf-16-le")
+
+
+def check_h5(path, columns, t, values):
+    h5py = pytest.importorskip("h5py")
+    with h5py.File(path, "r") as f:
+        assert same_bits(f["t"][()], t)
+        for name, cols in signals(columns).items():
+            assert same_bits(f[name][()], values[:, cols]), name
+            assert f[name].attrs["name"] == name
+
+
+def check_mat5(path, columns, t, values):
+    sio = pytest.importorskip("scipy.io")
+    m = sio.loadmat(str(path))
+    for name, cols in signals(columns).items():
+        s = m[name.replace(".", "_")][0, 0]
+        assert same_bits(s["time"][:, 0], t), name
+        assert same_bits(s["values"], values[:, cols]), name
+        assert s["name"][0] == name
+    return m
+
+
+def check_mat73(path, columns, t, values):
+    h5py = pytest.importorskip("h5py")
+    with h5py.File(path, "r") as f:
+        for name, cols in signals(columns).items():
+            g = f[name.replace(".", "_")]
+            # HDF5 keeps MATLAB's column-major N x width as width x N.
+            assert same_bits(g["time"][()].T[:, 0], t), name
+            assert same_bits(g["values"][()].T, values[:, cols]), name
+            assert mat73_text(g["name"]) == name
+
+
+def test_a_run_reads_back_the_same_in_every_format(tmp_path):
+    assert run(FIG3, tmp_path / "run.csv") == 0
+    assert run(FIG3, tmp_path / "run.h5") == 0
+    assert run(FIG3, tmp_path / "run.mat") == 0
+    assert run(FIG3, tmp_path / "run5.mat", "--format", "mat5") == 0
+    columns, t, values, stopped = read_csv(tmp_path / "run.csv")
+    assert stopped == "" and len(t) > 100
+    check_h5(tmp_path / "run.h5", columns, t, values)
+    check_mat73(tmp_path / "run.mat", columns, t, values)
+    m = check_mat5(tmp_path / "run5.mat", columns, t, values)
+    assert m["blockflow_run"][0, 0]["file"][0] == FIG3
+
+
+def test_a_failed_run_keeps_every_row_and_the_reason(tmp_path):
+    assert run(FAILING, tmp_path / "run.csv") == 1
+    assert run(FAILING, tmp_path / "run.h5") == 1
+    assert run(FAILING, tmp_path / "run.mat") == 1
+    assert run(FAILING, tmp_path / "run5.mat", "--format", "mat5") == 1
+    columns, t, values, stopped = read_csv(tmp_path / "run.csv")
+    assert "simulation failed at t = " in stopped
+    check_h5(tmp_path / "run.h5", columns, t, values)
+    check_mat73(tmp_path / "run.mat", columns, t, values)
+    m = check_mat5(tmp_path / "run5.mat", columns, t, values)
+    assert m["blockflow_run"][0, 0]["stopped"][0] == stopped
+    h5py = pytest.importorskip("h5py")
+    with h5py.File(tmp_path / "run.h5", "r") as f:
+        assert f.attrs["stopped"] == stopped
+    with h5py.File(tmp_path / "run.mat", "r") as f:
+        assert mat73_text(f["blockflow_run"]["stopped"]) == stopped
+    assert sorted(os.listdir(tmp_path)) == ["run.csv", "run.h5", "run.mat", "run5.mat"]
+
+
+def test_an_unknown_format_is_bad_input(tmp_path):
+    assert run(FIG3, tmp_path / "run.xlsx") == 2
+    assert run(FIG3, tmp_path / "run.csv", "--format", "parquet") == 2
+    assert os.listdir(tmp_path) == []
