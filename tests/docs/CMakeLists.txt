@@ -12,3 +12,12 @@ if(GNUPLOT)
                    ${CMAKE_SOURCE_DIR}/README.md build/bin/blockflow)
   set_tests_properties(docs.tutorial docs.readme PROPERTIES TIMEOUT 600)
 endif()
+
+# The commands of docs/outputs.md: logs in MAT and HDF5, in a build that
+# writes both.
+if(BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5)
+  add_test(NAME docs.outputs
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_markdown.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_SOURCE_DIR}/docs/outputs.md)
+  set_tests_properties(docs.outputs PROPERTIES TIMEOUT 300)
+endif()
