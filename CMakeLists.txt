@@ -32,10 +32,20 @@ if(BLOCKFLOW_MATIO)
 endif()
 if(BLOCKFLOW_MATIO AND MATIO_INCLUDE_DIR AND MATIO_LIBRARY)
   set(BLOCKFLOW_HAVE_MATIO ON)
+  # matio.h is usually in /usr/include, which must not be named again.
+  if(MATIO_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+    set(MATIO_INCLUDE_DIRS "")
+  else()
+    set(MATIO_INCLUDE_DIRS ${MATIO_INCLUDE_DIR})
+  endif()
   message(STATUS "MAT logs (--out x.mat): on, through ${MATIO_LIBRARY}")
 else()
   set(BLOCKFLOW_HAVE_MATIO OFF)
-  message(STATUS "MAT logs (--out x.mat): off, libmatio not found (Debian: apt-get install libmatio-dev)")
+  if(BLOCKFLOW_MATIO)
+    message(STATUS "MAT logs (--out x.mat): off, libmatio not found (Debian: apt-get install libmatio-dev)")
+  else()
+    message(STATUS "MAT logs (--out x.mat): off (BLOCKFLOW_MATIO=OFF)")
+  endif()
 endif()
 if(BLOCKFLOW_HDF5)
   enable_language(C)  # FindHDF5 compiles a C test
@@ -46,7 +56,11 @@ if(BLOCKFLOW_HDF5 AND HDF5_FOUND)
   message(STATUS "HDF5 logs (--out x.h5): on, HDF5 ${HDF5_VERSION}")
 else()
   set(BLOCKFLOW_HAVE_HDF5 OFF)
-  message(STATUS "HDF5 logs (--out x.h5): off, libhdf5 not found (Debian: apt-get install libhdf5-dev)")
+  if(BLOCKFLOW_HDF5)
+    message(STATUS "HDF5 logs (--out x.h5): off, libhdf5 not found (Debian: apt-get install libhdf5-dev)")
+  else()
+    message(STATUS "HDF5 logs (--out x.h5): off (BLOCKFLOW_HDF5=OFF)")
+  endif()
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
@@ -127,14 +141,22 @@ target_link_libraries(blockflow_engine
   PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
           yaml-cpp muparser::muparser ${CMAKE_DL_LIBS})
+# Only the files of engine/logs that need a library see it, and only the
+# ones that choose a writer see which are built, so that the rest of the
+# engine compiles the same either way.
+set(BLOCKFLOW_LOGS ${CMAKE_SOURCE_DIR}/engine/logs)
 if(BLOCKFLOW_HAVE_MATIO)
-  target_compile_definitions(blockflow_engine PUBLIC BLOCKFLOW_HAVE_MATIO)
-  target_include_directories(blockflow_engine PRIVATE ${MATIO_INCLUDE_DIR})
+  set_property(SOURCE ${BLOCKFLOW_LOGS}/log_formats.cc APPEND PROPERTY COMPILE_DEFINITIONS BLOCKFLOW_HAVE_MATIO)
+  set_property(SOURCE ${BLOCKFLOW_LOGS}/mat_sink.cc ${BLOCKFLOW_LOGS}/mat_writer.cc ${BLOCKFLOW_LOGS}/mat_table.cc
+               APPEND PROPERTY INCLUDE_DIRECTORIES ${MATIO_INCLUDE_DIRS})
   target_link_libraries(blockflow_engine PRIVATE ${MATIO_LIBRARY})
 endif()
 if(BLOCKFLOW_HAVE_HDF5)
-  target_compile_definitions(blockflow_engine PUBLIC BLOCKFLOW_HAVE_HDF5)
-  target_include_directories(blockflow_engine PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  set_property(SOURCE ${BLOCKFLOW_LOGS}/log_formats.cc ${BLOCKFLOW_LOGS}/mat_writer.cc
+               APPEND PROPERTY COMPILE_DEFINITIONS BLOCKFLOW_HAVE_HDF5)
+  set_property(SOURCE ${BLOCKFLOW_LOGS}/hdf5_sink.cc ${BLOCKFLOW_LOGS}/hdf5_support.cc ${BLOCKFLOW_LOGS}/hdf5_table.cc
+                      ${BLOCKFLOW_LOGS}/mat_writer.cc
+               APPEND PROPERTY INCLUDE_DIRECTORIES ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
   target_link_libraries(blockflow_engine PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 endif()
 

@@ -28,7 +28,7 @@ blockflow_test_program(diagram_tests diagrams)
 # calls: built when both libraries are (docs/outputs.md).
 if(BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5)
   blockflow_test_program(logs_tests logs)
-  target_include_directories(logs_tests PRIVATE ${MATIO_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_include_directories(logs_tests PRIVATE ${MATIO_INCLUDE_DIRS} ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
   target_link_libraries(logs_tests PRIVATE ${MATIO_LIBRARY} ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
   target_compile_definitions(logs_tests PRIVATE BLOCKFLOW_CLI="$<TARGET_FILE:blockflow>")
   add_dependencies(logs_tests blockflow)
@@ -46,6 +46,9 @@ endif()
 add_executable(allocation_test allocation/allocation_test.cc)
 target_link_libraries(allocation_test PRIVATE blockflow_engine GTest::gtest)
 target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(BLOCKFLOW_HAVE_HDF5)
+  target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_HAVE_HDF5)  # its Hdf5Sink test
+endif()
 add_test(NAME allocation_test COMMAND allocation_test)
 add_subdirectory(cli)
 # The commands of docs/tutorial.md and README.md.

@@ -126,7 +126,7 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
   PrintWarnings(loaded);
   std::string out = args.out;
   if (out.empty()) out = (fs::path("out") / fs::path(args.diagram).stem()).string() + ".csv";
-  const std::string format = ResolveLogFormat(out, args.format);  // an unknown one before the run
+  const std::string format = CheckLogFormat(out, args.format);  // refused before the run
   if (out == "-" && args.stats == "json")
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--stats json"},
                      "--stats json writes to standard output, which --out - takes for the log; "
@@ -454,8 +454,9 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   std::string runs_dir = args.save_runs;
   if (runs_dir.empty() && spec.save_runs)
     runs_dir = (fs::path(out).parent_path() / fs::path(out).stem()).string() + ".runs";
-  const std::string summary_format = ResolveLogFormat(out, "");
-  const std::string runs_format = ResolveLogFormat(out, args.format.empty() ? summary_format : args.format);
+  // Formats this build cannot write are refused before the runs.
+  const std::string summary_format = CheckLogFormat(out, "");
+  const std::string runs_format = CheckLogFormat(out, args.format.empty() ? summary_format : args.format);
   SweepOutcome outcome =
       RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, runs_format);
   PrintSweepAggregate(outcome, os);

@@ -30,17 +30,26 @@ std::string Lower(std::string s) {
   return s;
 }
 
-// Throws InputError when this build cannot write `format`.
-void RequireSupport(const std::string& format) {
+// The formats this build writes, for a message.
+std::string WrittenList() {
+  std::string list = "csv";
+  if (HaveMatSupport()) list += ", mat73, mat5";
+  if (HaveHdf5Support()) list += ", h5";
+  return list;
+}
+
+// Throws InputError when this build cannot write `format`; `where` is what
+// chose it ("--out" by the extension, "--format").
+void RequireSupport(const std::string& format, const std::string& where) {
   const bool mat = format == "mat73" || format == "mat5";
   if (mat && !HaveMatSupport())
-    throw InputError(ErrorKind::kBadValue, SourceLoc{"--format"},
-                     "this build of blockflow has no MAT support: install Debian's libmatio-dev "
-                     "and configure it again (or write .csv or .h5)");
+    throw InputError(ErrorKind::kBadValue, SourceLoc{where},
+                     "this build of blockflow has no MAT support: install Debian's libmatio-dev and "
+                     "configure it again (this build writes " + WrittenList() + ")");
   if (format == "h5" && !HaveHdf5Support())
-    throw InputError(ErrorKind::kBadValue, SourceLoc{"--format"},
-                     "this build of blockflow has no HDF5 support: install Debian's libhdf5-dev "
-                     "and configure it again (or write .csv or .mat)");
+    throw InputError(ErrorKind::kBadValue, SourceLoc{where},
+                     "this build of blockflow has no HDF5 support: install Debian's libhdf5-dev and "
+                     "configure it again (this build writes " + WrittenList() + ")");
 }
 
 }  // namespace
@@ -85,10 +94,15 @@ bool HaveHdf5Support() {
 #endif
 }
 
+std::string CheckLogFormat(const std::string& path, const std::string& format) {
+  const std::string f = ResolveLogFormat(path, format);
+  RequireSupport(f, format.empty() ? "--out" : "--format");
+  return f;
+}
+
 std::unique_ptr<LogSink> MakeLogSink(const std::string& path, const std::string& format,
                                      const LogMetadata& meta) {
-  const std::string f = ResolveLogFormat(path, format);
-  RequireSupport(f);
+  const std::string f = CheckLogFormat(path, format);
   if (f == "csv") {
     auto csv = std::make_unique<CsvSink>(path);
     csv->SetLabels(meta.column_labels);
@@ -108,8 +122,7 @@ std::unique_ptr<LogSink> MakeLogSink(const std::string& path, const std::string&
 }
 
 void WriteColumnTable(const ColumnTable& table, const std::string& path, const std::string& format) {
-  const std::string f = ResolveLogFormat(path, format);
-  RequireSupport(f);
+  const std::string f = CheckLogFormat(path, format);
   if (f == "csv")
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--format"},
                      "WriteColumnTable writes MAT and HDF5 files; the CSV summary is the sweep's own");

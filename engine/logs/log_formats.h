@@ -38,6 +38,11 @@ const std::vector<std::string>& KnownLogFormats();
 // names an unknown format or extension and the known ones.
 std::string ResolveLogFormat(const std::string& path, const std::string& format);
 
+// ResolveLogFormat, and an InputError when this build cannot write that
+// format (it was configured without libmatio or libhdf5), naming the
+// Debian package that gives it: what a command checks before it runs.
+std::string CheckLogFormat(const std::string& path, const std::string& format);
+
 // Whether this build writes MAT / HDF5 files.
 bool HaveMatSupport();
 bool HaveHdf5Support();

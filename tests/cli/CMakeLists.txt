@@ -336,3 +336,14 @@ cli_test(zeno_run_stops_naming_the_block 1 "in block 'vel': more than max_consec
          "wrote [0-9]+ events"
          -- ${CLI} run ${CMAKE_SOURCE_DIR}/examples/bouncing_ball.yaml --t-end 20 --out ${OUT}/zeno.csv
             --events ${OUT}/zeno.events.csv --set solver.max_consecutive_crossings=5)
+
+# A build without libmatio or libhdf5 refuses those logs before the run,
+# naming the Debian package (docs/outputs.md).
+if(NOT BLOCKFLOW_HAVE_MATIO)
+  cli_test(run_mat_without_matio 2 "no MAT support: install Debian's libmatio-dev"
+           -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out ${OUT}/no_matio.mat)
+endif()
+if(NOT BLOCKFLOW_HAVE_HDF5)
+  cli_test(run_h5_without_hdf5 2 "no HDF5 support: install Debian's libhdf5-dev"
+           -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out ${OUT}/no_hdf5.h5)
+endif()
