@@ -126,13 +126,13 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
   PrintWarnings(loaded);
   std::string out = args.out;
   if (out.empty()) out = (fs::path("out") / fs::path(args.diagram).stem()).string() + ".csv";
-  const std::string format = CheckLogFormat(out, args.format);  // refused before the run
   if (out == "-" && args.stats == "json")
     throw InputError(ErrorKind::kBadValue, SourceLoc{"--stats json"},
                      "--stats json writes to standard output, which --out - takes for the log; "
                      "write the log to a file");
   const std::vector<std::string> inputs = InputsOf(loaded, args.load);
   PrepareOutput(out, inputs);
+  const std::string format = CheckLogFormat(out, args.format);  // refused before the run
   if (!args.events.empty()) {
     if (args.events == out) throw WriteError(args.events, "is the log's file too; name another");
     PrepareOutput(args.events, inputs);

@@ -70,7 +70,7 @@ std::string ResolveLogFormat(const std::string& path, const std::string& format)
   }
   if (path == "-") return "csv";
   const std::string ext = Lower(fs::path(path).extension().string());
-  if (ext == ".csv") return "csv";
+  if (ext.empty() || ext == ".csv") return "csv";  // "/dev/full", a FIFO: CSV as ever
   if (ext == ".mat") return "mat73";
   if (ext == ".h5" || ext == ".hdf5") return "h5";
   throw InputError(ErrorKind::kBadValue, SourceLoc{"--out"},
@@ -119,6 +119,18 @@ std::unique_ptr<LogSink> MakeLogSink(const std::string& path, const std::string&
   if (f == "h5") return std::make_unique<Hdf5Sink>(path, meta);
 #endif
   throw InputError(ErrorKind::kBadValue, SourceLoc{"--format"}, "unknown log format '" + f + "'");
+}
+
+void WriteLogFile(const MemorySink& rows, const std::string& path, const std::string& format,
+                  const LogMetadata& meta) {
+  std::unique_ptr<LogSink> log = MakeLogSink(path, format, meta);
+  log->Begin(rows.columns());
+  std::vector<double> row(rows.columns().size());
+  for (size_t r = 0; r < rows.num_rows(); ++r) {
+    for (size_t c = 0; c < row.size(); ++c) row[c] = rows.value(r, c);
+    log->Record(rows.times()[r], row.data(), static_cast<int>(row.size()));
+  }
+  log->Finish(rows.failure());
 }
 
 void WriteColumnTable(const ColumnTable& table, const std::string& path, const std::string& format) {

@@ -33,7 +33,8 @@ struct LogMetadata {
 const std::vector<std::string>& KnownLogFormats();
 
 // The format of `path` when `format` is "" (by its extension: .csv, .mat,
-// .h5 or .hdf5; "-" is CSV), else `format` itself, normalised ("mat" ->
+// .h5 or .hdf5; "-" and a name without an extension, such as /dev/full,
+// are CSV), else `format` itself, normalised ("mat" ->
 // "mat73", "hdf5" -> "h5"). Throws InputError (ErrorKind::kBadValue) that
 // names an unknown format or extension and the known ones.
 std::string ResolveLogFormat(const std::string& path, const std::string& format);
@@ -52,6 +53,13 @@ bool HaveHdf5Support();
 // WriteError when the file cannot be written (checked now, before a run).
 std::unique_ptr<LogSink> MakeLogSink(const std::string& path, const std::string& format,
                                      const LogMetadata& meta);
+
+// Writes rows kept in memory (a finished run's, with its failure) to
+// `path` through MakeLogSink: what `--save-runs` does for each run of a
+// sweep, and what a caller holding a result saves. Throws as MakeLogSink
+// and the sink's Record and Finish do.
+void WriteLogFile(const MemorySink& rows, const std::string& path, const std::string& format,
+                  const LogMetadata& meta);
 
 // A table of named columns, one row per run: a sweep's summary.
 struct ColumnTable {

@@ -543,14 +543,7 @@ class RunSaver {
     const std::string extension = format_ == "csv" ? ".csv" : format_ == "h5" ? ".h5" : ".mat";
     const std::string path = (fs::path(dir_) / ("run_" + std::to_string(index) + extension)).string();
     try {
-      std::unique_ptr<LogSink> log = MakeLogSink(path, format_, meta_);
-      log->Begin(sink.columns());
-      std::vector<double> row(sink.columns().size());
-      for (size_t r = 0; r < sink.num_rows(); ++r) {
-        for (size_t c = 0; c < row.size(); ++c) row[c] = sink.value(r, c);
-        log->Record(sink.times()[r], row.data(), static_cast<int>(row.size()));
-      }
-      log->Finish(sink.failure());
+      WriteLogFile(sink, path, format_, meta_);
     } catch (const WriteError& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (outcome_.save_failures++ == 0) outcome_.save_failure = e.what();

@@ -164,5 +164,22 @@ TEST(Hdf5SinkTest, ASinkDestroyedUnfinishedLeavesTheOldFileAndNoTemporary) {
   EXPECT_EQ(ReadRegularFile(path, 100).text, "old");
 }
 
+TEST(Hdf5SinkTest, WriteLogFileSavesRowsKeptInMemoryWithTheirFailure) {
+  const std::string dir = FreshDirectory("h5_from_memory");
+  MemorySink rows;
+  rows.Begin({"x.y[0]", "x.y[1]"});
+  for (int r = 0; r < 3; ++r) {
+    const double v[2] = {r * 1.0, -0.0};
+    rows.Record(r * 0.25, v, 2);
+  }
+  rows.Finish("interrupted by SIGINT at t = 0.5 s");
+  WriteLogFile(rows, dir + "/run.h5", "", {});
+  File file(dir + "/run.h5");
+  ASSERT_GE(file.id, 0);
+  EXPECT_TRUE(SameDoubles({0, 0.25, 0.5}, ReadDataset(file.id, "t")));
+  EXPECT_TRUE(SameDoubles({0, -0.0, 1, -0.0, 2, -0.0}, ReadDataset(file.id, "x.y")));
+  EXPECT_EQ(ReadStringAttribute(file.id, "/", "stopped"), "interrupted by SIGINT at t = 0.5 s");
+}
+
 }  // namespace
 }  // namespace blockflow

@@ -34,7 +34,12 @@ TEST(LogFormatsTest, AnUnknownExtensionIsBadInputNamingTheFormats) {
     EXPECT_NE(m.find("'.xlsx'"), std::string::npos) << m;
     EXPECT_NE(m.find("csv, mat, mat73, mat5, h5"), std::string::npos) << m;
   }
-  EXPECT_THROW(ResolveLogFormat("run", ""), InputError);
+  EXPECT_THROW(ResolveLogFormat("diagram.yaml", ""), InputError);
+}
+
+TEST(LogFormatsTest, ANameWithoutAnExtensionIsCsv) {
+  EXPECT_EQ(ResolveLogFormat("/dev/full", ""), "csv");
+  EXPECT_EQ(ResolveLogFormat("out/run", ""), "csv");
 }
 
 TEST(LogFormatsTest, AnUnknownFormatIsBadInputNamingIt) {

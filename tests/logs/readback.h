@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <matio.h>
+#include <unistd.h>
 
 #include <bit>
 #include <cmath>
@@ -54,11 +55,24 @@ inline std::vector<std::string> Entries(const std::string& dir) {
   return names;
 }
 
-// A fresh empty directory under the build's temporary directory.
+// The directories FreshDirectory made, removed when the test program ends.
+struct MadeDirectories {
+  std::vector<std::filesystem::path> paths;
+  ~MadeDirectories() {
+    std::error_code ec;
+    for (const auto& p : paths) std::filesystem::remove_all(p, ec);
+  }
+};
+inline MadeDirectories made_directories;
+
+// A fresh empty directory under the temporary directory, of this process
+// (ctest runs the tests in parallel, each in a process of its own).
 inline std::string FreshDirectory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("blockflow_logs_test_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("blockflow_logs_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  made_directories.paths.push_back(dir);
   return dir.string();
 }
 
