@@ -135,6 +135,7 @@ void Hdf5Sink::Flush() {
 
 void Hdf5Sink::Finish(std::string_view failure) {
   if (failed_) throw WriteError(file_->path(), "an earlier write failed");
+  if (time_set_ < 0) Begin({});  // a run that failed before its first row: an empty /t
   Flush();
   std::lock_guard<std::mutex> lock(LogLibraryMutex());
   if (!failure.empty() && !WriteStringAttribute(h5file_, "stopped", std::string(failure)))

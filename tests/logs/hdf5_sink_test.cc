@@ -164,6 +164,21 @@ TEST(Hdf5SinkTest, ASinkDestroyedUnfinishedLeavesTheOldFileAndNoTemporary) {
   EXPECT_EQ(ReadRegularFile(path, 100).text, "old");
 }
 
+TEST(Hdf5SinkTest, ARunThatFailsBeforeItsFirstRowGivesAValidEmptyFile) {
+  const std::string dir = FreshDirectory("h5_no_begin");
+  {
+    Hdf5Sink sink(dir + "/run.h5", {});
+    sink.Finish("simulation failed at t = 0 s in block 'x': output 'y[0]' is NaN");
+  }
+  File file(dir + "/run.h5");
+  ASSERT_GE(file.id, 0);
+  std::vector<hsize_t> dims;
+  EXPECT_TRUE(ReadDataset(file.id, "t", &dims).empty());
+  EXPECT_EQ(dims, std::vector<hsize_t>{0});
+  EXPECT_EQ(ReadStringAttribute(file.id, "/", "stopped"),
+            "simulation failed at t = 0 s in block 'x': output 'y[0]' is NaN");
+}
+
 TEST(Hdf5SinkTest, WriteLogFileSavesRowsKeptInMemoryWithTheirFailure) {
   const std::string dir = FreshDirectory("h5_from_memory");
   MemorySink rows;
