@@ -135,3 +135,40 @@ def test_an_unknown_format_is_bad_input(tmp_path):
     assert run(FIG3, tmp_path / "run.xlsx") == 2
     assert run(FIG3, tmp_path / "run.csv", "--format", "parquet") == 2
     assert os.listdir(tmp_path) == []
+
+
+LONG_RUN = os.path.join(SOURCE, "tests", "cli", "long_run.yaml")
+
+
+@pytest.mark.parametrize("name,extra", [("run.h5", []), ("run.mat", ["--format", "mat5"])])
+def test_ctrl_c_leaves_a_whole_file_that_says_so(tmp_path, name, extra):
+    import re
+    import signal
+    import time
+    out = tmp_path / name
+    p = subprocess.Popen([CLI, "run", LONG_RUN, "--out", str(out), "--quiet", *extra],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    # The temporary file beside the target shows the run is under way.
+    for _ in range(200):
+        if any(f.startswith("." + name + ".tmp-") for f in os.listdir(tmp_path)):
+            break
+        time.sleep(0.05)
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert os.listdir(tmp_path) == [name]  # the temporary file was renamed
+    if name.endswith(".h5"):
+        h5py = pytest.importorskip("h5py")
+        with h5py.File(out, "r") as f:
+            stopped, t = f.attrs["stopped"], f["t"][()]
+            assert f["hold.y"].shape == (len(t), 1)
+    else:
+        sio = pytest.importorskip("scipy.io")
+        m = sio.loadmat(str(out))
+        stopped = m["blockflow_run"][0, 0]["stopped"][0]
+        t = m["hold_y"][0, 0]["time"][:, 0]
+    said = re.fullmatch(r"interrupted by SIGINT at t = ([0-9.e+-]+) s", stopped)
+    assert said, stopped
+    assert len(t) > 10
+    assert abs(t[-1] - float(said.group(1))) < 1e-9
