@@ -147,6 +147,14 @@ target_link_libraries(blockflow_hand_written
 # gives it to other projects.
 include(cmake/blockflowDiagramTest.cmake)
 
+# The Python module (python/, docs/python.md), when Python's headers, NumPy
+# and pybind11 are installed; not in the checked builds (a sanitized
+# extension needs its runtime preloaded into the interpreter).
+option(BLOCKFLOW_PYTHON "Build the Python module" ON)
+if(BLOCKFLOW_PYTHON AND NOT BLOCKFLOW_SANITIZE AND NOT BLOCKFLOW_FUZZ)
+  add_subdirectory(python)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -13,9 +13,13 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 DEMO ?= diagrams/fig3_smc_leso.yaml
 
-# Debian packages the build needs (found by CMake's find_package).
+# Debian packages the build needs (found by CMake's find_package); the
+# Python module's (docs/python.md) for Debian's python3, with what its
+# tests and examples use.
 PACKAGES = cmake ninja-build g++ make libeigen3-dev libsundials-dev libyaml-cpp-dev \
-           libgtest-dev libcli11-dev libmuparser-dev libbenchmark-dev gnuplot-nox graphviz
+           libgtest-dev libcli11-dev libmuparser-dev libbenchmark-dev gnuplot-nox graphviz \
+           pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib \
+           python3-scipy python3-h5py
 # What `make fuzz` needs besides: clang, and its libFuzzer and sanitizer runtimes.
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 

@@ -85,6 +85,8 @@ class MemorySink final : public LogSink {
   double value(size_t row, size_t column) const {
     return values_[row * columns_.size() + column];
   }
+  // Every row, row-major (num_rows() x columns().size()).
+  const std::vector<double>& values() const { return values_; }
   // Column index by name ("plant.angles[0]"), or -1.
   int FindColumn(std::string_view name) const;
   // One column over all rows.

@@ -42,6 +42,8 @@ add_subdirectory(cli)
 # The commands of docs/tutorial.md and README.md.
 add_subdirectory(docs)
 add_subdirectory(plugins)
+# The Python module, when it is built.
+add_subdirectory(python)
 # Installing, and building against the installed package.
 if(NOT BLOCKFLOW_FUZZ)
   add_subdirectory(install)

@@ -38,6 +38,21 @@ YAML::Node ReadStudyFile(const std::string& path, DiagnosticList& errors) {
   return root;
 }
 
+YAML::Node ReadStudyText(const std::string& text, const std::string& label, DiagnosticList& errors) {
+  YAML::Node root;
+  if (text.size() > (1u << 20)) {
+    errors.Add(ErrorKind::kFileTooLarge, SourceLoc{label}, "a study's text is at most 1 MiB, this one is " +
+                                                               std::to_string(text.size()) + " bytes");
+    errors.ThrowIfAny();
+  }
+  if (!ParseYamlText(text, label, &root, errors)) errors.ThrowIfAny();
+  if (!root.IsMap()) {
+    errors.Add(ErrorKind::kBadValue, LocOf(root, Origin{label}), "the study must be a map that names a diagram:");
+    errors.ThrowIfAny();
+  }
+  return root;
+}
+
 bool ParseStudyKey(const RawEntry& e, const std::string& dir, StudyHeader& header,
                    DiagnosticList& errors) {
   auto texts = [&](const char* what) {

@@ -36,6 +36,8 @@ const std::vector<std::string>& StudyKeys();
 
 // Reads a study file's YAML; its root must be a map.
 YAML::Node ReadStudyFile(const std::string& path, DiagnosticList& errors);
+// The same from text (at most 1 MiB); `label` names it in messages.
+YAML::Node ReadStudyText(const std::string& text, const std::string& label, DiagnosticList& errors);
 
 // ---------------------------------------------------------------------------
 // What the tune and sweep parsers share.

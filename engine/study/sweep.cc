@@ -33,9 +33,24 @@ using namespace loader_internal;
 // ---------------------------------------------------------------------------
 // Sweeps.
 
+namespace {
+SweepSpec LoadSweepSpecFrom(const std::string& path, const YAML::Node& root, DiagnosticList& errors);
+}  // namespace
+
 SweepSpec LoadSweepSpec(const std::string& path) {
   DiagnosticList errors;
-  YAML::Node root = ReadStudyFile(path, errors);
+  const YAML::Node root = ReadStudyFile(path, errors);
+  return LoadSweepSpecFrom(path, root, errors);
+}
+
+SweepSpec LoadSweepSpecFromString(const std::string& yaml, const std::string& file) {
+  DiagnosticList errors;
+  const YAML::Node root = ReadStudyText(yaml, file, errors);
+  return LoadSweepSpecFrom(file, root, errors);
+}
+
+namespace {
+SweepSpec LoadSweepSpecFrom(const std::string& path, const YAML::Node& root, DiagnosticList& errors) {
   SweepSpec spec;
   const Origin origin{path};
   bool have_grid = false, have_mc = false;
@@ -170,6 +185,7 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   errors.ThrowIfAny();
   return spec;
 }
+}  // namespace
 
 std::pair<size_t, size_t> ParseRunRange(const std::string& text, size_t runs) {
   const SourceLoc where{"--runs"};

@@ -105,6 +105,9 @@ struct SweepOutcome {
 };
 
 SweepSpec LoadSweepSpec(const std::string& path);
+// The same from YAML text (at most 1 MiB); `file` names it in messages, and
+// paths in it are relative to its directory ("<dict>": the working directory).
+SweepSpec LoadSweepSpecFromString(const std::string& yaml, const std::string& file);
 // `--runs A:B`: runs [A, B), or from A to the end with "A:"; A and B are
 // written with digits only, 0 <= A < B <= runs. Throws InputError
 // ("1e3:2e3", "2x:5junk", "-1:3", "5:3", ":3" and "7" are refused).

@@ -34,9 +34,24 @@ using namespace loader_internal;
 // ---------------------------------------------------------------------------
 // Tuning.
 
+namespace {
+TuneSpec LoadTuneSpecFrom(const std::string& path, const YAML::Node& root, DiagnosticList& errors);
+}  // namespace
+
 TuneSpec LoadTuneSpec(const std::string& path) {
   DiagnosticList errors;
-  YAML::Node root = ReadStudyFile(path, errors);
+  const YAML::Node root = ReadStudyFile(path, errors);
+  return LoadTuneSpecFrom(path, root, errors);
+}
+
+TuneSpec LoadTuneSpecFromString(const std::string& yaml, const std::string& file) {
+  DiagnosticList errors;
+  const YAML::Node root = ReadStudyText(yaml, file, errors);
+  return LoadTuneSpecFrom(file, root, errors);
+}
+
+namespace {
+TuneSpec LoadTuneSpecFrom(const std::string& path, const YAML::Node& root, DiagnosticList& errors) {
   TuneSpec spec;
   const Origin origin{path};
   const std::string dir = fs::path(path).parent_path().string();
@@ -129,6 +144,7 @@ TuneSpec LoadTuneSpec(const std::string& path) {
   errors.ThrowIfAny();
   return spec;
 }
+}  // namespace
 
 namespace {
 

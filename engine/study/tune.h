@@ -89,6 +89,9 @@ struct TuneOutcome {
 };
 
 TuneSpec LoadTuneSpec(const std::string& path);
+// The same from YAML text (at most 1 MiB); `file` names it in messages, and
+// paths in it are relative to its directory ("<dict>": the working directory).
+TuneSpec LoadTuneSpecFromString(const std::string& yaml, const std::string& file);
 // Throws InputError for a parameter that cannot be tuned (above). A request
 // to stop (engine/interrupt.h) ends the search after the runs in progress:
 // the outcome keeps the finished cycles, the best point of the evaluations

@@ -12,3 +12,14 @@ if(GNUPLOT)
                    ${CMAKE_SOURCE_DIR}/README.md build/bin/blockflow)
   set_tests_properties(docs.tutorial docs.readme PROPERTIES TIMEOUT 600)
 endif()
+# The shell commands of docs/python.md (its Python is run by
+# tests/python/test_docs.py), with `python3` the interpreter the module is
+# built for.
+if(BLOCKFLOW_PYTHON_EXECUTABLE)
+  get_filename_component(python_dir ${BLOCKFLOW_PYTHON_EXECUTABLE} DIRECTORY)
+  add_test(NAME docs.python
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_markdown.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_SOURCE_DIR}/docs/python.md)
+  set_tests_properties(docs.python PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PATH=${python_dir}:$ENV{PATH};MPLBACKEND=Agg")
+endif()

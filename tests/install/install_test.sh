@@ -8,6 +8,10 @@
 #   plugin    build examples/plugin against it, and run its diagram's test
 #             with the installed program (the diagram names the plugin
 #             under plugins:, relative to itself)
+#   python    import the installed Python module (PYTHONPATH set to the
+#             prefix's site-packages, BLOCKFLOW_PYTHON_DIR) with the
+#             interpreter it was built for (BLOCKFLOW_PYTHON), from outside
+#             the trees, and run a diagram with it
 set -eu
 step="$1" build="$2" work="$3" source="$4" cxx="$5" flags="${6:-}"
 prefix="$work/prefix"
@@ -46,6 +50,18 @@ case "$step" in
     (cd / && "$prefix/bin/blockflow" check "$prefix/share/blockflow/diagrams/fig3_smc_leso_channels.yaml")
     ldd "$prefix/bin/blockflow" | grep -q "libblockflow_engine.so.* => $prefix/" ||
       { echo "the installed program does not use the installed library:"; ldd "$prefix/bin/blockflow"; exit 1; }
+    ;;
+  python)
+    site="$prefix/${BLOCKFLOW_PYTHON_DIR:?}"
+    [ -e "$site/blockflow/__init__.py" ] || { echo "not installed: $site/blockflow/__init__.py"; exit 1; }
+    (cd / && PYTHONPATH="$site" "${BLOCKFLOW_PYTHON:?}" -c "
+import blockflow
+assert blockflow.__file__.startswith('$site/'), blockflow.__file__
+r = blockflow.load('$prefix/share/blockflow/diagrams/fig3_smc_leso.yaml').run(t_end=0.5)
+assert r.stop_reason == 't_end' and r['plant.angles'].shape[1] == 3
+print('imported', blockflow.__file__)")
+    ldd "$site"/blockflow/_blockflow*.so | grep -q "libblockflow_engine.so.* => $prefix/" ||
+      { echo "the installed module does not use the installed library:"; ldd "$site"/blockflow/_blockflow*.so; exit 1; }
     ;;
   consumer)
     build_against_prefix "$source/tests/install/consumer" "$work/consumer"

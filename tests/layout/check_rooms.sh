@@ -24,6 +24,8 @@ check engine/study engine/study/ engine/load/ $core_headers solvers/
 check engine/tools engine/tools/ engine/study/ engine/load/ $core_headers solvers/
 check engine/cli engine/ solvers/
 check solvers solvers/ engine/constraint.h
+# The Python module's bindings: the engine's public rooms and the blocks.
+check python/src python/src/ engine/ blocks/ solvers/
 for family in blocks/*/; do check "${family%/}" blocks/ $core_headers solvers/; done
 [ $status = 0 ] && echo "every include keeps to the rooms"
 exit $status
