@@ -54,8 +54,12 @@ def _to_pandas(self):
 
 def _diagram_to_yaml(self, path=None):
     """The diagram as YAML: a built diagram's text, or a loaded file's own
-    text. With `path`, also writes it there."""
+    text. With `path`, also writes it there. A file loaded with set=,
+    params=, t_end= or log= is not its file any more: ValueError."""
     text = self.yaml_text
+    if self.overridden:
+        raise ValueError("%s was loaded with set=, params=, t_end= or log=: its file is not what runs; "
+                         "save the file and its overrides, or build the diagram with a Builder" % self.file)
     if not text:
         with open(self.file, encoding="utf-8") as f:
             text = f.read()

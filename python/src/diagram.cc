@@ -99,7 +99,7 @@ struct Result {
 };
 
 // A read-only array over the result's memory, kept alive by `owner`.
-py::array View(const Result& r, py::handle owner, const double* data, std::vector<py::ssize_t> shape,
+py::array View(py::handle owner, const double* data, std::vector<py::ssize_t> shape,
                std::vector<py::ssize_t> strides) {
   py::array a(py::dtype::of<double>(), std::move(shape), std::move(strides), data, owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
@@ -109,7 +109,7 @@ py::array View(const Result& r, py::handle owner, const double* data, std::vecto
 py::array TimeArray(py::object self) {
   const Result& r = self.cast<const Result&>();
   const py::ssize_t n = static_cast<py::ssize_t>(r.sink.num_rows());
-  return View(r, self, n ? r.sink.times().data() : nullptr, {n}, {static_cast<py::ssize_t>(sizeof(double))});
+  return View(self, n ? r.sink.times().data() : nullptr, {n}, {static_cast<py::ssize_t>(sizeof(double))});
 }
 
 py::array SignalArray(py::object self, const std::string& name) {
@@ -118,8 +118,8 @@ py::array SignalArray(py::object self, const std::string& name) {
   const py::ssize_t n = static_cast<py::ssize_t>(r.sink.num_rows());
   const py::ssize_t row = static_cast<py::ssize_t>(r.sink.columns().size() * sizeof(double));
   const double* data = n ? r.sink.values().data() + first : nullptr;
-  if (width < 0) return View(r, self, data, {n}, {row});
-  return View(r, self, data, {n, width}, {row, static_cast<py::ssize_t>(sizeof(double))});
+  if (width < 0) return View(self, data, {n}, {row});
+  return View(self, data, {n, width}, {row, static_cast<py::ssize_t>(sizeof(double))});
 }
 
 py::dict Stats(const Result& r) {
@@ -262,7 +262,7 @@ void BindDiagram(py::module_& m) {
             const Result& r = self.cast<const Result&>();
             const py::ssize_t n = static_cast<py::ssize_t>(r.sink.num_rows());
             const py::ssize_t w = static_cast<py::ssize_t>(r.sink.columns().size());
-            return View(r, self, n && w ? r.sink.values().data() : nullptr, {n, w},
+            return View(self, n && w ? r.sink.values().data() : nullptr, {n, w},
                         {static_cast<py::ssize_t>(w * sizeof(double)), static_cast<py::ssize_t>(sizeof(double))});
           },
           "every logged channel, (samples, columns), in the order of `columns` (read-only, no copy)")
@@ -321,6 +321,12 @@ void BindDiagram(py::module_& m) {
         return w;
       })
       .def_property_readonly("yaml_text", [](const Diagram& d) { return d.source().text; })
+      .def_property_readonly("overridden",
+                             [](const Diagram& d) {
+                               const LoadOptions& o = d.source().load;
+                               return !o.sets.empty() || !o.overlay_files.empty() || o.t_end || !o.log.empty();
+                             },
+                             "whether set=, params=, t_end= or log= changed it from its file")
       .def("graph", &Graph, py::arg("out"), "writes the picture: .svg or .png (through Graphviz) or .dot")
       .def("dot", [](const Diagram& d) { return DiagramDot(d.loaded()); }, "the picture's DOT text");
 

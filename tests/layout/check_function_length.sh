@@ -4,7 +4,7 @@
 set -u
 cd "$1"
 status=0
-for f in $(find engine blocks solvers examples bench -name '*.cc' -not -path '*/build*'); do
+for f in $(find engine blocks solvers examples bench python -name '*.cc' -not -path '*/build*'); do
   awk -v file="$f" '
     # A definition starts at column 0 (not a comment, a brace or a
     # preprocessor line) and ends at the first "}" in column 0.

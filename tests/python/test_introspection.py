@@ -52,5 +52,7 @@ def test_graph_writes_the_programs_picture(tmp_path):
         svg = tmp_path / "fig3.svg"
         d.graph(str(svg))
         assert "<svg" in svg.read_text()
+    # A file that cannot be written is an error, never "wrote".
+    (tmp_path / "a_file").write_text("")
     with pytest.raises(blockflow.WriteError):
-        d.graph(str(tmp_path / "no" / "such" / "dir" / "x.png") if False else "/proc/version.dot")
+        d.graph(str(tmp_path / "a_file" / "fig3.dot"))

@@ -194,3 +194,10 @@ def test_ctrl_c_stops_the_run_and_keeps_its_rows():
         os.kill(os.getpid(), signal.SIGINT)
         for _ in range(1000000):
             pass
+
+
+def test_a_loaded_diagrams_yaml_is_its_file_unless_overridden():
+    with open(FIG3, encoding="utf-8") as f:
+        assert blockflow.load(FIG3).to_yaml() == f.read()
+    with pytest.raises(ValueError, match="not what runs"):
+        blockflow.load(FIG3, t_end=2).to_yaml()
