@@ -455,8 +455,11 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   if (runs_dir.empty() && spec.save_runs)
     runs_dir = (fs::path(out).parent_path() / fs::path(out).stem()).string() + ".runs";
   // Formats this build cannot write are refused before the runs.
-  const std::string summary_format = CheckLogFormat(out, "");
+  // A .mat summary takes the MAT version of --format (mat5 for scipy).
+  std::string summary_format = CheckLogFormat(out, "");
   const std::string runs_format = CheckLogFormat(out, args.format.empty() ? summary_format : args.format);
+  const auto is_mat = [](const std::string& f) { return f == "mat73" || f == "mat5"; };
+  if (is_mat(summary_format) && is_mat(runs_format)) summary_format = runs_format;
   SweepOutcome outcome =
       RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, runs_format);
   PrintSweepAggregate(outcome, os);

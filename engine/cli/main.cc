@@ -163,7 +163,8 @@ CLI::App* DeclareSweep(CLI::App& app, SweepArgs& sweep) {
                   "the summary: .csv (default out/<sweep>.summary.csv), .mat or .h5 (by its extension)");
   cmd->add_option("--save-runs", sweep.save_runs, "write each run's log into this directory");
   cmd->add_option("--format", sweep.format,
-                  "the run logs' format: csv, mat (= mat73), mat73, mat5 or h5 (default: the summary's)");
+                  "the run logs' format: csv, mat (= mat73), mat73, mat5 or h5 (default: the summary's); "
+                  "a .mat summary takes its MAT version");
   cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");
   return cmd;
 }

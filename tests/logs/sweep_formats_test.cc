@@ -157,5 +157,22 @@ TEST(SweepFormatsTest, SavedRunsAreWrittenInTheFormatAsked) {
   EXPECT_TRUE(SameDoubles(y, Doubles(Field(x.var, "values"))));
 }
 
+TEST(SweepFormatsTest, AMatSummaryTakesTheMatVersionOfFormat) {
+  const std::string dir = FreshDirectory("sweep_mat5_summary");
+  ASSERT_EQ(Sweep(Study("grid.sweep.yaml"), dir + "/s5.mat", {"--format", "mat5"}), 0);
+  ASSERT_EQ(Sweep(Study("grid.sweep.yaml"), dir + "/s73.mat"), 0);
+  MatFile v5(dir + "/s5.mat");
+  MatFile v73(dir + "/s73.mat");
+  ASSERT_NE(v5.mat, nullptr);
+  ASSERT_NE(v73.mat, nullptr);
+  EXPECT_EQ(Mat_GetVersion(v5.mat), MAT_FT_MAT5);
+  EXPECT_EQ(Mat_GetVersion(v73.mat), MAT_FT_MAT73);
+  Var a(Mat_VarRead(v5.mat, "itae"));
+  Var b(Mat_VarRead(v73.mat, "itae"));
+  ASSERT_NE(a.var, nullptr);
+  ASSERT_NE(b.var, nullptr);
+  EXPECT_TRUE(SameDoubles(Doubles(b.var), Doubles(a.var)));
+}
+
 }  // namespace
 }  // namespace blockflow

@@ -172,3 +172,24 @@ def test_ctrl_c_leaves_a_whole_file_that_says_so(tmp_path, name, extra):
     assert said, stopped
     assert len(t) > 10
     assert abs(t[-1] - float(said.group(1))) < 1e-9
+
+
+def test_a_sweep_summary_reads_back_with_scipy_and_h5py(tmp_path):
+    sio = pytest.importorskip("scipy.io")
+    h5py = pytest.importorskip("h5py")
+    sweep = os.path.join(SOURCE, "tests", "data", "study", "grid.sweep.yaml")
+    for out, extra in [("s.csv", []), ("s5.mat", ["--format", "mat5"]), ("s.h5", [])]:
+        code = subprocess.run([CLI, "sweep", sweep, "--out", str(tmp_path / out), "-q", *extra],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+        assert code == 0, out
+    with open(tmp_path / "s.csv") as f:
+        header = f.readline().rstrip("\n").split(",")
+        rows = [line.rstrip("\n").split(",") for line in f if not line.startswith("#")]
+    m = sio.loadmat(str(tmp_path / "s5.mat"))
+    with h5py.File(tmp_path / "s.h5", "r") as h5:
+        for c, name in enumerate(header[:-1]):  # the last is the status
+            want = np.array([float(r[c]) for r in rows])
+            assert same_bits(m[name.replace(".", "_")][:, 0], want), name
+            assert same_bits(h5[name][()], want), name
+        assert [s.decode() for s in h5["status"][()]] == [r[-1].strip('"') for r in rows]
+    assert [s[0] for s in m["status"][:, 0]] == [r[-1].strip('"') for r in rows]
