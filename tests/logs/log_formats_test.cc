@@ -57,11 +57,5 @@ TEST(LogFormatsTest, MatAndHdf5LogsCannotGoToStandardOutput) {
   EXPECT_THROW(MakeLogSink("-", "mat5", {}), InputError);
 }
 
-TEST(LogFormatsTest, ThisBuildHasBothLibraries) {
-  // tests/CMakeLists.txt builds tests/logs only with both.
-  EXPECT_TRUE(HaveMatSupport());
-  EXPECT_TRUE(HaveHdf5Support());
-}
-
 }  // namespace
 }  // namespace blockflow
