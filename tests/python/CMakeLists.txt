@@ -12,6 +12,9 @@ if(no_pytest)
   return()
 endif()
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+# test_log_formats.py needs the program, not the module: tests/CMakeLists.txt
+# registers it (python.log_formats) whether or not the module is built.
+list(FILTER tests EXCLUDE REGEX "/test_log_formats\\.py$")
 foreach(test ${tests})
   get_filename_component(name ${test} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${name})

@@ -12,7 +12,7 @@ import pytest
 
 np = pytest.importorskip("numpy")
 
-CLI = os.environ.get("BLOCKFLOW_CLI", "")
+CLI = os.environ.get("BLOCKFLOW_CLI", os.environ.get("BLOCKFLOW_EXE", ""))
 SOURCE = os.environ.get("BLOCKFLOW_SOURCE_DIR", "")
 FIG3 = os.path.join(SOURCE, "diagrams", "fig3_smc_leso.yaml")
 FAILING = os.path.join(SOURCE, "tests", "failing_runs", "diverging_servo.yaml")
