@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "blockflow/engine/study/test_runner.h"
+#include "blockflow/engine/study/diagram_run.h"
 #include "blockflow/engine/files.h"
 #include "blockflow/engine/tools/graph.h"
 #include "blockflow/engine/interrupt.h"
@@ -109,16 +110,6 @@ void PrintRunStats(const RunArgs& args, const LoadedDiagram& loaded, const Simul
 }
 
 }  // namespace
-
-LogMetadata MetadataOf(const LoadedDiagram& loaded) {
-  LogMetadata meta;
-  meta.diagram_file = loaded.file;
-  meta.diagram_name = loaded.name;
-  // The file as it was read (overlays and --set are not in it).
-  meta.diagram_yaml = ReadRegularFile(loaded.file, kMaxLoggedYamlBytes).text;
-  meta.column_labels = loaded.column_labels;
-  return meta;
-}
 
 int RunCommand(RunArgs args, const BlockRegistry& registry) {
   if (args.t_end) args.load.t_end = args.t_end;
@@ -455,15 +446,11 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   if (runs_dir.empty() && spec.save_runs)
     runs_dir = (fs::path(out).parent_path() / fs::path(out).stem()).string() + ".runs";
   // Formats this build cannot write are refused before the runs.
-  // A .mat summary takes the MAT version of --format (mat5 for scipy).
-  std::string summary_format = CheckLogFormat(out, "");
-  const std::string runs_format = CheckLogFormat(out, args.format.empty() ? summary_format : args.format);
-  const auto is_mat = [](const std::string& f) { return f == "mat73" || f == "mat5"; };
-  if (is_mat(summary_format) && is_mat(runs_format)) summary_format = runs_format;
+  const SweepFormats formats = CheckSweepFormats(out, args.format);
   SweepOutcome outcome =
-      RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, runs_format);
+      RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, formats.runs);
   PrintSweepAggregate(outcome, os);
-  WriteSweepSummary(outcome, out, summary_format);
+  WriteSweepSummary(outcome, out, formats.summary);
   os << "wrote " << out << "\n";
   if (outcome.interrupted) {
     std::cerr << "sweep interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()

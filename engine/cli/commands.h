@@ -35,11 +35,6 @@ void GivePluginConsent(LoadOptions& load, bool allow);
 // subsystems): what an output must never replace.
 std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load);
 
-// What a log file says of the diagram (engine/logs/log_formats.h): its
-// file, name, text (at most kMaxLoggedYamlBytes of it) and channel labels.
-inline constexpr size_t kMaxLoggedYamlBytes = size_t{16} << 20;
-LogMetadata MetadataOf(const LoadedDiagram& loaded);
-
 int RunCommand(RunArgs args, const BlockRegistry& registry);
 int CheckCommand(const std::string& diagram, const LoadOptions& load, const BlockRegistry& registry);
 

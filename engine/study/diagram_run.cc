@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "blockflow/engine/context.h"
+#include "blockflow/engine/files.h"
 #include "blockflow/engine/signal_ref.h"
 #include "blockflow/engine/simulator.h"
 
@@ -35,6 +36,15 @@ PortRef FindPort(const Diagram& d, const SignalRef& ref) {
 }
 
 }  // namespace
+
+LogMetadata MetadataOf(const LoadedDiagram& loaded, const std::string* yaml) {
+  LogMetadata meta;
+  meta.diagram_file = loaded.file;
+  meta.diagram_name = loaded.name;
+  meta.diagram_yaml = yaml ? yaml->substr(0, kMaxLoggedYamlBytes) : ReadRegularFile(loaded.file, kMaxLoggedYamlBytes).text;
+  meta.column_labels = loaded.column_labels;
+  return meta;
+}
 
 DiagramRun::DiagramRun(const std::string& path, const BlockRegistry& registry, const LoadOptions& options) {
   loaded_ = LoadDiagram(path, registry, options);

@@ -18,10 +18,18 @@
 #include "blockflow/engine/context.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/logs/log_formats.h"
 #include "blockflow/engine/registry.h"
 #include "blockflow/engine/signal_ref.h"
 
 namespace blockflow {
+
+// What a log file says of the diagram (engine/logs/log_formats.h): its
+// file, name, text (at most kMaxLoggedYamlBytes of it, the file as it was
+// read: overlays and --set are not in it; `yaml` in its place when given,
+// the text a diagram was loaded from) and its channel labels.
+inline constexpr size_t kMaxLoggedYamlBytes = size_t{16} << 20;
+LogMetadata MetadataOf(const LoadedDiagram& loaded, const std::string* yaml = nullptr);
 
 class DiagramRun {
  public:

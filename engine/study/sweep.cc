@@ -653,6 +653,15 @@ ColumnTable SummaryTable(const SweepOutcome& outcome) {
 
 }  // namespace
 
+SweepFormats CheckSweepFormats(const std::string& out, const std::string& format) {
+  SweepFormats f;
+  f.summary = CheckLogFormat(out, "");
+  f.runs = CheckLogFormat(out, format.empty() ? f.summary : format);
+  const auto is_mat = [](const std::string& x) { return x == "mat73" || x == "mat5"; };
+  if (is_mat(f.summary) && is_mat(f.runs)) f.summary = f.runs;
+  return f;
+}
+
 void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, const std::string& format) {
   if (format != "csv") return WriteColumnTable(SummaryTable(outcome), path, format);
   std::ostringstream out;

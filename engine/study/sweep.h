@@ -126,6 +126,14 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
 // per column, NaN for a failed run's metrics, and the status of each run.
 // Written whole (engine/files.h); throws WriteError.
 void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, const std::string& format = "csv");
+// The formats of a sweep's summary `out` (by its extension) and of its
+// saved runs (`format`, else the summary's), as CheckLogFormat gives them:
+// an InputError for one this build cannot write, before any run. A .mat
+// summary takes the MAT version `format` names (mat5 for scipy).
+struct SweepFormats {
+  std::string summary, runs;
+};
+SweepFormats CheckSweepFormats(const std::string& out, const std::string& format);
 // Mean, std (two passes), min, max and the worst run of each metric.
 void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os);
 

@@ -79,15 +79,17 @@ class SweepResult:
             len(self), int(_np.sum(~self.ok)), len(self.parameters), len(self.metrics))
 
 
-def sweep(spec, threads=0, runs=None, out=None, save_runs=None, progress=False, allow_plugins=False):
+def sweep(spec, threads=0, runs=None, out=None, save_runs=None, format="", progress=False, allow_plugins=False):
     """Runs a sweep, as `blockflow sweep SPEC`: `spec` is a sweep file or a
     dict of the same keys (its `diagram:` relative to the working
     directory). threads: 0 for every core; runs: "A:B"; out: the summary
-    CSV to write; save_runs: a directory for each run's log. Raises
+    to write (.csv, .mat or .h5); save_runs: a directory for each run's log,
+    in `format` (csv, mat, mat5, h5; default the summary's). Raises
     DiagramError for a bad spec; KeyboardInterrupt (with .result) on Ctrl-C."""
     path, text = _spec_args(spec, "sweep")
     try:
-        raw = _core._sweep(path, text, threads, runs, _path(out), _path(save_runs), progress, allow_plugins)
+        raw = _core._sweep(path, text, threads, runs, _path(out), _path(save_runs), format, progress,
+                           allow_plugins)
     except KeyboardInterrupt as e:
         if hasattr(e, "result"):
             e.result = SweepResult(e.result)

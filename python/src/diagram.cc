@@ -22,6 +22,8 @@
 #include "blockflow/engine/files.h"
 #include "blockflow/engine/interrupt.h"
 #include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/logs/log_formats.h"
+#include "blockflow/engine/study/diagram_run.h"
 #include "blockflow/engine/signal_ref.h"
 #include "blockflow/engine/simulator.h"
 #include "blockflow/engine/tools/graph.h"
@@ -57,6 +59,7 @@ struct Result {
   std::string stop_reason = "t_end";  // or "failed", "interrupted"
   std::string failure;
   double wall_s = 0.0;
+  LogMetadata meta;  // what a saved file says of the diagram
 
   // The first column of a name and how many: "plant.angles" is its port's
   // columns, "plant.angles[1]" one; width -1 for one column read as (n,).
@@ -146,7 +149,7 @@ class Diagram {
   const DiagramSource& source() const { return source_; }
 
   py::object Run(std::optional<double> t_end, std::optional<std::string> solver,
-                 py::object options, std::optional<std::string> out) {
+                 py::object options, std::optional<std::string> out, std::string format) {
     // Overrides as the command line gives them: --t-end, --set solver.NAME=...
     DiagramSource again = source_;
     if (t_end) again.load.t_end = t_end;
@@ -161,17 +164,19 @@ class Diagram {
     r.diagram = loaded->name;
     r.t_end = loaded->options.t_end;
     r.solver = FindSolverOption("type")->get(loaded->options.solver);
+    r.meta = MetadataOf(*loaded, source_.text.empty() ? nullptr : &source_.text);
     std::optional<SimulationError> failed;
     {
       EngineScope scope;  // releases the GIL; Ctrl-C stops the run
       Simulator sim(*loaded->diagram, loaded->options);
-      std::unique_ptr<CsvSink> file;
+      // The file as `blockflow run --out` writes it, in its format
+      // (engine/logs/log_formats.h), while the run goes.
+      std::unique_ptr<LogSink> file;
       std::unique_ptr<TeeSink> tee;
       LogSink* sink = &r.sink;
       if (out) {
         PrepareOutput(*out, *loaded);
-        file = std::make_unique<CsvSink>(*out);
-        file->SetLabels(loaded->column_labels);
+        file = MakeLogSink(*out, CheckLogFormat(*out, format), r.meta);
         tee = std::make_unique<TeeSink>(r.sink, *file);
         sink = tee.get();
       }
@@ -288,6 +293,17 @@ void BindDiagram(py::module_& m) {
                              "'t_end', 'failed' or 'interrupted'")
       .def_property_readonly("failure", [](const Result& r) { return r.failure; },
                              "why the run stopped early ('' when it reached t_end)")
+      .def(
+          "save",
+          [](const Result& r, py::object path, const std::string& format) {
+            const std::string file = Path(path, "path");
+            const std::string resolved = CheckLogFormat(file, format);
+            py::gil_scoped_release release;
+            WriteLogFile(r.sink, file, resolved, r.meta);
+          },
+          py::arg("path"), py::arg("format") = "",
+          "writes the log as `blockflow run --out` would have: .csv, .mat (v7.3; format='mat5' for v5) "
+          "or .h5, a failed run's rows with its failure")
       .def_property_readonly("diagram", [](const Result& r) { return r.diagram; })
       .def_property_readonly("solver", [](const Result& r) { return r.solver; })
       .def_property_readonly("t_end", [](const Result& r) { return r.t_end; })
@@ -299,7 +315,10 @@ void BindDiagram(py::module_& m) {
 
   py::class_<Diagram>(m, "Diagram", "A loaded, checked diagram (docs/python.md)")
       .def("run", &Diagram::Run, py::kw_only(), py::arg("t_end") = py::none(),
-           py::arg("solver") = py::none(), py::arg("options") = py::none(), py::arg("out") = py::none())
+           py::arg("solver") = py::none(), py::arg("options") = py::none(), py::arg("out") = py::none(),
+           py::arg("format") = "",
+           "runs to t_end as `blockflow run --t-end T --set solver.type=S`; out= writes the log as --out "
+           "does (.csv, .mat, .h5; format= as --format)")
       .def_property_readonly("name", [](const Diagram& d) { return d.loaded().name; })
       .def_property_readonly("description", [](const Diagram& d) { return d.loaded().description; })
       .def_property_readonly("file", [](const Diagram& d) { return d.loaded().file; })

@@ -127,8 +127,8 @@ Spec LoadSpec(py::object path, std::optional<std::string> text, Spec (*from_file
 }
 
 py::object Sweep(py::object path, std::optional<std::string> text, int threads, std::optional<std::string> runs,
-                 std::optional<std::string> out, std::optional<std::string> save_runs, bool progress,
-                 bool allow_plugins) {
+                 std::optional<std::string> out, std::optional<std::string> save_runs, const std::string& format,
+                 bool progress, bool allow_plugins) {
   const SweepSpec spec = LoadSpec<SweepSpec>(path, text, &LoadSweepSpec, &LoadSweepSpecFromString, allow_plugins);
   size_t begin = 0, end = spec.runs;
   if (runs) std::tie(begin, end) = ParseRunRange(*runs, spec.runs);
@@ -138,11 +138,14 @@ py::object Sweep(py::object path, std::optional<std::string> text, int threads, 
     const std::filesystem::path summary(*out);
     save_runs = (summary.parent_path() / summary.stem()).string() + ".runs";
   }
+  // As `blockflow sweep --out OUT --format F`: the summary's format by its
+  // extension, the saved runs' by F; checked before the runs.
+  const SweepFormats formats = CheckSweepFormats(out.value_or("summary.csv"), format);
   SweepOutcome outcome;
   {
     EngineScope scope;
-    outcome = RunSweep(spec, Registry(), threads, begin, end, progress, save_runs.value_or(""));
-    if (out) WriteSweepSummary(outcome, *out);
+    outcome = RunSweep(spec, Registry(), threads, begin, end, progress, save_runs.value_or(""), formats.runs);
+    if (out) WriteSweepSummary(outcome, *out, formats.summary);
   }
   py::dict d = SweepDict(outcome);
   if (outcome.interrupted) RaiseInterrupted("sweep interrupted by " + SignalName(outcome.interrupted), d);
@@ -170,7 +173,7 @@ py::object Tune(py::object path, std::optional<std::string> text, int threads, b
 
 void BindStudies(py::module_& m) {
   m.def("_sweep", &Sweep, py::arg("path"), py::arg("text"), py::arg("threads"), py::arg("runs"), py::arg("out"),
-        py::arg("save_runs"), py::arg("progress"), py::arg("allow_plugins"));
+        py::arg("save_runs"), py::arg("format"), py::arg("progress"), py::arg("allow_plugins"));
   m.def("_tune", &Tune, py::arg("path"), py::arg("text"), py::arg("threads"), py::arg("progress"),
         py::arg("out_dir"), py::arg("allow_plugins"));
 }
