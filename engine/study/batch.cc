@@ -129,14 +129,22 @@ std::vector<RunOutcome> BatchRunner::Run(size_t begin, size_t end, const Setup& 
     // The calling thread reports; the workers compute.
     pool.emplace_back(work);
     std::unique_lock<std::mutex> lock(mutex);
-    while (done.load() < total && working.load() > 0) {
-      finished.wait_for(lock, std::chrono::duration<double>(options_.progress_interval));
+    size_t reported = SIZE_MAX;  // the count of the last report
+    auto report = [&] {
       BatchProgress p{done.load(), total,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+      reported = p.done;
       lock.unlock();
       progress(p);
       lock.lock();
+    };
+    while (done.load() < total && working.load() > 0) {
+      finished.wait_for(lock, std::chrono::duration<double>(options_.progress_interval));
+      report();
     }
+    // The end is reported too when the workers stopped (an interrupt)
+    // before this thread first looked, or after its last report.
+    if (reported != done.load()) report();
   } else {
     work();
   }
