@@ -62,6 +62,11 @@ class SweepResult:
         masked = _np.where(self.ok, column, _np.inf if minimize else -_np.inf)
         return int(_np.argmin(masked) if minimize else _np.argmax(masked))
 
+    def best_parameters(self, metric, minimize=True):
+        """The parameters of that run, {name: value}."""
+        row = self.best(metric, minimize)
+        return dict(zip(self.parameters, self.values[row]))
+
     def to_pandas(self):
         """One row per run: run, seed, the parameters, the metrics, ok, failure."""
         import pandas

@@ -70,6 +70,8 @@ def test_a_dict_is_the_file_it_would_be():
     assert r["peak"][3] == np.max(run["plant.angles[0]"])
     best = r.best("itae")
     assert r["itae"][best] == np.min(r["itae"])
+    assert r.best_parameters("itae") == {"ctrl.k": r["ctrl.k"][best], "observer.omega_o": r["observer.omega_o"][best]}
+    assert r["peak"][r.best("peak", minimize=False)] == np.max(r["peak"])
     frame = pytest.importorskip("pandas") and r.to_pandas()
     assert list(frame["itae"]) == list(r["itae"])
 
