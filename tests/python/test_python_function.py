@@ -106,3 +106,22 @@ def test_studies_with_threads_call_it_safely(tmp_path):
     assert np.array_equal(one["x_end"], two["x_end"])
     # x(T) = k * 1.5 * integral of the held sine: proportional to k.
     assert np.allclose(one["x_end"] / one["scale.k"], one["x_end"][0], rtol=1e-12)
+
+
+def test_it_is_a_sampled_block_like_any_other():
+    # 2 u at 1 ms in Python is gain + zoh in C++: the same run, bit for bit.
+    def diagram(law):
+        b = blockflow.Builder("same", t_end=1, solver="ode4")
+        b.add("w", "sine", frequency=3)
+        b.add("x", "integrator")
+        if law:
+            b.add("law", "python_function", function=lambda t, u: 2 * u[0], sample_time=1e-3)
+            b.connect("w.y", "law.u").connect("law.y", "x.u")
+        else:
+            b.add("k", "gain", k=2)
+            b.add("hold", "zoh", sample_time=1e-3)
+            b.connect("w.y", "k.u").connect("k.y", "hold.u").connect("hold.y", "x.u")
+        b.log("x.y")
+        return b.build().run()
+    assert np.array_equal(diagram(True)["x.y"], diagram(False)["x.y"])
+    assert np.array_equal(diagram(True).t, diagram(False).t)
