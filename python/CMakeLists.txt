@@ -36,6 +36,7 @@ endforeach()
 file(GLOB BLOCKFLOW_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 pybind11_add_module(blockflow_python ${BLOCKFLOW_BINDING_SOURCES})
 target_link_libraries(blockflow_python PRIVATE blockflow_engine yaml-cpp)
+target_compile_definitions(blockflow_python PRIVATE BLOCKFLOW_VERSION="${PROJECT_VERSION}")
 set_target_properties(blockflow_python PROPERTIES
   OUTPUT_NAME _blockflow
   LIBRARY_OUTPUT_DIRECTORY ${BLOCKFLOW_PYTHON_PACKAGE_DIR})

@@ -13,6 +13,7 @@ import os as _os
 
 from ._errors import DiagramError, Problem, SimulationError, WriteError
 from . import _blockflow as _core
+from ._blockflow import __version__
 from ._blockflow import (Diagram, Result, blocks, register_function, registered_functions, solvers,
                          unregister_function)
 from ._builder import Builder

@@ -347,7 +347,11 @@ void BindDiagram(py::module_& m) {
                              },
                              "whether set=, params=, t_end= or log= changed it from its file")
       .def("graph", &Graph, py::arg("out"), "writes the picture: .svg or .png (through Graphviz) or .dot")
-      .def("dot", [](const Diagram& d) { return DiagramDot(d.loaded()); }, "the picture's DOT text");
+      .def("dot", [](const Diagram& d) { return DiagramDot(d.loaded()); }, "the picture's DOT text")
+      .def("__repr__", [](const Diagram& d) {
+        return "<blockflow.Diagram " + d.loaded().name + " (" + d.loaded().file + "): " +
+               std::to_string(d.loaded().diagram->num_blocks()) + " blocks>";
+      });
 
   m.def(
       "_load",

@@ -184,6 +184,7 @@ std::vector<std::string> Paths(py::handle paths, const std::string& what) {
 PYBIND11_MODULE(_blockflow, m) {
   namespace bp = blockflow::python;
   m.doc() = "The blockflow engine (docs/python.md); use the package blockflow.";
+  m.attr("__version__") = BLOCKFLOW_VERSION;
   bp::RegisterErrorTranslators();
   bp::BindDiagram(m);
   bp::BindStudies(m);

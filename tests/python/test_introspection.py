@@ -56,3 +56,10 @@ def test_graph_writes_the_programs_picture(tmp_path):
     (tmp_path / "a_file").write_text("")
     with pytest.raises(blockflow.WriteError):
         d.graph(str(tmp_path / "a_file" / "fig3.dot"))
+
+
+def test_the_version_is_the_projects():
+    with open("CMakeLists.txt", encoding="utf-8") as f:
+        declared = next(line for line in f if line.startswith("project(blockflow VERSION"))
+    assert blockflow.__version__ == declared.split()[2]
+    assert repr(blockflow.load(FIG3)).startswith("<blockflow.Diagram fig3_smc_leso")
