@@ -89,3 +89,20 @@ def test_hostile_text_stays_text():
         bad.build()
     with pytest.raises(TypeError, match="cannot write"):
         blockflow.Builder().add("c", "constant", value=object()).to_yaml()
+
+
+def test_matrices_from_numpy_build_a_state_space_plant():
+    # x'' = -omega^2 x from x(0) = 1: x(t) = cos(omega t), x'(t) = -omega sin(omega t).
+    omega = 3.0
+    b = blockflow.Builder("oscillator", t_end=2, log_dt=0.05,
+                          solver={"type": "cvode", "rtol": 1e-11, "atol": 1e-12})
+    b.add("zero", "constant", value=0)
+    b.add("plant", "state_space", A=np.array([[0.0, 1.0], [-omega ** 2, 0.0]]), B=np.array([[0.0], [1.0]]),
+          C=np.eye(2), initial=np.array([1.0, 0.0]))
+    b.connect("zero.y", "plant.u")
+    b.log("plant.y")
+    r = b.build().run()
+    assert r["plant.y"].shape == (41, 2)
+    assert np.max(np.abs(r["plant.y"][:, 0] - np.cos(omega * r.t))) < 1e-8
+    assert np.max(np.abs(r["plant.y"][:, 1] + omega * np.sin(omega * r.t))) < 1e-7
+    assert "A: [[0, 1], [-9, 0]]" in b.to_yaml()
