@@ -164,6 +164,15 @@ bool SameFile(const std::string& a, const std::string& b) {
   return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+void PrepareOutputFile(const std::string& output, const std::vector<std::string>& inputs) {
+  if (output == "-") return;
+  RefuseToOverwriteInput(output, inputs);
+  std::error_code ec;
+  const std::filesystem::path path(output);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec) throw WriteError(output, "cannot create its directory: " + ec.message());
+}
+
 void RefuseToOverwriteInput(const std::string& output, const std::vector<std::string>& inputs) {
   for (const std::string& input : inputs)
     if (SameFile(output, input))

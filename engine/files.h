@@ -72,6 +72,10 @@ bool SameFile(const std::string& a, const std::string& b);
 // device and inode), so that `--out diagram.yaml` never replaces a diagram
 // with its log.
 void RefuseToOverwriteInput(const std::string& output, const std::vector<std::string>& inputs);
+// What a command does before it writes `output` ("-": standard output,
+// nothing to do): RefuseToOverwriteInput, then makes its directory.
+// Throws WriteError.
+void PrepareOutputFile(const std::string& output, const std::vector<std::string>& inputs);
 
 // True when `path`, with every symbolic link of it that exists resolved, is
 // `dir` or lies under it.

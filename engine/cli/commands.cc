@@ -37,27 +37,11 @@ void GivePluginConsent(LoadOptions& load, bool allow) {
   };
 }
 
-std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load) {
-  std::vector<std::string> inputs = {loaded.file};
-  inputs.insert(inputs.end(), load.overlay_files.begin(), load.overlay_files.end());
-  for (const SubsystemInstance& s : loaded.subsystems) inputs.push_back(s.file);
-  return inputs;
-}
-
 namespace {
 
 // The loader's warnings (direct rate crossings), with their places.
 void PrintWarnings(const LoadedDiagram& loaded) {
   for (const Diagnostic& w : loaded.warnings) std::cerr << FormatDiagnostic(w) << "\n";
-}
-
-// Refuses to replace an input and makes the output's directory.
-void PrepareOutput(const std::string& out, const std::vector<std::string>& inputs) {
-  if (out == "-") return;
-  RefuseToOverwriteInput(out, inputs);
-  std::error_code ec;
-  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
-  if (ec) throw WriteError(out, "cannot create its directory: " + ec.message());
 }
 
 // A JSON string's body: quotes, backslashes and control characters escaped
@@ -122,11 +106,11 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
                      "--stats json writes to standard output, which --out - takes for the log; "
                      "write the log to a file");
   const std::vector<std::string> inputs = InputsOf(loaded, args.load);
-  PrepareOutput(out, inputs);
+  PrepareOutputFile(out, inputs);
   const std::string format = CheckLogFormat(out, args.format);  // refused before the run
   if (!args.events.empty()) {
     if (args.events == out) throw WriteError(args.events, "is the log's file too; name another");
-    PrepareOutput(args.events, inputs);
+    PrepareOutputFile(args.events, inputs);
   }
   // The simulator (and its solver's memory) first: a failure there leaves
   // an existing log as it was.

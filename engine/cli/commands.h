@@ -31,9 +31,6 @@ struct RunArgs {
 // before it is loaded.
 void GivePluginConsent(LoadOptions& load, bool allow);
 
-// The files a loaded diagram was read from (the diagram, its overlays, its
-// subsystems): what an output must never replace.
-std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load);
 
 int RunCommand(RunArgs args, const BlockRegistry& registry);
 int CheckCommand(const std::string& diagram, const LoadOptions& load, const BlockRegistry& registry);

@@ -46,6 +46,13 @@ LogMetadata MetadataOf(const LoadedDiagram& loaded, const std::string* yaml) {
   return meta;
 }
 
+std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load) {
+  std::vector<std::string> inputs = {loaded.file};
+  inputs.insert(inputs.end(), load.overlay_files.begin(), load.overlay_files.end());
+  for (const SubsystemInstance& s : loaded.subsystems) inputs.push_back(s.file);
+  return inputs;
+}
+
 DiagramRun::DiagramRun(const std::string& path, const BlockRegistry& registry, const LoadOptions& options) {
   loaded_ = LoadDiagram(path, registry, options);
   log_ = loaded_.log_signals;

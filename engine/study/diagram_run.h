@@ -31,6 +31,10 @@ namespace blockflow {
 inline constexpr size_t kMaxLoggedYamlBytes = size_t{16} << 20;
 LogMetadata MetadataOf(const LoadedDiagram& loaded, const std::string* yaml = nullptr);
 
+// The files a loaded diagram was read from (the diagram, its overlays, its
+// subsystems): what an output must never replace (PrepareOutputFile).
+std::vector<std::string> InputsOf(const LoadedDiagram& loaded, const LoadOptions& load);
+
 class DiagramRun {
  public:
   // Loads `path` with the types of `registry` (only needed while it

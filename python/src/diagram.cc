@@ -60,6 +60,7 @@ struct Result {
   std::string failure;
   double wall_s = 0.0;
   LogMetadata meta;  // what a saved file says of the diagram
+  std::vector<std::string> inputs;  // what a saved file must never replace (InputsOf)
 
   // The first column of a name and how many: "plant.angles" is its port's
   // columns, "plant.angles[1]" one; width -1 for one column read as (n,).
@@ -165,6 +166,7 @@ class Diagram {
     r.t_end = loaded->options.t_end;
     r.solver = FindSolverOption("type")->get(loaded->options.solver);
     r.meta = MetadataOf(*loaded, source_.text.empty() ? nullptr : &source_.text);
+    r.inputs = InputsOf(*loaded, again.load);
     std::optional<SimulationError> failed;
     {
       EngineScope scope;  // releases the GIL; Ctrl-C stops the run
@@ -175,7 +177,7 @@ class Diagram {
       std::unique_ptr<TeeSink> tee;
       LogSink* sink = &r.sink;
       if (out) {
-        PrepareOutput(*out, *loaded);
+        PrepareOutputFile(*out, r.inputs);
         file = MakeLogSink(*out, CheckLogFormat(*out, format), r.meta);
         tee = std::make_unique<TeeSink>(r.sink, *file);
         sink = tee.get();
@@ -210,17 +212,6 @@ class Diagram {
   }
 
  private:
-  // Refuses to replace an input of the diagram; makes the output's directory.
-  static void PrepareOutput(const std::string& out, const LoadedDiagram& loaded) {
-    std::vector<std::string> inputs = {loaded.file};
-    for (const SubsystemInstance& s : loaded.subsystems) inputs.push_back(s.file);
-    RefuseToOverwriteInput(out, inputs);
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
-    if (ec) throw WriteError(out, "cannot create its directory: " + ec.message());
-  }
-
   DiagramSource source_;
   std::shared_ptr<LoadedDiagram> loaded_;
 };
@@ -298,6 +289,7 @@ void BindDiagram(py::module_& m) {
           [](const Result& r, py::object path, const std::string& format) {
             const std::string file = Path(path, "path");
             const std::string resolved = CheckLogFormat(file, format);
+            PrepareOutputFile(file, r.inputs);
             py::gil_scoped_release release;
             WriteLogFile(r.sink, file, resolved, r.meta);
           },

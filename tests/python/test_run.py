@@ -146,8 +146,20 @@ def test_out_writes_the_csv_the_command_line_writes(tmp_path):
     run_cli("run", FIG3, "--t-end", "2", "--out", str(theirs), "--stats", "none")
     blockflow.load(FIG3, t_end=2).run(out=str(mine))
     assert mine.read_bytes() == theirs.read_bytes()
+    # An input is never replaced: the diagram, an overlay, by run(out=) or save().
+    overlay = "examples/ladrc_ctrl.params.yaml"
+    with open(overlay, "rb") as f:
+        before = f.read()
     with pytest.raises(blockflow.WriteError):
-        blockflow.load(FIG3, t_end=0.1).run(out=os.path.abspath(FIG3))  # an input is never replaced
+        blockflow.load(FIG3, t_end=0.1).run(out=os.path.abspath(FIG3))
+    with pytest.raises(blockflow.WriteError):
+        blockflow.load(FIG3, t_end=0.1, params=[overlay]).run(out=overlay)
+    r = blockflow.load(FIG3, t_end=0.1, params=[overlay]).run()
+    for path in (FIG3, overlay):
+        with pytest.raises(blockflow.WriteError, match="input"):
+            r.save(path, format="csv")
+    with open(overlay, "rb") as f:
+        assert f.read() == before
 
 
 def test_the_gil_is_released_while_the_engine_runs():
