@@ -17,10 +17,11 @@ from ._blockflow import __version__
 from ._blockflow import (Diagram, Result, blocks, register_function, registered_functions, solvers,
                          unregister_function)
 from ._builder import Builder
-from ._studies import SweepResult, TuneResult, sweep, tune
+from ._studies import SweepResult, TestReport, TuneResult, run_tests, sweep, tune
 
 __all__ = [
-    "load", "Diagram", "Result", "Builder", "sweep", "tune", "SweepResult", "TuneResult", "blocks",
+    "load", "Diagram", "Result", "Builder", "sweep", "tune", "SweepResult", "TuneResult", "run_tests",
+    "TestReport", "blocks",
     "solvers", "register_function", "unregister_function", "registered_functions", "DiagramError",
     "SimulationError", "WriteError", "Problem",
 ]

@@ -143,3 +143,46 @@ def tune(spec, threads=0, progress=False, out_dir=None, allow_plugins=False):
             e.result = TuneResult(e.result)
         raise
     return TuneResult(raw)
+
+
+class TestReport:
+    """What `blockflow test` reports: `results` (one dict per test file:
+    file, name, passed, failure, input_error, expectations with kind,
+    signal, passed, measured, bound and their place), `text` (what the
+    command prints), `exit_code` (0 passed, 1 failed, 2 bad input) and
+    `passed`."""
+
+    def __init__(self, raw):
+        self.results = list(raw["results"])
+        self.files = raw["files"]
+        self.exit_code = raw["exit_code"]
+        self.text = raw["text"]
+        self.errors = raw["errors"]
+        self.interrupted = raw["interrupted"]
+
+    @property
+    def passed(self):
+        return self.exit_code == 0
+
+    def __bool__(self):
+        return self.passed
+
+    def __repr__(self):
+        return "<blockflow.TestReport %d files, exit code %d>" % (self.files, self.exit_code)
+
+
+def run_tests(*paths, allow_plugins=False, check=False):
+    """Runs diagram test files (*.test.yaml; a directory: every one below
+    it), as `blockflow test PATHS` does. With check=True, a failure raises
+    AssertionError holding the command's report, for a pytest case:
+
+        def test_diagrams():
+            blockflow.run_tests("diagrams/tests", check=True)
+    """
+    if len(paths) == 1 and isinstance(paths[0], (list, tuple)):
+        paths = tuple(paths[0])
+    report = TestReport(_core._run_tests([_os.fspath(p) for p in paths], allow_plugins))
+    if check and not report.passed:
+        raise AssertionError("diagram tests failed (exit code %d):\n%s%s"
+                             % (report.exit_code, report.text, report.errors))
+    return report

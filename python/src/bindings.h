@@ -45,5 +45,6 @@ std::string Path(py::handle path, const std::string& what);
 void BindDiagram(py::module_& m);   // diagram.cc: load, Diagram, Result
 void BindStudies(py::module_& m);   // studies.cc: sweep, tune
 void BindBlocks(py::module_& m);    // blocks.cc: blocks(), yaml, python_function names
+void BindDiagramTests(py::module_& m);  // diagram_tests.cc: run_tests
 
 }  // namespace blockflow::python

@@ -189,4 +189,5 @@ PYBIND11_MODULE(_blockflow, m) {
   bp::BindDiagram(m);
   bp::BindStudies(m);
   bp::BindBlocks(m);
+  bp::BindDiagramTests(m);
 }
