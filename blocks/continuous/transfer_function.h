@@ -15,7 +15,11 @@
 //
 // so x_0 is the output of 1/den(s) and the initial state is zero. y feeds
 // through from u only when deg num = deg den (leading zeros of num do not
-// count). num and den are parameters in the context, as written.
+// count). num and den are parameters in the context, as written; the
+// coefficients above (b_0, b_k - b_0 a_k, a_k) are computed from them once
+// per run, when the run sets its initial state, into the context's
+// abstract state, so that an evaluation divides nothing (docs/semantics.md,
+// "Initial outputs": parameters hold their values for the whole of a run).
 #pragma once
 
 #include <vector>
@@ -37,6 +41,9 @@ class TransferFunction final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  std::unique_ptr<AbstractState> AllocateAbstractState() const override;
+  void SetInitialState(const BlockContext& c, double* x0, double* xd0,
+                       AbstractState* abstract) const override;
 
  private:
   // b_k (k = 0..n): the numerator over den[0], padded in front to n + 1 terms.

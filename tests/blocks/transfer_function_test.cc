@@ -7,7 +7,10 @@
 #include <complex>
 
 #include "block_test_util.h"
+#include "blockflow/blocks/register.h"
 #include "blockflow/engine/block_harness.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {
@@ -137,6 +140,33 @@ TEST(TransferFunctionTest, EveryChannelHasItsOwnStates) {
   // Channel 0 is at rest; channel 1: x' = [x1, u - 2 x0 - 3 x1].
   EXPECT_EQ(h.Derivatives(), (std::vector<double>{0.0, 0.0, 0.5, 2.0 - 2.0 - 1.5}));
   EXPECT_EQ(h.Output("y"), (std::vector<double>{0.0, 1.0}));
+}
+
+// The coefficients are derived from num and den when a run starts: a den
+// set into the context between two runs of one simulator gives the second
+// run the new lag, 1 - exp(-t / tau) at t = 1 for tau = 0.5, then tau = 2.
+TEST(TransferFunctionTest, ANewDenBetweenRunsIsTheNextRunsLag) {
+  const LoadedDiagram d = LoadDiagramFromString(
+      "file_format: 1\n"
+      "t_end: 1\n"
+      "solver: {type: cvode, rtol: 1e-10, atol: 1e-12}\n"
+      "blocks:\n"
+      "  one: {type: constant, value: 1}\n"
+      "  lag: {type: transfer_function, num: [1], den: [0.5, 1]}\n"
+      "connections: [one.y -> lag.u]\n"
+      "log: [lag.y]\n",
+      "lag.yaml", BuiltinBlockRegistry());
+  Simulator sim(*d.diagram, d.options);
+  const int lag = d.diagram->FindBlock("lag");
+  const int den = d.diagram->block(lag).FindParameter("den");
+  for (double tau : {0.5, 2.0}) {
+    const std::vector<double> value = {tau, 1.0};
+    sim.context().SetParameter(lag, den, value);
+    MemorySink sink;
+    sim.SetLog(d.log_signals, &sink);
+    sim.Run();
+    EXPECT_NEAR(sink.value(sink.num_rows() - 1, 0), 1.0 - std::exp(-1.0 / tau), 1e-8) << tau;
+  }
 }
 
 TEST(TransferFunctionTest, TransferFunctionRejectsImproperOrZeroLeadingDenominator) {
