@@ -88,28 +88,35 @@ std::string NumberText(double v) {
   return text;
 }
 
-YAML::Node ToNode(py::handle value, const std::string& what) {
+// Deeper than a diagram, a study or a value ever nests: a list that holds
+// itself would otherwise recurse until the stack ran out.
+constexpr int kMaxDepth = 64;
+
+YAML::Node ToNode(py::handle value, const std::string& what, int depth = 0) {
+  if (depth > kMaxDepth)
+    throw py::value_error(what + ": nested more than " + std::to_string(kMaxDepth) +
+                          " levels deep (a list or dict that holds itself?)");
   if (value.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (py::isinstance<py::bool_>(value)) return YAML::Node(value.cast<bool>() ? "true" : "false");
   if (py::isinstance<py::int_>(value)) return YAML::Node(py::str(value).cast<std::string>());
   if (py::isinstance<py::float_>(value)) return YAML::Node(NumberText(value.cast<double>()));
   if (py::isinstance<py::str>(value)) return YAML::Node(value.cast<std::string>());
-  if (py::isinstance<py::array>(value)) return ToNode(value.attr("tolist")(), what);
+  if (py::isinstance<py::array>(value)) return ToNode(value.attr("tolist")(), what, depth + 1);
   // NumPy scalars (numpy.float64 is a float already; numpy.int64 is not an int).
-  if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) return ToNode(value.attr("item")(), what);
+  if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) return ToNode(value.attr("item")(), what, depth + 1);
   if (py::isinstance<py::dict>(value)) {
     YAML::Node map(YAML::NodeType::Map);
     for (auto [k, v] : value.cast<py::dict>()) {
       if (!py::isinstance<py::str>(k))
         throw py::type_error(what + ": a key is " + py::repr(k).cast<std::string>() + ", not a str");
       const std::string key = k.cast<std::string>();
-      map[key] = ToNode(v, what + "." + key);
+      map[key] = ToNode(v, what + "." + key, depth + 1);
     }
     return map;
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     YAML::Node seq(YAML::NodeType::Sequence);
-    for (py::handle item : value) seq.push_back(ToNode(item, what));
+    for (py::handle item : value) seq.push_back(ToNode(item, what, depth + 1));
     return seq;
   }
   throw py::type_error(what + ": cannot write a " +

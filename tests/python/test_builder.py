@@ -89,6 +89,13 @@ def test_hostile_text_stays_text():
         bad.build()
     with pytest.raises(TypeError, match="cannot write"):
         blockflow.Builder().add("c", "constant", value=object()).to_yaml()
+    # A list that holds itself is refused, not followed until the stack ends.
+    loop = [1.0]
+    loop.append(loop)
+    with pytest.raises(ValueError, match="levels deep"):
+        blockflow.Builder().add("c", "constant", value=loop).to_yaml()
+    with pytest.raises(ValueError, match="levels deep"):
+        blockflow.sweep({"diagram": "diagrams/fig3_smc_leso.yaml", "grid": {"ctrl.k": loop}})
 
 
 def test_matrices_from_numpy_build_a_state_space_plant():
