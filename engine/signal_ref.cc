@@ -43,4 +43,13 @@ std::optional<SignalRef> ParseSignalRef(std::string_view text, std::string* why)
   return ref;
 }
 
+SignalRef ResolveAlias(const std::map<std::string, std::string>& aliases, SignalRef ref) {
+  auto it = aliases.find(ref.block + "." + ref.port);
+  if (it == aliases.end()) return ref;
+  const size_t dot = it->second.rfind('.');
+  ref.block = it->second.substr(0, dot);
+  ref.port = it->second.substr(dot + 1);
+  return ref;
+}
+
 }  // namespace blockflow

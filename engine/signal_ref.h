@@ -8,6 +8,7 @@
 // (no sign, no spaces), below 2^31.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,5 +27,10 @@ struct SignalRef {
 // Parses `text`; on failure returns nothing and, when `why` is given, says
 // what is wrong ("'x.y[abc]': the index must be a number >= 0").
 std::optional<SignalRef> ParseSignalRef(std::string_view text, std::string* why = nullptr);
+
+// A signal named through an alias, "INSTANCE.name" -> "block.port" (a
+// subsystem's exposed outputs, LoadedDiagram::exposed_outputs), as the
+// port it stands for, its index kept; any other name as it is.
+SignalRef ResolveAlias(const std::map<std::string, std::string>& aliases, SignalRef ref);
 
 }  // namespace blockflow

@@ -88,4 +88,43 @@ std::string HistoryTooWide(int buffer_size, int width) {
          std::to_string(static_cast<long long>(kMaxHistoryValues)) + " recorded values a delay may keep";
 }
 
+std::string HistorySeconds(double seconds) {
+  std::ostringstream os;
+  os.precision(6);
+  os << seconds << " s";
+  return os.str();
+}
+
+HistoryOptions HistoryOptionsOf(const BlockArgs& args) {
+  HistoryOptions o;
+  o.buffer_size = args.Int(kHistoryBufferSize.name);
+  o.record_step = args.Has(kHistoryRecordStep.name) ? args.Real(kHistoryRecordStep.name) : 0.0;
+  o.locate_crossings = ZeroCrossingLocated(args);
+  return o;
+}
+
+std::unique_ptr<AbstractState> HistoryBlock::AllocateAbstractState() const {
+  return std::make_unique<InputHistory>(buffer_size_, width_);
+}
+
+void HistoryBlock::SetInitialState(const BlockContext&, double*, double*, AbstractState* abstract) const {
+  static_cast<InputHistory*>(abstract)->Clear();
+}
+
+void HistoryBlock::DeclareHistory(const HistoryOptions& options, const std::string& span_name, double span,
+                                  bool within_span) {
+  CheckedParameter(kHistoryBufferSize, {static_cast<double>(buffer_size_)});
+  record_step_ = options.record_step > 0.0 ? options.record_step : span / 100.0;
+  CheckedParameter(kHistoryRecordStep, {record_step_});
+  if (std::string problem = HistoryTooWide(buffer_size_, width_); !problem.empty())
+    FailParameter(kHistoryBufferSize, ErrorKind::kOutOfRange, problem);
+  if (within_span && record_step_ > span)
+    FailParameter(kHistoryRecordStep, ErrorKind::kOutOfRange,
+                  HistorySeconds(record_step_) + " is above " + span_name + " = " + HistorySeconds(span) +
+                      ": t - " + span_name + " would lie past the newest record");
+  if (HistoryPointsNeeded(span, record_step_) > buffer_size_)
+    FailParameter(kHistoryBufferSize, ErrorKind::kOutOfRange,
+                  HistoryTooSmall(buffer_size_, span_name, span, record_step_));
+}
+
 }  // namespace blockflow

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "blockflow/engine/block.h"
+#include "blockflow/engine/descriptor.h"
 #include "blockflow/engine/param_spec.h"
 
 namespace blockflow {
@@ -71,5 +72,45 @@ std::string HistoryTooWide(int buffer_size, int width);
 // The message for a buffer too small: what to raise and to what.
 std::string HistoryTooSmall(int buffer_size, const std::string& delay_name, double delay,
                             double record_step);
+
+// "0.5 s", with 6 significant digits, for the delays' messages.
+std::string HistorySeconds(double seconds);
+
+// What the two delays are built with besides their delay.
+struct HistoryOptions {
+  int buffer_size = 1024;
+  double record_step = 0.0;  // 0: the delay (or max_delay) / 100
+  bool locate_crossings = true;
+};
+// From a diagram's buffer_size, record_step and zero_crossing.
+HistoryOptions HistoryOptionsOf(const BlockArgs& args);
+
+// A block that records its input into an InputHistory, one per context,
+// cleared when a run starts: what transport_delay and
+// variable_transport_delay share.
+class HistoryBlock : public Block {
+ public:
+  double record_step() const { return record_step_; }
+
+  std::unique_ptr<AbstractState> AllocateAbstractState() const override;
+  void SetInitialState(const BlockContext& c, double* x0, double* xd0,
+                       AbstractState* abstract) const override;
+
+ protected:
+  HistoryBlock(std::string name, std::string type, int width, const HistoryOptions& options)
+      : Block(std::move(name), std::move(type)), width_(width), buffer_size_(options.buffer_size) {}
+
+  // Checks buffer_size, sets record_step (options', or span / 100) and
+  // checks it, then that buffer_size points of the width fit
+  // (HistoryTooWide), that record_step <= span when `within_span`, and that
+  // the buffer spans `span` (HistoryTooSmall, naming `span_name`). Throws
+  // ParameterError.
+  void DeclareHistory(const HistoryOptions& options, const std::string& span_name, double span,
+                      bool within_span);
+
+  int width_;
+  int buffer_size_;
+  double record_step_ = 0.0;
+};
 
 }  // namespace blockflow

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "blockflow/blocks/continuous/input_history.h"
@@ -18,32 +17,14 @@ const ParamSpec kDelay{.name = "delay",
                        .constraint = Constraint::Positive(),
                        .doc = "the dead time; at least record_step"};
 
-std::string Seconds(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v << " s";
-  return os.str();
-}
-
 }  // namespace
 
 TransportDelay::TransportDelay(std::string name, double delay, std::vector<double> initial_output,
                                int width, Options options)
-    : Block(std::move(name), "transport_delay"), width_(width), buffer_size_(options.buffer_size) {
+    : HistoryBlock(std::move(name), "transport_delay", width, options) {
   delay_ = DeclareParameter(kDelay, delay);
   initial_output_ = DeclareParameter(kHistoryInitialOutput, std::move(initial_output), width);
-  CheckedParameter(kHistoryBufferSize, {static_cast<double>(buffer_size_)});
-  record_step_ = options.record_step > 0.0 ? options.record_step : delay / 100.0;
-  CheckedParameter(kHistoryRecordStep, {record_step_});
-  if (std::string problem = HistoryTooWide(buffer_size_, width); !problem.empty())
-    FailParameter(kHistoryBufferSize, ErrorKind::kOutOfRange, problem);
-  if (record_step_ > delay)
-    FailParameter(kHistoryRecordStep, ErrorKind::kOutOfRange,
-                  Seconds(record_step_) + " is above delay = " + Seconds(delay) +
-                      ": t - delay would lie past the newest record");
-  if (HistoryPointsNeeded(delay, record_step_) > buffer_size_)
-    FailParameter(kHistoryBufferSize, ErrorKind::kOutOfRange,
-                  HistoryTooSmall(buffer_size_, "delay", delay, record_step_));
+  DeclareHistory(options, "delay", delay, /* within_span = */ true);
   DeclareInputPort("u", width);
   DeclareOutputPort("y", width, /* feedthrough = */ {});
   DeclareSampleTime(SampleTime::Continuous());
@@ -69,21 +50,9 @@ BlockDescriptor TransportDelay::Describe() {
 }
 
 std::unique_ptr<Block> TransportDelay::Make(const BlockArgs& args) {
-  Options o;
-  o.buffer_size = args.Int(kHistoryBufferSize.name);
-  o.record_step = args.Has(kHistoryRecordStep.name) ? args.Real(kHistoryRecordStep.name) : 0.0;
-  o.locate_crossings = ZeroCrossingLocated(args);
   return std::make_unique<TransportDelay>(args.id(), args.Real(kDelay.name),
-                                          args.Channels(kHistoryInitialOutput.name), args.width(), o);
-}
-
-std::unique_ptr<AbstractState> TransportDelay::AllocateAbstractState() const {
-  return std::make_unique<InputHistory>(buffer_size_, width_);
-}
-
-void TransportDelay::SetInitialState(const BlockContext&, double*, double*,
-                                     AbstractState* abstract) const {
-  static_cast<InputHistory*>(abstract)->Clear();
+                                          args.Channels(kHistoryInitialOutput.name), args.width(),
+                                          HistoryOptionsOf(args));
 }
 
 void TransportDelay::CalcOutput(const BlockContext& c, int, double* y) const {
@@ -114,8 +83,8 @@ void TransportDelay::CalcMajorStepUpdate(const BlockContext& c, AbstractState* a
     // The first record, at t = 0: the delay in the context (a run may
     // have set another than the diagram's) must fit the buffer.
     if (record_step_ > delay)
-      throw std::invalid_argument("delay = " + Seconds(delay) + " is below record_step = " +
-                                  Seconds(record_step_) + "; give a record_step <= delay");
+      throw std::invalid_argument("delay = " + HistorySeconds(delay) + " is below record_step = " +
+                                  HistorySeconds(record_step_) + "; give a record_step <= delay");
     if (HistoryPointsNeeded(delay, record_step_) > buffer_size_)
       throw std::invalid_argument(HistoryTooSmall(buffer_size_, "delay", delay, record_step_));
   } else if (history.size() == history.capacity() && history.time(1) > t - delay) {

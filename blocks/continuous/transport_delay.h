@@ -25,38 +25,27 @@
 #include <memory>
 #include <vector>
 
+#include "blockflow/blocks/continuous/input_history.h"
 #include "blockflow/engine/block.h"
 #include "blockflow/engine/descriptor.h"
 
 namespace blockflow {
 
-class TransportDelay final : public Block {
+class TransportDelay final : public HistoryBlock {
  public:
-  struct Options {
-    int buffer_size = 1024;
-    double record_step = 0.0;  // 0: delay / 100
-    bool locate_crossings = true;
-  };
+  using Options = HistoryOptions;
   TransportDelay(std::string name, double delay, std::vector<double> initial_output, int width,
                  Options options);
 
   static BlockDescriptor Describe();
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
-  double record_step() const { return record_step_; }
-
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
-  void SetInitialState(const BlockContext& c, double* x0, double* xd0,
-                       AbstractState* abstract) const override;
-  std::unique_ptr<AbstractState> AllocateAbstractState() const override;
   void CalcMajorStepUpdate(const BlockContext& c, AbstractState* abstract) const override;
 
  private:
-  int width_;
-  int buffer_size_;
-  double record_step_;
   int delay_, initial_output_;
 };
 

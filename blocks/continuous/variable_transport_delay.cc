@@ -22,18 +22,10 @@ const ParamSpec kMaxDelay{.name = "max_delay",
 VariableTransportDelay::VariableTransportDelay(std::string name, double max_delay,
                                                std::vector<double> initial_output, int width,
                                                Options options)
-    : Block(std::move(name), "variable_transport_delay"), width_(width),
-      buffer_size_(options.buffer_size), max_delay_(max_delay) {
+    : HistoryBlock(std::move(name), "variable_transport_delay", width, options), max_delay_(max_delay) {
   CheckedParameter(kMaxDelay, {max_delay});
   initial_output_ = DeclareParameter(kHistoryInitialOutput, std::move(initial_output), width);
-  CheckedParameter(kHistoryBufferSize, {static_cast<double>(buffer_size_)});
-  record_step_ = options.record_step > 0.0 ? options.record_step : max_delay / 100.0;
-  CheckedParameter(kHistoryRecordStep, {record_step_});
-  if (std::string problem = HistoryTooWide(buffer_size_, width); !problem.empty())
-    FailParameter(kHistoryBufferSize, ErrorKind::kOutOfRange, problem);
-  if (HistoryPointsNeeded(max_delay, record_step_) > buffer_size_)
-    FailParameter(kHistoryBufferSize, ErrorKind::kOutOfRange,
-                  HistoryTooSmall(buffer_size_, "max_delay", max_delay, record_step_));
+  DeclareHistory(options, "max_delay", max_delay, /* within_span = */ false);
   const int u = DeclareInputPort("u", width);
   const int delay = DeclareInputPort("delay", 1);
   DeclareOutputPort("y", width, {u, delay});
@@ -61,22 +53,9 @@ BlockDescriptor VariableTransportDelay::Describe() {
 }
 
 std::unique_ptr<Block> VariableTransportDelay::Make(const BlockArgs& args) {
-  Options o;
-  o.buffer_size = args.Int(kHistoryBufferSize.name);
-  o.record_step = args.Has(kHistoryRecordStep.name) ? args.Real(kHistoryRecordStep.name) : 0.0;
-  o.locate_crossings = ZeroCrossingLocated(args);
   return std::make_unique<VariableTransportDelay>(args.id(), args.Real(kMaxDelay.name),
                                                   args.Channels(kHistoryInitialOutput.name),
-                                                  args.width(), o);
-}
-
-std::unique_ptr<AbstractState> VariableTransportDelay::AllocateAbstractState() const {
-  return std::make_unique<InputHistory>(buffer_size_, width_);
-}
-
-void VariableTransportDelay::SetInitialState(const BlockContext&, double*, double*,
-                                             AbstractState* abstract) const {
-  static_cast<InputHistory*>(abstract)->Clear();
+                                                  args.width(), HistoryOptionsOf(args));
 }
 
 double VariableTransportDelay::DelayedTime(const BlockContext& c) const {

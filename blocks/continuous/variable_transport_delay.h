@@ -20,18 +20,15 @@
 #include <memory>
 #include <vector>
 
+#include "blockflow/blocks/continuous/input_history.h"
 #include "blockflow/engine/block.h"
 #include "blockflow/engine/descriptor.h"
 
 namespace blockflow {
 
-class VariableTransportDelay final : public Block {
+class VariableTransportDelay final : public HistoryBlock {
  public:
-  struct Options {
-    int buffer_size = 1024;
-    double record_step = 0.0;  // 0: max_delay / 100
-    bool locate_crossings = true;
-  };
+  using Options = HistoryOptions;
   VariableTransportDelay(std::string name, double max_delay, std::vector<double> initial_output,
                          int width, Options options);
 
@@ -41,18 +38,13 @@ class VariableTransportDelay final : public Block {
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
-  void SetInitialState(const BlockContext& c, double* x0, double* xd0,
-                       AbstractState* abstract) const override;
-  std::unique_ptr<AbstractState> AllocateAbstractState() const override;
   void CalcMajorStepUpdate(const BlockContext& c, AbstractState* abstract) const override;
 
  private:
   // t - d(t), d clipped to [0, max_delay].
   double DelayedTime(const BlockContext& c) const;
 
-  int width_;
-  int buffer_size_;
-  double max_delay_, record_step_;
+  double max_delay_;
   int initial_output_;
 };
 

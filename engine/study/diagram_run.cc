@@ -99,12 +99,7 @@ void DiagramRun::Run() {
 }
 
 SignalRef DiagramRun::Resolve(SignalRef ref) const {
-  auto it = loaded_.exposed_outputs.find(ref.block + "." + ref.port);
-  if (it == loaded_.exposed_outputs.end()) return ref;
-  const size_t dot = it->second.rfind('.');
-  ref.block = it->second.substr(0, dot);
-  ref.port = it->second.substr(dot + 1);
-  return ref;
+  return ResolveAlias(loaded_.exposed_outputs, std::move(ref));
 }
 
 std::string DiagramRun::ColumnName(const std::string& name) const {

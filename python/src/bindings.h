@@ -26,6 +26,9 @@ void RegisterErrorTranslators();
 // A SimulationError as blockflow.SimulationError with `result` attached
 // (None for none); returns the exception to throw.
 py::error_already_set SimulationErrorWithResult(const class SimulationError& e, py::object result);
+// Raises KeyboardInterrupt(what) with `result` attached: a run, sweep or
+// tune that Ctrl-C stopped (engine_scope.h).
+[[noreturn]] void RaiseInterrupted(const std::string& what, py::object result);
 
 // A Python value as one YAML flow scalar or collection: numbers written so
 // that they read back bit for bit (the shortest text that does), bools as

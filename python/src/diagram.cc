@@ -68,11 +68,7 @@ struct Result {
     std::string why;
     std::optional<SignalRef> ref = ParseSignalRef(name, &why);
     if (!ref) throw py::key_error(name + ": " + why);
-    if (auto it = exposed.find(ref->block + "." + ref->port); it != exposed.end()) {
-      const size_t dot = it->second.rfind('.');
-      ref->block = it->second.substr(0, dot);
-      ref->port = it->second.substr(dot + 1);
-    }
+    ref = ResolveAlias(exposed, std::move(*ref));
     const std::string port = ref->block + "." + ref->port;
     if (ref->index >= 0) {
       const int c = sink.FindColumn(ref->ToString());
@@ -199,15 +195,11 @@ class Diagram {
       r.major_steps = sim.num_major_steps();
       r.notes = sim.solver_notes();
     }
+    const bool interrupted = r.stop_reason == "interrupted";
+    const std::string why = r.failure;
     py::object py_result = py::cast(std::move(result));
     if (failed) throw SimulationErrorWithResult(*failed, py_result);
-    if (py_result.cast<const Result&>().stop_reason == "interrupted") {
-      py::object exc = py::module_::import("builtins").attr("KeyboardInterrupt")(
-          py_result.cast<const Result&>().failure);
-      exc.attr("result") = py_result;
-      PyErr_SetObject(PyExc_KeyboardInterrupt, exc.ptr());
-      throw py::error_already_set();
-    }
+    if (interrupted) RaiseInterrupted(why, py_result);
     return py_result;
   }
 

@@ -54,6 +54,13 @@ py::error_already_set SimulationErrorWithResult(const SimulationError& e, py::ob
   return py::error_already_set();
 }
 
+void RaiseInterrupted(const std::string& what, py::object result) {
+  py::object exc = py::module_::import("builtins").attr("KeyboardInterrupt")(what);
+  exc.attr("result") = result;
+  PyErr_SetObject(PyExc_KeyboardInterrupt, exc.ptr());
+  throw py::error_already_set();
+}
+
 void RegisterErrorTranslators() {
   py::register_exception_translator([](std::exception_ptr p) {
     try {

@@ -32,13 +32,6 @@ py::array_t<double> Matrix(size_t rows, size_t cols, const Row& row) {
   return a;
 }
 
-[[noreturn]] void RaiseInterrupted(const std::string& what, py::object result) {
-  py::object exc = py::module_::import("builtins").attr("KeyboardInterrupt")(what);
-  exc.attr("result") = result;
-  PyErr_SetObject(PyExc_KeyboardInterrupt, exc.ptr());
-  throw py::error_already_set();
-}
-
 py::dict SweepDict(const SweepOutcome& o) {
   py::dict d;
   d["parameters"] = o.parameter_columns;

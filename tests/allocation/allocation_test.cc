@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <initializer_list>
 #include <cstdlib>
 #include <new>
 
@@ -58,6 +59,21 @@ long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int s
   return allocations;
 }
 
+using Type = SolverConfig::Type;
+
+// 500 major steps of `yaml` with each solver allocate nothing, and go
+// through more than `min_crossings` zero crossings (so that the steps
+// measured are the ones that handle events).
+void ExpectNoAllocationsThroughCrossings(const std::string& yaml,
+                                         std::initializer_list<Type> types,
+                                         long min_crossings) {
+  for (Type type : types) {
+    long crossings = 0;
+    EXPECT_EQ(AllocationsPerSteps(yaml, type, 500, &crossings), 0) << static_cast<int>(type);
+    EXPECT_GT(crossings, min_crossings) << static_cast<int>(type);
+  }
+}
+
 // A mixed continuous/discrete loop: a 50 Hz discrete gain controls a
 // double integrator through a sum.
 const char* kLoop = R"(
@@ -109,12 +125,9 @@ log: [x.y, sat.y, lim.y, pid.u, dpid.u]
 )";
 
 TEST(AllocationTest, MajorStepsThroughZeroCrossingsAllocateNothing) {
-  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde15s,
-                                  SolverConfig::Type::kOde23tb, SolverConfig::Type::kOde4}) {
-    long crossings = 0;
-    EXPECT_EQ(AllocationsPerSteps(kCrossings, type, 500, &crossings), 0) << static_cast<int>(type);
-    EXPECT_GT(crossings, 40) << static_cast<int>(type);  // 25 s: a relay switch every 0.6 s, and more
-  }
+  // 25 s: a relay switch every 0.6 s, and more
+  ExpectNoAllocationsThroughCrossings(kCrossings, {Type::kOde45, Type::kOde15s, Type::kOde23tb, Type::kOde4},
+                                      40);
 }
 
 // The nonlinear blocks of the general library, fed by a sine, with
@@ -151,11 +164,8 @@ log: [x.y, rate.y, q.y, lash.y, f.y, s.y]
 )";
 
 TEST(AllocationTest, MajorStepsThroughTheNonlinearBlocksAllocateNothing) {
-  for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
-    long crossings = 0;
-    EXPECT_EQ(AllocationsPerSteps(kNonlinear, type, 500, &crossings), 0) << static_cast<int>(type);
-    EXPECT_GT(crossings, 10) << static_cast<int>(type);  // 25 s: quantizer levels, friction, switch
-  }
+  // 25 s: quantizer levels, friction, switch
+  ExpectNoAllocationsThroughCrossings(kNonlinear, {Type::kCvode, Type::kOde4}, 10);
 }
 
 // The sources of the general library, their time events included: a
@@ -190,11 +200,8 @@ log: [x.y, pulse.y, data.y]
 }
 
 TEST(AllocationTest, MajorStepsThroughTheSourcesTimeEventsAllocateNothing) {
-  for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
-    long crossings = 0;
-    EXPECT_EQ(AllocationsPerSteps(SourcesDiagram(), type, 500, &crossings), 0) << static_cast<int>(type);
-    EXPECT_GT(crossings, 100) << static_cast<int>(type);  // 25 s of edges, flips and drops
-  }
+  // 25 s of edges, flips and drops
+  ExpectNoAllocationsThroughCrossings(SourcesDiagram(), {Type::kCvode, Type::kOde4}, 100);
 }
 
 TEST(AllocationTest, MajorStepWithRk4AllocatesNothing) {
@@ -365,13 +372,9 @@ log: [log.y, atan2.y, acc.y]
 )";
 
 TEST(AllocationTest, MajorStepWithTheMathAndLogicBlocksAllocatesNothing) {
-  for (SolverConfig::Type type : {SolverConfig::Type::kOde45, SolverConfig::Type::kOde4}) {
-    long crossings = 0;
-    EXPECT_EQ(AllocationsPerSteps(kMathLogic, type, 500, &crossings), 0) << static_cast<int>(type);
-    // 25 s of a 2 s sine: min_max (and relational_operator and
-    // compare_to_constant) switch twice a period each.
-    EXPECT_GT(crossings, 20) << static_cast<int>(type);
-  }
+  // 25 s of a 2 s sine: min_max (and relational_operator and
+  // compare_to_constant) switch twice a period each.
+  ExpectNoAllocationsThroughCrossings(kMathLogic, {Type::kOde45, Type::kOde4}, 20);
 }
 
 // The tables (a linear 1-D map, a flat 2-D one that crosses its cells) and
@@ -409,11 +412,8 @@ log: [x.y, map1.y, map2.y, f.y]
 )";
 
 TEST(AllocationTest, MajorStepsThroughTheTablesAndFcnAllocateNothing) {
-  for (SolverConfig::Type type : {SolverConfig::Type::kCvode, SolverConfig::Type::kOde4}) {
-    long crossings = 0;
-    EXPECT_EQ(AllocationsPerSteps(kTables, type, 500, &crossings), 0) << static_cast<int>(type);
-    EXPECT_GT(crossings, 5) << static_cast<int>(type);  // 25 s: map2's cells
-  }
+  // 25 s: map2's cells
+  ExpectNoAllocationsThroughCrossings(kTables, {Type::kCvode, Type::kOde4}, 5);
 }
 
 // The discrete family at two rates, with the rate transitions between them.
