@@ -117,6 +117,22 @@ if(NOT BLOCKFLOW_HAVE_HDF5)
   list(REMOVE_ITEM BLOCKFLOW_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/logs/hdf5_sink.cc
        ${CMAKE_SOURCE_DIR}/engine/logs/hdf5_support.cc ${CMAKE_SOURCE_DIR}/engine/logs/hdf5_table.cc)
 endif()
+# The headers the code generator copies into generated files
+# (docs/compiled.md): the compiled schedule's frame and the blocks' kernels,
+# built into the engine as text by cmake/EmbedSources.cmake.
+file(GLOB BLOCKFLOW_KERNEL_HEADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}
+     ${CMAKE_SOURCE_DIR}/blocks/kernels/*.h)
+set(BLOCKFLOW_EMBEDDED_HEADERS engine/compiled_abi.h ${BLOCKFLOW_KERNEL_HEADERS})
+list(TRANSFORM BLOCKFLOW_EMBEDDED_HEADERS PREPEND ${CMAKE_SOURCE_DIR}/ OUTPUT_VARIABLE BLOCKFLOW_EMBEDDED_PATHS)
+list(JOIN BLOCKFLOW_EMBEDDED_HEADERS "," BLOCKFLOW_EMBEDDED_LIST)
+set(BLOCKFLOW_EMBEDDED_CC ${CMAKE_BINARY_DIR}/generated/embedded_sources.cc)
+add_custom_command(
+  OUTPUT ${BLOCKFLOW_EMBEDDED_CC}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BLOCKFLOW_EMBEDDED_CC} -DROOT=${CMAKE_SOURCE_DIR}
+          -DFILES=${BLOCKFLOW_EMBEDDED_LIST} -P ${CMAKE_SOURCE_DIR}/cmake/EmbedSources.cmake
+  DEPENDS ${BLOCKFLOW_EMBEDDED_PATHS} ${CMAKE_SOURCE_DIR}/cmake/EmbedSources.cmake
+  COMMENT "Embedding the kernel headers for compiled diagrams" VERBATIM)
+list(APPEND BLOCKFLOW_ENGINE_SOURCES ${BLOCKFLOW_EMBEDDED_CC})
 add_library(blockflow_engine SHARED ${BLOCKFLOW_ENGINE_SOURCES})
 add_library(blockflow::engine ALIAS blockflow_engine)
 set_target_properties(blockflow_engine PROPERTIES
@@ -124,6 +140,9 @@ set_target_properties(blockflow_engine PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_options(blockflow_engine PRIVATE -fno-semantic-interposition)
+# Compiled diagrams are compiled by the compiler that built the engine.
+set_property(SOURCE ${CMAKE_SOURCE_DIR}/engine/compiled.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             BLOCKFLOW_CXX_COMPILER="${CMAKE_CXX_COMPILER}" BLOCKFLOW_VERSION="${PROJECT_VERSION}")
 # Every header is included under the project's prefix,
 # #include "blockflow/engine/block.h", in this tree as once installed, so
 # that a consumer's own engine/ cannot shadow ours. In the build tree,

@@ -32,6 +32,7 @@
 namespace blockflow {
 
 struct BlockDescriptor;
+class BlockCode;
 
 // The widest port a block may declare. A wider one is refused as bad input
 // (std::invalid_argument) before anything of that size is allocated, so
@@ -83,9 +84,10 @@ class BlockContext {
  public:
   BlockContext(double time, const double* const* inputs, const double* x,
                const double* xd, const double* const* params,
-               const AbstractState* abstract, const double* mode = nullptr)
+               const AbstractState* abstract, const double* mode = nullptr,
+               const double* run_constants = nullptr)
       : time_(time), inputs_(inputs), x_(x), xd_(xd), params_(params),
-        abstract_(abstract), mode_(mode) {}
+        abstract_(abstract), mode_(mode), run_constants_(run_constants) {}
 
   // The engine moves a view to another time and state vector (a solver
   // evaluation) without rebuilding it.
@@ -106,6 +108,9 @@ class BlockContext {
   const AbstractState* abstract_state() const { return abstract_; }
   // The block's modes (num_modes()), which change only in UpdateModes.
   const double* mode() const { return mode_; }
+  // The block's run constants (num_run_constants()), which
+  // CalcRunConstants computed from the parameters when the run started.
+  const double* run_constants() const { return run_constants_; }
 
  private:
   double time_;
@@ -115,6 +120,7 @@ class BlockContext {
   const double* const* params_;
   const AbstractState* abstract_;
   const double* mode_;
+  const double* run_constants_;
 };
 
 class Block {
@@ -176,6 +182,22 @@ class Block {
   virtual void SetInitialState(const BlockContext& c, double* x0, double* xd0,
                                AbstractState* abstract) const;
 
+  // Run constants: numbers a block derives from its parameters once per
+  // run (a transfer function's 1/den[0]), so that no evaluation recomputes
+  // them. Parameters hold for a whole run (docs/semantics.md, "Initial
+  // outputs"); the context calls CalcRunConstants before SetInitialState,
+  // and c.run_constants() reads them in every Calc method.
+  int num_run_constants() const { return decl_->num_run_constants; }
+  virtual void CalcRunConstants(const BlockContext& c, double* k) const {}
+
+  // The compiled form (docs/compiled.md): a block that has one writes, into
+  // `code`, a call of its kernel (a function in a header of
+  // blocks/kernels/, which its Calc method calls too) that computes output
+  // `port`, or its derivatives, and returns true. A block without one
+  // returns false, and the compiled schedule calls the Calc method instead.
+  virtual bool EmitOutput(BlockCode& code, int port) const { return false; }
+  virtual bool EmitDerivatives(BlockCode& code) const { return false; }
+
   virtual std::unique_ptr<AbstractState> AllocateAbstractState() const {
     return nullptr;
   }
@@ -231,6 +253,8 @@ class Block {
   // `initial_parameter` (broadcast if scalar), or zero when it is -1.
   void DeclareContinuousState(int n, int initial_parameter = -1);
   void DeclareDiscreteState(int n, int initial_parameter = -1);
+  // n run constants (see CalcRunConstants).
+  void DeclareRunConstants(int n) { decl_->num_run_constants = n; }
   void DeclareSampleTime(SampleTime sample_time) { decl_->sample_time = sample_time; }
   // The output depends on time itself (see time_varying()).
   void DeclareTimeVarying() { decl_->time_varying = true; }
@@ -286,6 +310,7 @@ class Block {
     int num_discrete_states = 0;
     int continuous_initial_parameter = -1;
     int discrete_initial_parameter = -1;
+    int num_run_constants = 0;
     SampleTime sample_time = SampleTime::Inherited();
     bool time_varying = false;
     RateCrossing rate_crossing = RateCrossing::kNone;

@@ -11,6 +11,7 @@ Context::Context(const Diagram& diagram) : diagram_(&diagram) {
   xd_.assign(diagram.num_discrete_states(), 0.0);
   outputs_.assign(diagram.output_buffer_size(), 0.0);
   params_.assign(diagram.num_parameter_values(), 0.0);
+  constants_.assign(diagram.num_run_constants(), 0.0);
   abstract_.resize(nb);
   mode_offsets_.assign(nb, 0);
   int modes = 0;
@@ -85,6 +86,7 @@ void Context::ResetState() {
   std::fill(modes_.begin(), modes_.end(), 0.0);
   for (int b = 0; b < diagram_->num_blocks(); ++b) {
     const BlockLayout& l = diagram_->layout(b);
+    diagram_->block(b).CalcRunConstants(ViewOf(b), constants_.data() + l.k_offset);
     diagram_->block(b).SetInitialState(ViewOf(b), x_.data() + l.x_offset,
                                        xd_.data() + l.xd_offset,
                                        abstract_[b].get());

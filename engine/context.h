@@ -45,6 +45,11 @@ class Context {
   }
   // Every output port's value, at Diagram::OutputOffset().
   const double* output_buffer() const { return outputs_.data(); }
+  double* mutable_output_buffer() { return outputs_.data(); }
+  // Every parameter's value, at Diagram::ParameterOffset(), and every run
+  // constant, at BlockLayout::k_offset (what a compiled schedule reads).
+  const double* parameter_buffer() const { return params_.data(); }
+  const double* run_constant_buffer() const { return constants_.data(); }
 
   // A parameter's current value.
   std::span<const double> parameter(int block, int param) const;
@@ -60,8 +65,9 @@ class Context {
   // Sets every parameter back to the value its block was built with.
   void ResetParameters();
 
-  // Sets time to 0 and every state to its initial value, from the current
-  // parameters; modes to 0 (the simulator sets them from the signals).
+  // Sets time to 0, every block's run constants from the current parameters
+  // and every state to its initial value; modes to 0 (the simulator sets
+  // them from the signals).
   void ResetState();
 
   // A view for block `b`'s Calc methods at time t, with continuous states
@@ -71,7 +77,8 @@ class Context {
     return BlockContext(t, input_ptrs_.data() + l.input_begin,
                         x_base + l.x_offset, xd_.data() + l.xd_offset,
                         param_ptrs_.data() + l.param_begin,
-                        abstract_[b].get(), modes_.data() + mode_offsets_[b]);
+                        abstract_[b].get(), modes_.data() + mode_offsets_[b],
+                        constants_.data() + l.k_offset);
   }
   BlockContext ViewOf(int b) const { return ViewOf(b, time_, x_.data()); }
 
@@ -86,6 +93,7 @@ class Context {
   std::vector<int> mode_offsets_;
   std::vector<double> outputs_;
   std::vector<double> params_;
+  std::vector<double> constants_;
   std::vector<const double*> input_ptrs_;
   std::vector<const double*> param_ptrs_;
   std::vector<std::unique_ptr<AbstractState>> abstract_;

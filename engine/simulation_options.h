@@ -16,6 +16,10 @@ struct SimulationOptions {
   double t_end = 10.0;
   double log_dt = 0.0;  // 0: log at every major step
   SolverConfig solver;
+  // Run the schedule compiled (docs/compiled.md): the same results, from a
+  // library compiled once per diagram structure; the interpreter when it
+  // cannot be had.
+  bool compiled = false;
 
   void Validate() const;  // throws std::invalid_argument
 };

@@ -46,6 +46,15 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
   BuildCalls();
   BuildZeroCrossings();
   if (diagram.num_continuous_states() > 0) solver_ = MakeSolver(options_.solver, *this);
+  frame_.outputs = context_->mutable_output_buffer();
+  frame_.parameters = context_->parameter_buffer();
+  frame_.constants = context_->run_constant_buffer();
+  frame_.discrete_states = context_->discrete_state().data();
+  frame_.modes = context_->modes().data();
+  frame_.group_active = group_active_.data();
+  frame_.simulator = this;
+  frame_.interpret = &Simulator::Interpret;
+  if (options_.compiled && solver_) UseCompiled(GetCompiledDiagram(diagram));
   xd_scratch_.assign(diagram.num_discrete_states(), 0.0);
   int held_size = 0;
   for (const PortRef& p : diagram.sorted_outputs()) {
@@ -64,6 +73,20 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
 }
 
 Simulator::~Simulator() = default;
+
+void Simulator::UseCompiled(std::shared_ptr<const CompiledDiagram> compiled) { compiled_ = std::move(compiled); }
+
+void Simulator::Interpret(void* simulator, int k, double t, const double* x, double* xdot) {
+  auto& sim = *static_cast<Simulator*>(simulator);
+  const RhsCall& call = sim.rhs_all_[k];
+  sim.current_block_ = sim.rhs_blocks_[call.view];
+  BlockContext& view = sim.rhs_views_[call.view];
+  const int offset = sim.rhs_x_offsets_[call.view];
+  view.Rebind(t, x + offset);
+  if (call.port >= 0) call.block->CalcOutput(view, call.port, call.y);
+  else call.block->CalcDerivatives(view, xdot + offset);
+  sim.current_block_ = -1;
+}
 
 void Simulator::BuildCalls() {
   Context& c = *context_;
@@ -87,35 +110,17 @@ void Simulator::BuildCalls() {
   group_trigger_count_.assign(groups.size(), 0.0);
   entering_.reserve(groups.size());
 
-  const std::vector<PortRef>& rhs = diagram_.rhs_outputs();
-  std::vector<int> position(diagram_.output_buffer_size(), -1);  // by output offset
-  for (size_t i = 0; i < rhs.size(); ++i) position[diagram_.OutputOffset(rhs[i])] = static_cast<int>(i);
-  std::vector<std::vector<int>> after(rhs.size() + 1);  // derivatives after output i - 1
-  for (int b : diagram_.continuous_state_blocks()) {
-    const Block& block = diagram_.block(b);
-    int last = -1;
-    for (int in = 0; in < block.num_inputs(); ++in) {
-      PortRef src = diagram_.Driver(b, in);
-      if (src.block >= 0) last = std::max(last, position[diagram_.OutputOffset(src)]);
-    }
-    for (int p = 0; p < block.num_outputs(); ++p) last = std::max(last, position[diagram_.OutputOffset({b, p})]);
-    after[last + 1].push_back(b);
-  }
   std::vector<int> view_of(diagram_.num_blocks(), -1);
-  auto rhs_call = [&](int b, int port) {
+  for (const ScheduledCall& k : RhsSchedule(diagram_)) {
+    const int b = k.block;
     if (view_of[b] < 0) {
       view_of[b] = static_cast<int>(rhs_views_.size());
       rhs_views_.push_back(c.ViewOf(b));
       rhs_x_offsets_.push_back(diagram_.layout(b).x_offset);
       rhs_blocks_.push_back(b);
     }
-    double* y = port >= 0 ? c.mutable_output({b, port}) : nullptr;
-    rhs_all_.push_back({&diagram_.block(b), port, view_of[b], y});
-  };
-  for (int b : after[0]) rhs_call(b, -1);
-  for (size_t i = 0; i < rhs.size(); ++i) {
-    rhs_call(rhs[i].block, rhs[i].port);
-    for (int b : after[i + 1]) rhs_call(b, -1);
+    double* y = k.port >= 0 ? c.mutable_output({b, k.port}) : nullptr;
+    rhs_all_.push_back({&diagram_.block(b), k.port, view_of[b], y});
   }
   rhs_calls_.reserve(rhs_all_.size());
   rhs_calls_ = rhs_all_;
@@ -249,7 +254,9 @@ void Simulator::CalcRhs(double t, const double* x, double* xdot) {
   current_block_ = -1;
   // Which call is running, for blaming a block if one throws.
   size_t k = 0;
-  try {
+  if (compiled_) {
+    compiled_->rhs(&frame_, t, x, xdot);  // Interpret() blames the block that throws
+  } else try {
     for (const size_t n = rhs_calls_.size(); k < n; ++k) {
       const RhsCall& call = rhs_calls_[k];
       // Blocks live wherever the heap put them: in a large diagram, loading

@@ -54,6 +54,7 @@
 #include <string>
 #include <vector>
 
+#include "blockflow/engine/compiled.h"
 #include "blockflow/engine/context.h"
 #include "blockflow/engine/diagram.h"
 #include "blockflow/engine/log_sink.h"
@@ -115,6 +116,13 @@ class Simulator final : private OdeSystem {
   SolverStats solver_stats() const;
   std::string solver_notes() const { return solver_ ? solver_->notes() : std::string(); }
 
+  // The compiled schedule in use (options().compiled, or UseCompiled), or
+  // nullptr: the interpreter.
+  const CompiledDiagram* compiled() const { return compiled_.get(); }
+  // Runs with `compiled` (a library loaded for this diagram), or the
+  // interpreter when nullptr.
+  void UseCompiled(std::shared_ptr<const CompiledDiagram> compiled);
+
  private:
   int size() const override;
   void CalcRhs(double t, const double* x, double* xdot) override;
@@ -173,6 +181,9 @@ class Simulator final : private OdeSystem {
     int group;  // the block's conditional subsystem, or -1
   };
   void BuildCalls();
+  // The compiled schedule's way back into the interpreter: call `k` of
+  // rhs_all_.
+  static void Interpret(void* simulator, int k, double t, const double* x, double* xdot);
 
   const Diagram& diagram_;
   SimulationOptions options_;
@@ -196,6 +207,8 @@ class Simulator final : private OdeSystem {
   std::vector<int> rhs_x_offsets_;
   std::vector<int> rhs_blocks_;
   std::unique_ptr<ContinuousSolver> solver_;
+  std::shared_ptr<const CompiledDiagram> compiled_;
+  BlockflowFrame frame_{};
 
   // Zero crossings: the blocks that declare them, in sorted order.
   struct ZcBlock {

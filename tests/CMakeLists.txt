@@ -1,6 +1,9 @@
 include(GoogleTest)
 
 # One test program per folder; each TEST is its own ctest entry.
+# Compiled diagrams go to a cache of the build's own (docs/compiled.md),
+# never the user's.
+set(BLOCKFLOW_TEST_CACHE_DIR ${CMAKE_BINARY_DIR}/test-cache)
 function(blockflow_test_program name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   if(NOT sources)
@@ -12,7 +15,8 @@ function(blockflow_test_program name dir)
     BLOCKFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     BLOCKFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                       PROPERTIES TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+                       PROPERTIES TIMEOUT 300 DISCOVERY_TIMEOUT 60
+                                  ENVIRONMENT BLOCKFLOW_CACHE_DIR=${BLOCKFLOW_TEST_CACHE_DIR})
 endfunction()
 
 blockflow_test_program(engine_tests engine)
@@ -24,6 +28,8 @@ if(TARGET solver_tests)
   target_link_libraries(solver_tests PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
 endif()
 blockflow_test_program(diagram_tests diagrams)
+# Compiled diagrams against the interpreter.
+blockflow_test_program(compiled_tests compiled)
 # The log writers of engine/logs, read back through matio and HDF5's own
 # calls: built when both libraries are (docs/outputs.md).
 if(BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5)

@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "blockflow/blocks/kernels/transfer_function.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -16,15 +19,6 @@ const ParamSpec kDen{.name = "den",
                      .type = ParamType::kVector,
                      .required = true,
                      .doc = "denominator, highest power first; den[0] != 0"};
-
-// The realisation's coefficients of one context (the header's b_0,
-// b_k - b_0 a_k and a_k for k = 1..n), from its num and den.
-struct Coefficients final : AbstractState {
-  double b0 = 0.0;
-  std::vector<double> output;  // [k]: b_k - b_0 a_k, k = 1..n (index 0 unused)
-  std::vector<double> a;       // [k]: den[k] / den[0] as den[k] * (1 / den[0])
-  std::unique_ptr<AbstractState> Clone() const override { return std::make_unique<Coefficients>(*this); }
-};
 
 }  // namespace
 
@@ -47,6 +41,7 @@ TransferFunction::TransferFunction(std::string name, std::vector<double> num,
   const int u = DeclareInputPort("u", width);
   DeclareOutputPort("y", width, num_offset_ == 0 ? std::vector<int>{u} : std::vector<int>{});
   DeclareContinuousState(order_ * width);
+  DeclareRunConstants(1 + 2 * order_);
   DeclareSampleTime(SampleTime::Continuous());
 }
 
@@ -77,54 +72,42 @@ double TransferFunction::NumeratorTerm(const double* num, double inv_den0, int k
   return k >= num_offset_ ? num[k - num_offset_] * inv_den0 : 0.0;
 }
 
-std::unique_ptr<AbstractState> TransferFunction::AllocateAbstractState() const {
-  auto k = std::make_unique<Coefficients>();
-  k->output.assign(order_ + 1, 0.0);
-  k->a.assign(order_ + 1, 0.0);
-  return k;
-}
-
-void TransferFunction::SetInitialState(const BlockContext& c, double* x0, double* xd0,
-                                       AbstractState* abstract) const {
-  Block::SetInitialState(c, x0, xd0, abstract);
-  // The same expressions, in the same order, as an evaluation would use, so
-  // that the run is what it was when they were computed at every call.
-  auto& k = *static_cast<Coefficients*>(abstract);
+void TransferFunction::CalcRunConstants(const BlockContext& c, double* k) const {
   const double* num = c.parameter(num_);
   const double* den = c.parameter(den_);
   const double inv = 1.0 / den[0];
-  k.b0 = NumeratorTerm(num, inv, 0);
+  k[0] = NumeratorTerm(num, inv, 0);
   for (int i = 1; i <= order_; ++i) {
-    k.output[i] = NumeratorTerm(num, inv, i) - k.b0 * den[i] * inv;
-    k.a[i] = den[i] * inv;
+    k[i] = NumeratorTerm(num, inv, i) - k[0] * den[i] * inv;
+    k[order_ + i] = den[i] * inv;
   }
 }
 
 void TransferFunction::CalcOutput(const BlockContext& c, int, double* y) const {
-  const auto& k = *static_cast<const Coefficients*>(c.abstract_state());
-  const double* u = c.input(0);
-  const double* out = k.output.data();
-  for (int ch = 0; ch < width_; ++ch) {
-    const double* x = c.continuous_state() + ch * order_;
-    double acc = num_offset_ == 0 ? k.b0 * u[ch] : 0.0;
-    for (int i = 1; i <= order_; ++i) acc += out[i] * x[order_ - i];
-    y[ch] = acc;
-  }
+  kernels::TransferFunctionOutput(order_, width_, num_offset_ == 0, c.run_constants(), c.input(0),
+                                  c.continuous_state(), y);
 }
 
 void TransferFunction::CalcDerivatives(const BlockContext& c, double* xdot) const {
   if (order_ == 0) return;
-  const auto& k = *static_cast<const Coefficients*>(c.abstract_state());
-  const double* a = k.a.data();
-  const double* u = c.input(0);
-  for (int ch = 0; ch < width_; ++ch) {
-    const double* x = c.continuous_state() + ch * order_;
-    double* dx = xdot + ch * order_;
-    for (int i = 0; i + 1 < order_; ++i) dx[i] = x[i + 1];
-    double top = u[ch];
-    for (int i = 1; i <= order_; ++i) top -= a[i] * x[order_ - i];
-    dx[order_ - 1] = top;
-  }
+  kernels::TransferFunctionDerivatives(order_, width_, c.run_constants(), c.input(0), c.continuous_state(), xdot);
+}
+
+bool TransferFunction::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/transfer_function.h");
+  code.Statement("blockflow::kernels::TransferFunctionOutput(" + BlockCode::Int(order_) + ", " +
+                 BlockCode::Int(width_) + ", " + BlockCode::Bool(num_offset_ == 0) + ", " + code.run_constants() +
+                 ", " + code.input(0) + ", " + code.state() + ", " + code.output(0) + ")");
+  return true;
+}
+
+bool TransferFunction::EmitDerivatives(BlockCode& code) const {
+  if (order_ == 0) return true;
+  code.UseKernel("blocks/kernels/transfer_function.h");
+  code.Statement("blockflow::kernels::TransferFunctionDerivatives(" + BlockCode::Int(order_) + ", " +
+                 BlockCode::Int(width_) + ", " + code.run_constants() + ", " + code.input(0) + ", " +
+                 code.state() + ", " + code.derivative() + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -17,9 +17,9 @@
 // through from u only when deg num = deg den (leading zeros of num do not
 // count). num and den are parameters in the context, as written; the
 // coefficients above (b_0, b_k - b_0 a_k, a_k) are computed from them once
-// per run, when the run sets its initial state, into the context's
-// abstract state, so that an evaluation divides nothing (docs/semantics.md,
-// "Initial outputs": parameters hold their values for the whole of a run).
+// per run, as its run constants, so that an evaluation divides nothing
+// (docs/semantics.md, "Initial outputs": parameters hold their values for
+// the whole of a run). The kernel is blocks/kernels/transfer_function.h.
 #pragma once
 
 #include <vector>
@@ -41,9 +41,9 @@ class TransferFunction final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
-  std::unique_ptr<AbstractState> AllocateAbstractState() const override;
-  void SetInitialState(const BlockContext& c, double* x0, double* xd0,
-                       AbstractState* abstract) const override;
+  void CalcRunConstants(const BlockContext& c, double* k) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   // b_k (k = 0..n): the numerator over den[0], padded in front to n + 1 terms.

@@ -354,6 +354,7 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
   options.update_golden = args.update_golden;
   options.golden_dir = args.golden_dir;
   GivePluginConsent(options.load, args.allow_plugins);
+  options.load.compiled = args.compiled;
   const DiagramTestReport report = RunDiagramTests(files, registry, options, os, std::cerr);
   int code = report.ExitCode();
   if (!args.junit.empty()) {
@@ -373,6 +374,7 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os) {
   TuneSpec spec = LoadTuneSpec(args.file);
   GivePluginConsent(spec.base.load, args.allow_plugins);
+  spec.base.load.compiled = args.compiled;
   RefuseToOverwriteTuneInputs(spec, args.out_dir);  // before the search, not after it
   TuneOutcome outcome = RunTune(spec, registry, args.threads, !args.quiet);
   for (const std::string& w : outcome.warnings) std::cerr << "warning: " << w << "\n";
@@ -416,6 +418,7 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os) {
   SweepSpec spec = LoadSweepSpec(args.file);
   GivePluginConsent(spec.base.load, args.allow_plugins);
+  spec.base.load.compiled = args.compiled;
   size_t begin = 0, end = spec.runs;
   if (!args.runs.empty()) std::tie(begin, end) = ParseRunRange(args.runs, spec.runs);
   std::string out = args.out;

@@ -72,6 +72,7 @@ struct TestArgs {
   bool update_golden = false;
   std::string golden_dir;          // with update_golden: golden files may also go under it
   bool allow_plugins = false;      // load the plugins the diagrams name (--allow-plugins)
+  bool compiled = false;           // run compiled (--compiled)
 };
 
 // 0 when every expectation holds, 1 when one fails (or the JUnit report
@@ -86,6 +87,7 @@ struct TuneArgs {
   std::string out_dir = "out/tune";
   bool quiet = false;
   bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
+  bool compiled = false;       // run compiled (--compiled)
 };
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os);
 
@@ -98,6 +100,7 @@ struct SweepArgs {
   std::string format;     // the run logs' format ("" the summary's: csv, or .mat/.h5 by --out)
   bool quiet = false;
   bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
+  bool compiled = false;       // run compiled (--compiled)
 };
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os);
 

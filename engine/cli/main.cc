@@ -60,6 +60,7 @@ struct Arguments {
   bool markdown = false;
   std::vector<std::string> plugins;
   bool allow_plugins = false;
+  bool compiled = false;
 };
 
 // The subcommands, once declared.
@@ -205,6 +206,10 @@ CLI::App* DeclareBlocks(CLI::App& app, Arguments& a) {
 // Plugins run code: they are loaded only with the user's consent, given on
 // the command line (README, "Trust and safety").
 void DeclarePluginOptions(const Subcommands& c, Arguments& a) {
+  for (CLI::App* cmd : {c.run, c.test, c.tune, c.sweep})
+    cmd->add_flag("--compiled", a.compiled,
+                  "run the diagram compiled to machine code (the same results; compiled once per diagram "
+                  "structure and cached, docs/compiled.md)");
   for (CLI::App* cmd : {c.run, c.check, c.graph, c.blocks, c.test, c.tune, c.sweep})
     cmd->add_option("--plugin", a.plugins, "a shared library of block types to load (repeatable; its code runs)");
   for (CLI::App* cmd : {c.run, c.check, c.graph, c.test, c.tune, c.sweep})
@@ -232,6 +237,8 @@ Subcommands Declare(CLI::App& app, Arguments& a) {
 int RunChosen(const Subcommands& c, Arguments& a, BlockRegistry registry) {
   for (LoadOptions* load : {&a.run.load, &a.check_load, &a.graph.load}) GivePluginConsent(*load, a.allow_plugins);
   a.test.allow_plugins = a.tune.allow_plugins = a.sweep.allow_plugins = a.allow_plugins;
+  a.run.load.compiled = a.compiled;
+  a.test.compiled = a.tune.compiled = a.sweep.compiled = a.compiled;
   for (const std::string& plugin : a.plugins) LoadPlugin(plugin, registry, SourceLoc{"--plugin " + plugin});
   if (*c.run) return RunCommand(a.run, registry);
   if (*c.check) return CheckCommand(a.check_diagram, a.check_load, registry);

@@ -1457,6 +1457,7 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   LoadedDiagram out;
   DescribeDiagram(raw, flat, file, out);
   ReadSettings(raw, options, scope, out.options, errors);
+  out.options.compiled = options.compiled;
   const LogRequest log = ReadLog(raw, options, scope, out.options, errors);
 
   CheckConditionalInputs(flat, errors);

@@ -61,6 +61,9 @@ struct LoadOptions {
   // that says how to allow it. A plugin loaded beforehand (`--plugin LIB`)
   // satisfies the diagram's entry for the same file.
   bool allow_plugins = false;
+  // Run compiled (`--compiled`, docs/compiled.md): sets the loaded
+  // options' `compiled`.
+  bool compiled = false;
   // Told of each plugin just before it is loaded: its resolved path and the
   // entry that names it (the program prints them).
   std::function<void(const std::string& path, const SourceLoc& named_at)> before_plugin;

@@ -751,6 +751,7 @@ DiagramTestResult RunDiagramTest(const std::string& path, const BlockRegistry& r
   const auto start = std::chrono::steady_clock::now();
   TestFile file = ParseTestFile(path);
   file.load.allow_plugins = options.load.allow_plugins;
+  file.load.compiled = options.load.compiled;
   file.load.before_plugin = options.load.before_plugin;
   DiagramRun run(file.diagram, registry, file.load);
   CheckExpectations(file, run, options);

@@ -1,0 +1,32 @@
+// The kernel of transfer_function (blocks/continuous/transfer_function.h),
+// for its Calc methods and for compiled diagrams (docs/compiled.md). Run
+// constants k: k[0] = b_0, k[i] = b_i - b_0 a_i and k[n + i] = a_i for
+// i = 1..n; the states of channel ch are x[ch * n .. ch * n + n - 1].
+#pragma once
+
+namespace blockflow::kernels {
+
+inline void TransferFunctionOutput(int order, int width, bool feedthrough, const double* k,
+                                   const double* u, const double* x, double* y) {
+  for (int ch = 0; ch < width; ++ch) {
+    const double* xc = x + ch * order;
+    double acc = feedthrough ? k[0] * u[ch] : 0.0;
+    for (int i = 1; i <= order; ++i) acc += k[i] * xc[order - i];
+    y[ch] = acc;
+  }
+}
+
+inline void TransferFunctionDerivatives(int order, int width, const double* k, const double* u,
+                                        const double* x, double* xdot) {
+  const double* a = k + order;
+  for (int ch = 0; ch < width; ++ch) {
+    const double* xc = x + ch * order;
+    double* dx = xdot + ch * order;
+    for (int i = 0; i + 1 < order; ++i) dx[i] = xc[i + 1];
+    double top = u[ch];
+    for (int i = 1; i <= order; ++i) top -= a[i] * xc[order - i];
+    dx[order - 1] = top;
+  }
+}
+
+}  // namespace blockflow::kernels

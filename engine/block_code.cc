@@ -1,0 +1,50 @@
+#include "blockflow/engine/block_code.h"
+
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+namespace blockflow {
+
+namespace {
+std::string At(const char* base, int offset) { return "(" + std::string(base) + " + " + std::to_string(offset) + ")"; }
+}  // namespace
+
+std::string BlockCode::input(int port) const { return At("Y", diagram_.InputSourceOffset(block_, port)); }
+std::string BlockCode::output(int port) const { return At("Y", diagram_.OutputOffset({block_, port})); }
+std::string BlockCode::parameter(int index) const { return At("P", diagram_.ParameterOffset(block_, index)); }
+std::string BlockCode::run_constants() const { return At("K", diagram_.layout(block_).k_offset); }
+std::string BlockCode::discrete_state() const { return At("XD", diagram_.layout(block_).xd_offset); }
+std::string BlockCode::state() const { return At("x", diagram_.layout(block_).x_offset); }
+std::string BlockCode::derivative() const { return At("xdot", diagram_.layout(block_).x_offset); }
+
+std::string BlockCode::mode() const {
+  int offset = 0;
+  for (int b = 0; b < block_; ++b) offset += diagram_.block(b).num_modes();
+  return At("M", offset);
+}
+
+std::string BlockCode::Int(long long value) {
+  // The most negative value has no positive literal.
+  if (value == std::numeric_limits<long long>::min()) return "(-9223372036854775807LL - 1)";
+  return std::to_string(value) + (value > 2147483647LL || value < -2147483647LL ? "LL" : "");
+}
+
+std::string BlockCode::Real(double value) {
+  if (value != value) return "(__builtin_nan(\"\"))";
+  if (value == __builtin_inf()) return "(__builtin_inf())";
+  if (value == -__builtin_inf()) return "(-__builtin_inf())";
+  char text[64];
+  std::snprintf(text, sizeof text, "%a", value);
+  return "(" + std::string(text) + ")";
+}
+
+void BlockCode::UseKernel(std::string_view path) {
+  std::string_view text = EmbeddedSource(path);
+  if (text.empty()) throw std::logic_error("no kernel header " + std::string(path) + " is built into the engine");
+  sources_.emplace_back(std::string(path), std::string(text));
+}
+
+void BlockCode::UseSource(std::string name, std::string text) { sources_.emplace_back(std::move(name), std::move(text)); }
+
+}  // namespace blockflow
