@@ -90,7 +90,7 @@ test: build
 # --benchmark_out=out/bench.json --benchmark_out_format=json for a record.
 BENCH_ARGS ?=
 bench: build
-	$(BUILD)/bin/blockflow_bench $(BENCH_ARGS)
+	BLOCKFLOW_CACHE_DIR=$(abspath $(BUILD))/bench-cache $(BUILD)/bin/blockflow_bench $(BENCH_ARGS)
 
 # The paper's reproduction: cases 1-3 and the experiment analogues
 # (diagrams/paper/), CSVs and figures in out/paper/, and docs/RESULTS.md with

@@ -75,15 +75,19 @@ class HandWrittenChain {
   std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
 };
 
-void BM_Chain(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
+void Chain(benchmark::State& state, int n, bool compiled) {
   std::unique_ptr<Diagram> diagram = BuildChain(n);
   SimulationOptions options;
   options.t_end = kTEnd;
   options.solver.type = SolverConfig::Type::kOde4;
   options.solver.h = kH;
+  options.compiled = compiled;  // compiled before the timing, from the cache after the first time
   MemorySink sink(100);
   Simulator sim(*diagram, options);
+  if (compiled && !sim.compiled()) {
+    state.SkipWithError("the chain could not be compiled");
+    return;
+  }
   sim.SetLog({{diagram->FindBlock("tf_" + std::to_string(n)), 0}}, &sink);
   HandWrittenChain hand(n);
   sim.Run();  // warm-up; and the steps of one run
@@ -119,9 +123,22 @@ void BM_Chain(benchmark::State& state) {
       1e9 * engine_total / runs / (static_cast<double>(n) * static_cast<double>(stats.steps));
 }
 
-BENCHMARK(BM_Chain)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_Chain)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Chain)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
+// BM_Chain/N/interpreted and BM_Chain/N/compiled (docs/compiled.md), each
+// against the hand-written loop in the same iterations.
+const bool kRegistered = [] {
+  for (int n : {10, 100, 1000, 10000, 100000}) {
+    for (bool compiled : {false, true}) {
+      if (n == 100000 && compiled) continue;  // a minute of compiling for one row
+      auto* b = benchmark::RegisterBenchmark(
+          ("BM_Chain/" + std::to_string(n) + (compiled ? "/compiled" : "/interpreted")).c_str(),
+          [n, compiled](benchmark::State& state) { Chain(state, n, compiled); });
+      b->Unit(benchmark::kMillisecond);
+      if (n <= 1000) b->MinTime(1.0);
+      else b->Iterations(n == 10000 ? 3 : 1);
+    }
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace blockflow::bench

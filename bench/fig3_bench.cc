@@ -22,9 +22,10 @@ namespace {
 
 const std::string kFig3 = std::string(BLOCKFLOW_SOURCE_DIR) + "/diagrams/fig3_smc_leso.yaml";
 
-void Fig3EngineVersusHand(benchmark::State& state, bool ode4) {
+void Fig3EngineVersusHand(benchmark::State& state, bool ode4, bool compiled = false) {
   BlockRegistry registry = BuiltinBlockRegistry();
   LoadedDiagram d = LoadDiagram(kFig3, registry);
+  d.options.compiled = compiled;  // docs/compiled.md
   HandWrittenFig3Options ho;
   if (ode4) {  // the solver override: what `solver: {type: ode4, h: 1e-3}` loads
     d.options.solver.type = SolverConfig::Type::kOde4;
@@ -45,6 +46,10 @@ void Fig3EngineVersusHand(benchmark::State& state, bool ode4) {
     stats = first.solver_stats();
   }
   Simulator sim(*d.diagram, d.options);
+  if (compiled && !sim.compiled()) {
+    state.SkipWithError("Figure 3 could not be compiled");
+    return;
+  }
   sim.SetLog(d.log_signals, &sink);
   HandWrittenFig3 hand(ho);
   const HandWrittenFig3Stats hand_stats = hand.Run().stats;
@@ -89,9 +94,13 @@ void Fig3EngineVersusHand(benchmark::State& state, bool ode4) {
 
 void BM_Fig3Cvode(benchmark::State& state) { Fig3EngineVersusHand(state, false); }
 void BM_Fig3Ode4(benchmark::State& state) { Fig3EngineVersusHand(state, true); }
+void BM_Fig3Cvode_compiled(benchmark::State& state) { Fig3EngineVersusHand(state, false, true); }
+void BM_Fig3Ode4_compiled(benchmark::State& state) { Fig3EngineVersusHand(state, true, true); }
 
 BENCHMARK(BM_Fig3Cvode)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fig3Cvode_compiled)->Name("BM_Fig3Cvode/compiled")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Fig3Ode4)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fig3Ode4_compiled)->Name("BM_Fig3Ode4/compiled")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace blockflow::bench

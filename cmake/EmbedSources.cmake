@@ -2,7 +2,8 @@
 #
 # Writes OUTPUT: the definition of blockflow::EmbeddedSource
 # (engine/block_code.h), which gives the text of each of FILES (paths
-# relative to ROOT) without its `#pragma once`, for the code generator
+# relative to ROOT) without its `#pragma once` and its include of
+# blocks/kernels/kernel.h, for the code generator
 # (docs/compiled.md). Each text is a raw string literal; a file that holds
 # the literal's delimiter is refused.
 set(delimiter "bf_embedded")
@@ -15,6 +16,8 @@ foreach(file IN LISTS FILES)
     message(FATAL_ERROR "${file} holds the delimiter )${delimiter}")
   endif()
   string(REPLACE "#pragma once\n" "" text "${text}")
+  # A kernel's include of kernel.h: the generator writes its text first.
+  string(REPLACE "#include \"blockflow/blocks/kernels/kernel.h\"\n" "" text "${text}")
   string(APPEND body "  if (path == \"${file}\")\n    return R\"${delimiter}(${text})${delimiter}\";\n")
 endforeach()
 file(WRITE "${OUTPUT}.tmp"

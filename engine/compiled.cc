@@ -220,17 +220,18 @@ std::shared_ptr<const CompiledDiagram> GetCompiledDiagram(const Diagram& diagram
                                                           const CompilerSettings& settings) {
   const GeneratedCode code = GenerateCode(diagram, RhsSchedule(diagram));
   const std::string key = CompiledKey(code.source, settings);
+  const std::string memo_key = key + "\n" + settings.cache_dir;
   Memo& memo = TheMemo();
   // One lock for the whole: threads of one sweep wait for the one compile.
   std::lock_guard lock(memo.mutex);
-  if (auto it = memo.done.find(key); it != memo.done.end()) return it->second;
+  if (auto it = memo.done.find(memo_key); it != memo.done.end()) return it->second;
   std::shared_ptr<const CompiledDiagram> result;
   try {
     result = FromCache(code, key, settings);
   } catch (const std::exception& e) {
     Warn(std::string("cannot compile the diagram, so it runs interpreted: ") + e.what());
   }
-  memo.done[key] = result;
+  memo.done[memo_key] = result;
   return result;
 }
 

@@ -209,7 +209,9 @@ void Simulator::Initialize() {
 void Simulator::ComputeOutputs(double t, Pass pass, const double* x) {
   if (!x) x = context_->continuous_state().data();
   eval_time_ = t;
-  for (Call& call : pass == Pass::kEvent ? continuous_calls_ : major_calls_) {
+  std::vector<Call>& calls =
+      pass == Pass::kEvent ? continuous_calls_ : pass == Pass::kCrossings ? crossing_calls_ : major_calls_;
+  for (Call& call : calls) {
     if (pass == Pass::kMajor) {
       if (call.eval_class == EvalClass::kConstant) continue;
       if (call.eval_class == EvalClass::kDiscrete && !rate_hit_[call.rate]) continue;
@@ -480,12 +482,36 @@ void Simulator::BuildZeroCrossings() {
   }
   // Blocks without outputs (none declare crossings today) would be missed:
   // every block with functions has at least one output port.
+  BuildCrossingCalls();
   g_ref_.assign(offset, 0.0);
   g_now_.assign(offset, 0.0);
   g_solver_.assign(offset, 0.0);
   crossed_.assign(offset, 0);
   crossed_at_t_.assign(offset, 0);
   handled_.assign(zc_blocks_.size(), 0);
+}
+
+void Simulator::BuildCrossingCalls() {
+  // The continuous outputs that drive a located function's block, and
+  // those that drive them through direct feedthrough, walked back from the
+  // blocks' inputs. The others are not needed to evaluate the functions.
+  std::vector<char> needed(diagram_.output_buffer_size(), 0);  // by output offset
+  std::vector<std::pair<int, int>> inputs;                     // (block, input port) to follow
+  for (const ZcBlock& z : zc_blocks_)
+    if (z.located)
+      for (int i = 0; i < diagram_.block(z.block).num_inputs(); ++i) inputs.push_back({z.block, i});
+  while (!inputs.empty()) {
+    const auto [b, i] = inputs.back();
+    inputs.pop_back();
+    const PortRef src = diagram_.Driver(b, i);
+    if (src.block < 0 || diagram_.layout(src.block).eval_class != EvalClass::kContinuous) continue;
+    char& mark = needed[diagram_.OutputOffset(src)];
+    if (mark) continue;
+    mark = 1;
+    for (int in : diagram_.block(src.block).output(src.port).feedthrough) inputs.push_back({src.block, in});
+  }
+  for (const Call& call : continuous_calls_)
+    if (needed[diagram_.OutputOffset({call.block_index, call.port})]) crossing_calls_.push_back(call);
 }
 
 void Simulator::EvaluateZeroCrossings(double t, const double* x, double* g) {
@@ -499,9 +525,10 @@ void Simulator::EvaluateZeroCrossings(double t, const double* x, double* g) {
 }
 
 void Simulator::CalcZeroCrossings(double t, const double* x, double* g) {
-  // The solver's x is not the context's: the continuous outputs are
-  // computed from it first, as in an evaluation of the right-hand side.
-  ComputeOutputs(t, Pass::kEvent, x);
+  // The solver's x is not the context's: the continuous outputs that the
+  // functions read are computed from it first, as in an evaluation of the
+  // right-hand side.
+  ComputeOutputs(t, Pass::kCrossings, x);
   EvaluateZeroCrossings(t, x, g_solver_.data());
   // A gated block's functions do not cross: the solver restarts when its
   // group runs again.

@@ -130,11 +130,13 @@ class Simulator final : private OdeSystem {
   const int* zero_crossing_directions() const override { return located_directions_.data(); }
   void CalcZeroCrossings(double t, const double* x, double* g) override;
 
-  enum class Pass { kInitial, kMajor, kEvent };
+  // kCrossings: what a solver's zero-crossing evaluation needs only.
+  enum class Pass { kInitial, kMajor, kEvent, kCrossings };
   // From the context's continuous state, or from x (a solver's) when given.
   void ComputeOutputs(double t, Pass pass, const double* x = nullptr);
   // Zero crossings.
   void BuildZeroCrossings();
+  void BuildCrossingCalls();
   void EvaluateZeroCrossings(double t, const double* x, double* g);
   void InitializeModes();
   // Handles the crossings in crossed_ at t, and those they cause; true
@@ -226,6 +228,7 @@ class Simulator final : private OdeSystem {
   std::vector<int> crossed_at_t_;         // what crossed at the time Settle handles
   std::vector<char> handled_;             // per zc block, in one round of Settle
   std::vector<Call> continuous_calls_;    // the continuous outputs, in sorted order
+  std::vector<Call> crossing_calls_;      // those the located functions read, directly or through feedthrough
   EventSink* events_ = nullptr;
   long events_handled_ = 0;
   long consecutive_ = 0;                  // crossings in a row at one time

@@ -56,6 +56,8 @@ if(BLOCKFLOW_HAVE_HDF5)
   target_compile_definitions(allocation_test PRIVATE BLOCKFLOW_HAVE_HDF5)  # its Hdf5Sink test
 endif()
 add_test(NAME allocation_test COMMAND allocation_test)
+add_test(NAME allocation_test.compiled COMMAND allocation_test --compiled)
+set_tests_properties(allocation_test.compiled PROPERTIES ENVIRONMENT BLOCKFLOW_CACHE_DIR=${BLOCKFLOW_TEST_CACHE_DIR})
 add_subdirectory(cli)
 # The commands of docs/tutorial.md and README.md.
 add_subdirectory(docs)

@@ -4,9 +4,11 @@
 // i = 1..n; the states of channel ch are x[ch * n .. ch * n + n - 1].
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void TransferFunctionOutput(int order, int width, bool feedthrough, const double* k,
+BLOCKFLOW_KERNEL void TransferFunctionOutput(int order, int width, bool feedthrough, const double* k,
                                    const double* u, const double* x, double* y) {
   for (int ch = 0; ch < width; ++ch) {
     const double* xc = x + ch * order;
@@ -16,7 +18,7 @@ inline void TransferFunctionOutput(int order, int width, bool feedthrough, const
   }
 }
 
-inline void TransferFunctionDerivatives(int order, int width, const double* k, const double* u,
+BLOCKFLOW_KERNEL void TransferFunctionDerivatives(int order, int width, const double* k, const double* u,
                                         const double* x, double* xdot) {
   const double* a = k + order;
   for (int ch = 0; ch < width; ++ch) {

@@ -65,6 +65,15 @@ std::string JsonEscape(const std::string& text) {
 
 std::string SolverTypeName(const SolverConfig& config) { return FindSolverOption("type")->get(config); }
 
+std::string DescribeCompiled(const CompiledDiagram& c) {
+  std::ostringstream os;
+  os << "compiled: " << c.compiled_calls << " of " << c.compiled_calls + c.interpreted_calls
+     << " calls of the schedule, ";
+  if (c.from_cache) os << "loaded from " << c.path;
+  else os << "compiled in " << std::setprecision(3) << c.compile_seconds << " s into " << c.path;
+  return os.str();
+}
+
 void PrintRunStats(const RunArgs& args, const LoadedDiagram& loaded, const Simulator& sim, double wall,
                    const std::string& out) {
   const SolverStats s = sim.solver_stats();
@@ -77,7 +86,8 @@ void PrintRunStats(const RunArgs& args, const LoadedDiagram& loaded, const Simul
        << sim.num_major_steps() << ", \"steps\": " << s.steps << ", \"rhs_evaluations\": "
        << s.rhs_evaluations << ", \"jacobian_evaluations\": " << s.jacobian_evaluations
        << ", \"restarts\": " << s.restarts << ", \"failed_steps\": " << s.failed_steps
-       << ", \"zero_crossings\": " << s.zero_crossings << ", \"wall_s\": " << wall << ", \"notes\": \""
+       << ", \"zero_crossings\": " << s.zero_crossings << ", \"wall_s\": " << wall
+       << ", \"compiled\": " << (sim.compiled() ? "true" : "false") << ", \"notes\": \""
        << JsonEscape(sim.solver_notes()) << "\"}\n";
     std::cout << os.str() << std::flush;
     return;
@@ -91,6 +101,7 @@ void PrintRunStats(const RunArgs& args, const LoadedDiagram& loaded, const Simul
   if (out != "-") std::cerr << " -> " << out;
   std::cerr << "\n";
   if (const std::string notes = sim.solver_notes(); !notes.empty()) std::cerr << notes << "\n";
+  if (const CompiledDiagram* c = sim.compiled()) std::cerr << DescribeCompiled(*c) << "\n";
 }
 
 }  // namespace
@@ -115,6 +126,13 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
   // The simulator (and its solver's memory) first: a failure there leaves
   // an existing log as it was.
   Simulator sim(*loaded.diagram, loaded.options);
+  if (!args.library.empty()) {
+    try {
+      sim.UseCompiled(LoadCompiledDiagram(*loaded.diagram, args.library));
+    } catch (const CompileError& e) {
+      throw InputError(ErrorKind::kBadValue, SourceLoc{"--compiled-library " + args.library}, e.what());
+    }
+  }
   std::unique_ptr<LogSink> sink = MakeLogSink(out, format, MetadataOf(loaded));
   MemorySink kept;  // the rows, for --check-tolerance
   TeeSink both(*sink, kept);
@@ -151,6 +169,26 @@ int RunCommand(RunArgs args, const BlockRegistry& registry) {
       return 1;
     }
   }
+  return 0;
+}
+
+int CompileCommand(const CompileArgs& args, const BlockRegistry& registry, std::ostream& os) {
+  LoadedDiagram loaded = LoadDiagram(args.diagram, registry, args.load);
+  PrintWarnings(loaded);
+  const std::vector<std::string> inputs = InputsOf(loaded, args.load);
+  PrepareOutputFile(args.out, inputs);
+  if (!args.source.empty()) PrepareOutputFile(args.source, inputs);
+  CompiledDiagram c;
+  try {
+    c = CompileDiagramTo(*loaded.diagram, args.out, args.source);
+  } catch (const CompileError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  os << "wrote " << AbsolutePath(args.out) << ": " << c.compiled_calls << " of "
+     << c.compiled_calls + c.interpreted_calls << " calls of the schedule compiled, in " << std::setprecision(3)
+     << c.compile_seconds << " s\n";
+  if (!args.source.empty()) os << "wrote " << AbsolutePath(args.source) << "\n";
   return 0;
 }
 

@@ -24,6 +24,7 @@ struct RunArgs {
   std::string events;            // the zero-crossing events' CSV ("" none)
   std::string stats = "text";    // text, json (on standard output) or none
   bool check_tolerance = false;  // rerun at tolerances / 10 and report the difference
+  std::string library;           // --compiled-library: run with this compiled library
 };
 
 // The user's word on plugins, as the command line gives it: `allow` is
@@ -34,6 +35,16 @@ void GivePluginConsent(LoadOptions& load, bool allow);
 
 int RunCommand(RunArgs args, const BlockRegistry& registry);
 int CheckCommand(const std::string& diagram, const LoadOptions& load, const BlockRegistry& registry);
+
+// `blockflow compile DIAGRAM -o LIB.so`: the diagram's compiled schedule as
+// a library (docs/compiled.md), and its source with --source.
+struct CompileArgs {
+  std::string diagram;
+  LoadOptions load;
+  std::string out;
+  std::string source;
+};
+int CompileCommand(const CompileArgs& args, const BlockRegistry& registry, std::ostream& os);
 
 struct GraphArgs {
   std::string diagram;

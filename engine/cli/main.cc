@@ -48,6 +48,7 @@ struct Arguments {
   std::string check_diagram;
   LoadOptions check_load;
   GraphArgs graph;
+  CompileArgs compile;
   StatsArgs stats;
   TestArgs test;
   TuneArgs tune;
@@ -65,7 +66,7 @@ struct Arguments {
 
 // The subcommands, once declared.
 struct Subcommands {
-  CLI::App *run, *check, *graph, *stats, *test, *tune, *sweep, *plot, *blocks, *solvers;
+  CLI::App *run, *compile, *check, *graph, *stats, *test, *tune, *sweep, *plot, *blocks, *solvers;
 };
 
 // --set and --params, for every command that loads one diagram.
@@ -95,8 +96,19 @@ CLI::App* DeclareRun(CLI::App& app, RunArgs& run) {
   cmd->add_flag("--check-tolerance", run.check_tolerance,
                 "run again with rtol and atol (or a fixed step h) divided by 10 and report the largest "
                 "difference of the logged signals");
+  cmd->add_option("--compiled-library", run.library,
+                  "run with this library, written by blockflow compile for this diagram (refused otherwise)");
   cmd->footer("Solvers and their options: blockflow solvers; set one with --set solver.type=ode45, "
               "--set solver.rtol=1e-8 (docs/solvers.md).");
+  return cmd;
+}
+
+CLI::App* DeclareCompile(CLI::App& app, CompileArgs& compile) {
+  CLI::App* cmd = app.add_subcommand("compile", "Compile a diagram's schedule into a shared library (docs/compiled.md)");
+  cmd->add_option("diagram", compile.diagram, "the diagram (YAML)")->required();
+  AddLoadOptions(*cmd, compile.load);
+  cmd->add_option("-o,--out", compile.out, "the library to write (LIB.so)")->required();
+  cmd->add_option("--source", compile.source, "also write the generated C++ here");
   return cmd;
 }
 
@@ -210,9 +222,9 @@ void DeclarePluginOptions(const Subcommands& c, Arguments& a) {
     cmd->add_flag("--compiled", a.compiled,
                   "run the diagram compiled to machine code (the same results; compiled once per diagram "
                   "structure and cached, docs/compiled.md)");
-  for (CLI::App* cmd : {c.run, c.check, c.graph, c.blocks, c.test, c.tune, c.sweep})
+  for (CLI::App* cmd : {c.run, c.compile, c.check, c.graph, c.blocks, c.test, c.tune, c.sweep})
     cmd->add_option("--plugin", a.plugins, "a shared library of block types to load (repeatable; its code runs)");
-  for (CLI::App* cmd : {c.run, c.check, c.graph, c.test, c.tune, c.sweep})
+  for (CLI::App* cmd : {c.run, c.compile, c.check, c.graph, c.test, c.tune, c.sweep})
     cmd->add_flag("--allow-plugins", a.allow_plugins,
                   "load the plugins (shared libraries, whose code runs) that the diagram names under plugins:");
 }
@@ -220,6 +232,7 @@ void DeclarePluginOptions(const Subcommands& c, Arguments& a) {
 Subcommands Declare(CLI::App& app, Arguments& a) {
   Subcommands c;
   c.run = DeclareRun(app, a.run);
+  c.compile = DeclareCompile(app, a.compile);
   c.check = DeclareCheck(app, a);
   c.graph = DeclareGraph(app, a.graph);
   c.stats = DeclareStats(app, a.stats);
@@ -235,12 +248,14 @@ Subcommands Declare(CLI::App& app, Arguments& a) {
 
 // Runs the subcommand chosen; its exit code.
 int RunChosen(const Subcommands& c, Arguments& a, BlockRegistry registry) {
-  for (LoadOptions* load : {&a.run.load, &a.check_load, &a.graph.load}) GivePluginConsent(*load, a.allow_plugins);
+  for (LoadOptions* load : {&a.run.load, &a.check_load, &a.graph.load, &a.compile.load})
+    GivePluginConsent(*load, a.allow_plugins);
   a.test.allow_plugins = a.tune.allow_plugins = a.sweep.allow_plugins = a.allow_plugins;
   a.run.load.compiled = a.compiled;
   a.test.compiled = a.tune.compiled = a.sweep.compiled = a.compiled;
   for (const std::string& plugin : a.plugins) LoadPlugin(plugin, registry, SourceLoc{"--plugin " + plugin});
   if (*c.run) return RunCommand(a.run, registry);
+  if (*c.compile) return CompileCommand(a.compile, registry, std::cout);
   if (*c.check) return CheckCommand(a.check_diagram, a.check_load, registry);
   if (*c.graph) return GraphCommand(a.graph, registry);
   if (*c.blocks) return BlocksCommand(a.block_type, registry, std::cout, a.markdown);

@@ -57,6 +57,7 @@ struct Result {
   long major_steps = 0;
   std::string notes;
   std::string stop_reason = "t_end";  // or "failed", "interrupted"
+  bool compiled = false;              // the run's schedule was compiled
   std::string failure;
   double wall_s = 0.0;
   LogMetadata meta;  // what a saved file says of the diagram
@@ -146,7 +147,7 @@ class Diagram {
   const DiagramSource& source() const { return source_; }
 
   py::object Run(std::optional<double> t_end, std::optional<std::string> solver,
-                 py::object options, std::optional<std::string> out, std::string format) {
+                 py::object options, std::optional<std::string> out, std::string format, bool compiled) {
     // Overrides as the command line gives them: --t-end, --set solver.NAME=...
     DiagramSource again = source_;
     if (t_end) again.load.t_end = t_end;
@@ -166,7 +167,10 @@ class Diagram {
     std::optional<SimulationError> failed;
     {
       EngineScope scope;  // releases the GIL; Ctrl-C stops the run
-      Simulator sim(*loaded->diagram, loaded->options);
+      SimulationOptions run_options = loaded->options;
+      run_options.compiled = compiled;  // as --compiled (docs/compiled.md)
+      Simulator sim(*loaded->diagram, run_options);
+      r.compiled = sim.compiled() != nullptr;
       // The file as `blockflow run --out` writes it, in its format
       // (engine/logs/log_formats.h), while the run goes.
       std::unique_ptr<LogSink> file;
@@ -291,6 +295,8 @@ void BindDiagram(py::module_& m) {
       .def_property_readonly("diagram", [](const Result& r) { return r.diagram; })
       .def_property_readonly("solver", [](const Result& r) { return r.solver; })
       .def_property_readonly("t_end", [](const Result& r) { return r.t_end; })
+      .def_property_readonly("compiled", [](const Result& r) { return r.compiled; },
+                             "whether the run's schedule was compiled (run(compiled=True) and a compiler)")
       .def("__len__", [](const Result& r) { return r.sink.num_rows(); })
       .def("__repr__", [](const Result& r) {
         return "<blockflow.Result " + r.diagram + ": " + std::to_string(r.sink.num_rows()) + " samples of " +
@@ -300,9 +306,9 @@ void BindDiagram(py::module_& m) {
   py::class_<Diagram>(m, "Diagram", "A loaded, checked diagram (docs/python.md)")
       .def("run", &Diagram::Run, py::kw_only(), py::arg("t_end") = py::none(),
            py::arg("solver") = py::none(), py::arg("options") = py::none(), py::arg("out") = py::none(),
-           py::arg("format") = "",
+           py::arg("format") = "", py::arg("compiled") = false,
            "runs to t_end as `blockflow run --t-end T --set solver.type=S`; out= writes the log as --out "
-           "does (.csv, .mat, .h5; format= as --format)")
+           "does (.csv, .mat, .h5; format= as --format); compiled=True runs it compiled, as --compiled")
       .def_property_readonly("name", [](const Diagram& d) { return d.loaded().name; })
       .def_property_readonly("description", [](const Diagram& d) { return d.loaded().description; })
       .def_property_readonly("file", [](const Diagram& d) { return d.loaded().file; })

@@ -39,6 +39,10 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace blockflow {
 namespace {
 
+// `allocation_test --compiled` runs every case with compiled schedules
+// (docs/compiled.md), which must allocate nothing either.
+bool g_compiled = false;
+
 // Counts allocations over `steps` major steps after a warm-up.
 long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int steps,
                          long* crossings = nullptr) {
@@ -46,8 +50,10 @@ long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int s
   LoadedDiagram d = LoadDiagramFromString(yaml, "alloc.yaml", registry);
   d.options.solver.type = type;
   d.options.t_end = 1000.0;
+  d.options.compiled = g_compiled;
   MemorySink sink(200000);
   Simulator sim(*d.diagram, d.options);
+  if (g_compiled && d.diagram->num_continuous_states() > 0) EXPECT_NE(sim.compiled(), nullptr) << "not compiled";
   sim.SetLog(d.log_signals, &sink);
   sim.Initialize();
   for (int i = 0; i < 20; ++i) sim.StepOnce();  // warm-up
@@ -521,5 +527,7 @@ TEST(AllocationTest, CounterSeesAllocations) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--compiled") blockflow::g_compiled = true;
   return RUN_ALL_TESTS();
 }

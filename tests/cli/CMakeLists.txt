@@ -347,3 +347,6 @@ if(NOT BLOCKFLOW_HAVE_HDF5)
   cli_test(run_h5_without_hdf5 2 "no HDF5 support: install Debian's libhdf5-dev"
            -- ${CLI} run ${DIAGRAMS}/mixed_rate_servo.yaml --out ${OUT}/no_hdf5.h5)
 endif()
+
+# Compiled diagrams against the interpreter, in a cache of its own.
+add_test(NAME cli.compiled COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/compiled)

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# compiled.sh CLI SOURCE_DIR OUT: `blockflow run --compiled`, `compile` and
+# `--compiled-library` against the interpreter (docs/compiled.md), in a
+# cache of its own: the logs are the same bytes; the first run compiles,
+# the second loads; a missing compiler is a warning and the interpreter's
+# result; a library for another diagram is refused with exit 2.
+set -u
+cli=$1; src=$2; out=$3
+mkdir -p "$out"
+export BLOCKFLOW_CACHE_DIR
+BLOCKFLOW_CACHE_DIR=$(mktemp -d /tmp/blockflow_cache_XXXXXX)
+trap 'rm -rf "$BLOCKFLOW_CACHE_DIR"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+d=$src/diagrams/fig3_smc_leso.yaml
+ode4=(--set solver.type=ode4 --set solver.h=1e-3)
+
+"$cli" run "$d" --out "$out/interp.csv" --quiet || fail "interpreted run"
+first=$("$cli" run "$d" --compiled --out "$out/compiled.csv" 2>&1) || fail "compiled run: $first"
+grep -q "^compiled: .* compiled in .* into $BLOCKFLOW_CACHE_DIR/[0-9a-f]\{32\}\.so$" <<<"$first" || fail "no compile: $first"
+cmp "$out/interp.csv" "$out/compiled.csv" || fail "compiled CVODE log differs"
+second=$("$cli" run "$d" --compiled --out "$out/compiled2.csv" 2>&1) || fail "second run: $second"
+grep -q "^compiled: .* loaded from $BLOCKFLOW_CACHE_DIR/" <<<"$second" || fail "second run compiled again: $second"
+cmp "$out/interp.csv" "$out/compiled2.csv" || fail "cached log differs"
+
+"$cli" run "$d" "${ode4[@]}" --out "$out/interp4.csv" --quiet || fail "interpreted ode4"
+"$cli" run "$d" "${ode4[@]}" --compiled --out "$out/compiled4.csv" --quiet || fail "compiled ode4"
+cmp "$out/interp4.csv" "$out/compiled4.csv" || fail "compiled ode4 log differs"
+
+# No compiler: one warning, exit 0, the interpreter's log.
+nocc=$(BLOCKFLOW_CXX=/nonexistent/c++ BLOCKFLOW_CACHE_DIR=$BLOCKFLOW_CACHE_DIR/other "$cli" run "$d" --compiled \
+       --out "$out/nocc.csv" 2>&1) || fail "without a compiler: $nocc"
+[ "$(grep -c 'warning: cannot compile the diagram, so it runs interpreted: the compiler /nonexistent/c++ could not be run' <<<"$nocc")" = 1 ] \
+  || fail "no single warning: $nocc"
+cmp "$out/interp.csv" "$out/nocc.csv" || fail "fallback log differs"
+
+# blockflow compile, and running with its library.
+"$cli" compile "$d" -o "$out/fig3.so" --source "$out/fig3.cc" | grep -q "^wrote .*fig3.so: " || fail "compile"
+grep -q "blockflow_compiled_rhs" "$out/fig3.cc" || fail "no source"
+"$cli" run "$d" --compiled-library "$out/fig3.so" --out "$out/lib.csv" --quiet || fail "run with the library"
+cmp "$out/interp.csv" "$out/lib.csv" || fail "library log differs"
+# Another structure (the pid diagram) refuses it; so does a file that is not one.
+bad=$("$cli" run "$src/diagrams/examples/pid_msd.yaml" --compiled-library "$out/fig3.so" --out "$out/x.csv" 2>&1)
+[ $? = 2 ] || fail "another diagram's library: exit not 2: $bad"
+grep -q "another diagram structure" <<<"$bad" || fail "no reason: $bad"
+bad=$("$cli" run "$d" --compiled-library "$src/diagrams/fig3_smc_leso.yaml" --out "$out/x.csv" 2>&1)
+[ $? = 2 ] || fail "a YAML file as library: exit not 2: $bad"
+grep -q "not a loadable library" <<<"$bad" || fail "no reason: $bad"
+
+# The shipped diagram tests pass compiled.
+"$cli" test --compiled "$src/diagrams/tests" > "$out/tests.txt" 2>&1 || { cat "$out/tests.txt"; fail "diagram tests compiled"; }
+echo ok
