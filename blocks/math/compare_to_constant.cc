@@ -1,5 +1,8 @@
 #include "blockflow/blocks/math/compare_to_constant.h"
 
+#include "blockflow/blocks/kernels/compare_to_constant.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -46,14 +49,18 @@ std::unique_ptr<Block> CompareToConstant::Make(const BlockArgs& args) {
 }
 
 void CompareToConstant::CalcOutput(const BlockContext& c, int, double* y) const {
-  if (IsOrdering(relation_)) {
-    const double* mode = c.mode();
-    for (int i = 0; i < width_; ++i) y[i] = mode[i];
-    return;
-  }
-  const double* u = c.input(0);
-  const double* constant = c.parameter(constant_);
-  for (int i = 0; i < width_; ++i) y[i] = Holds(relation_, u[i], constant[i]) ? 1.0 : 0.0;
+  // == and ~= have no modes: c.mode() is not read.
+  kernels::CompareToConstantOutput(IsOrdering(relation_), relation_ == Relation::kNe, width_,
+                                   c.parameter(constant_), c.mode(), c.input(0), y);
+}
+
+bool CompareToConstant::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/compare_to_constant.h");
+  code.Statement("blockflow::kernels::CompareToConstantOutput(" + BlockCode::Bool(IsOrdering(relation_)) + ", " +
+                 BlockCode::Bool(relation_ == Relation::kNe) + ", " + BlockCode::Int(width_) + ", " +
+                 code.parameter(constant_) + ", " + code.mode() + ", " + code.input(0) + ", " + code.output(0) +
+                 ")");
+  return true;
 }
 
 void CompareToConstant::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -4,7 +4,9 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/demux.h"
 #include "blockflow/blocks/math/mux.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -46,8 +48,14 @@ std::unique_ptr<Block> Demux::Make(const BlockArgs& args) {
 }
 
 void Demux::CalcOutput(const BlockContext& c, int port, double* y) const {
-  const double* u = c.input(0) + offsets_[port];
-  std::copy(u, u + widths_[port], y);
+  kernels::DemuxOutput(offsets_[port], widths_[port], c.input(0), y);
+}
+
+bool Demux::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/demux.h");
+  code.Statement("blockflow::kernels::DemuxOutput(" + BlockCode::Int(offsets_[port]) + ", " +
+                 BlockCode::Int(widths_[port]) + ", " + code.input(0) + ", " + code.output(port) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -1,5 +1,8 @@
 #include "blockflow/blocks/math/dot_product.h"
 
+#include "blockflow/blocks/kernels/dot_product.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 DotProduct::DotProduct(std::string name, int width)
@@ -25,11 +28,14 @@ std::unique_ptr<Block> DotProduct::Make(const BlockArgs& args) {
 }
 
 void DotProduct::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u1 = c.input(0);
-  const double* u2 = c.input(1);
-  double sum = 0.0;
-  for (int i = 0; i < width_; ++i) sum += u1[i] * u2[i];
-  y[0] = sum;
+  kernels::DotProductOutput(width_, c.input(0), c.input(1), y);
+}
+
+bool DotProduct::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/dot_product.h");
+  code.Statement("blockflow::kernels::DotProductOutput(" + BlockCode::Int(width_) + ", " + code.input(0) + ", " +
+                 code.input(1) + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

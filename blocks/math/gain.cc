@@ -1,5 +1,8 @@
 #include "blockflow/blocks/math/gain.h"
 
+#include "blockflow/blocks/kernels/gain.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -50,17 +53,15 @@ std::unique_ptr<Block> Gain::Make(const BlockArgs& args) {
 }
 
 void Gain::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* k = c.parameter(k_);
-  const double* u = c.input(0);
-  if (!matrix_) {
-    for (int i = 0; i < rows_; ++i) y[i] = k[i] * u[i];
-    return;
-  }
-  for (int r = 0; r < rows_; ++r) {
-    double acc = 0.0;
-    for (int j = 0; j < cols_; ++j) acc += k[r * cols_ + j] * u[j];
-    y[r] = acc;
-  }
+  kernels::GainOutput(matrix_, rows_, cols_, c.parameter(k_), c.input(0), y);
+}
+
+bool Gain::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/gain.h");
+  code.Statement("blockflow::kernels::GainOutput(" + BlockCode::Bool(matrix_) + ", " + BlockCode::Int(rows_) + ", " +
+                 BlockCode::Int(cols_) + ", " + code.parameter(k_) + ", " + code.input(0) + ", " + code.output(0) +
+                 ")");
+  return true;
 }
 
 }  // namespace blockflow

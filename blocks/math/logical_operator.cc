@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "blockflow/blocks/kernels/logical_operator.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -55,21 +58,30 @@ std::unique_ptr<Block> LogicalOperator::Make(const BlockArgs& args) {
   return std::make_unique<LogicalOperator>(args.id(), op, inputs, args.width());
 }
 
+// The kernel numbers the operators as the enum does.
+static_assert(static_cast<int>(LogicalOperator::Operator::kAnd) == kernels::logical_operator::kAnd &&
+              static_cast<int>(LogicalOperator::Operator::kOr) == kernels::logical_operator::kOr &&
+              static_cast<int>(LogicalOperator::Operator::kNand) == kernels::logical_operator::kNand &&
+              static_cast<int>(LogicalOperator::Operator::kNor) == kernels::logical_operator::kNor &&
+              static_cast<int>(LogicalOperator::Operator::kXor) == kernels::logical_operator::kXor &&
+              static_cast<int>(LogicalOperator::Operator::kNot) == kernels::logical_operator::kNot);
+
 void LogicalOperator::CalcOutput(const BlockContext& c, int, double* y) const {
-  for (int i = 0; i < width_; ++i) {
-    int true_count = 0;
-    for (int k = 0; k < num_inputs_; ++k) true_count += c.input(k)[i] != 0.0 ? 1 : 0;
-    bool result = false;
-    switch (op_) {
-      case Operator::kAnd: result = true_count == num_inputs_; break;
-      case Operator::kOr: result = true_count > 0; break;
-      case Operator::kNand: result = true_count != num_inputs_; break;
-      case Operator::kNor: result = true_count == 0; break;
-      case Operator::kXor: result = true_count % 2 == 1; break;
-      case Operator::kNot: result = true_count == 0; break;
-    }
-    y[i] = result ? 1.0 : 0.0;
-  }
+  kernels::LogicalOperatorClear(width_, y);
+  for (int k = 0; k < num_inputs_; ++k) kernels::LogicalOperatorCount(width_, c.input(k), y);
+  kernels::LogicalOperatorResult(static_cast<int>(op_), num_inputs_, width_, y);
+}
+
+bool LogicalOperator::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/logical_operator.h");
+  const std::string width = BlockCode::Int(width_);
+  code.Statement("blockflow::kernels::LogicalOperatorClear(" + width + ", " + code.output(0) + ")");
+  for (int k = 0; k < num_inputs_; ++k)
+    code.Statement("blockflow::kernels::LogicalOperatorCount(" + width + ", " + code.input(k) + ", " +
+                   code.output(0) + ")");
+  code.Statement("blockflow::kernels::LogicalOperatorResult(" + BlockCode::Int(static_cast<int>(op_)) + ", " +
+                 BlockCode::Int(num_inputs_) + ", " + width + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

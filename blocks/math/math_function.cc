@@ -6,6 +6,8 @@
 #include <string>
 
 #include "blockflow/solvers/ode_system.h"
+#include "blockflow/blocks/kernels/math_function.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -93,57 +95,78 @@ void MathFunction::FailDomain(const char* problem, int channel, double u) const 
                             "] = " + std::to_string(u));
 }
 
-double MathFunction::Evaluate(double u, double v, int i) const {
+// The kernel numbers the functions as the enum does.
+static_assert(static_cast<int>(F::kExp) == kernels::math_function::kExp &&
+              static_cast<int>(F::kPow) == kernels::math_function::kPow &&
+              static_cast<int>(F::kSin) == kernels::math_function::kSin &&
+              static_cast<int>(F::kAtan2) == kernels::math_function::kAtan2 &&
+              static_cast<int>(F::kSinh) == kernels::math_function::kSinh &&
+              static_cast<int>(F::kMod) == kernels::math_function::kMod);
+
+bool MathFunction::ChecksDomain() const {
   switch (function_) {
-    case F::kExp: return std::exp(u);
+    case F::kLog: case F::kLog10: case F::kSqrt: case F::kPow: case F::kReciprocal:
+    case F::kAsin: case F::kAcos: case F::kRem:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void MathFunction::CheckDomain(double u, double v, int i) const {
+  switch (function_) {
     case F::kLog:
       if (!(u > 0.0)) FailDomain("log of an input <= 0", i, u);
-      return std::log(u);
+      return;
     case F::kLog10:
       if (!(u > 0.0)) FailDomain("log10 of an input <= 0", i, u);
-      return std::log10(u);
+      return;
     case F::kSqrt:
       if (!(u >= 0.0)) FailDomain("sqrt of an input < 0", i, u);
-      return std::sqrt(u);
+      return;
     case F::kPow:
       if (u < 0.0 && v != std::trunc(v)) FailDomain("pow of an input < 0 to a power that is not a whole number", i, u);
       if (u == 0.0 && v < 0.0) FailDomain("pow of 0 to a power < 0", i, u);
-      return std::pow(u, v);
-    case F::kSquare: return u * u;
+      return;
     case F::kReciprocal:
       if (u == 0.0) FailDomain("reciprocal of 0", i, u);
-      return 1.0 / u;
-    case F::kSin: return std::sin(u);
-    case F::kCos: return std::cos(u);
-    case F::kTan: return std::tan(u);
+      return;
     case F::kAsin:
       if (!(std::abs(u) <= 1.0)) FailDomain("asin of an input outside [-1, 1]", i, u);
-      return std::asin(u);
+      return;
     case F::kAcos:
       if (!(std::abs(u) <= 1.0)) FailDomain("acos of an input outside [-1, 1]", i, u);
-      return std::acos(u);
-    case F::kAtan: return std::atan(u);
-    case F::kAtan2: return std::atan2(u, v);
-    case F::kSinh: return std::sinh(u);
-    case F::kCosh: return std::cosh(u);
-    case F::kTanh: return std::tanh(u);
-    case F::kHypot: return std::hypot(u, v);
+      return;
     case F::kRem:
       if (v == 0.0) FailDomain("rem by a divisor v = 0", i, u);
-      return std::fmod(u, v);
-    case F::kMod: {
-      if (v == 0.0) return u;
-      const double r = std::fmod(u, v);
-      return r != 0.0 && (r < 0.0) != (v < 0.0) ? r + v : r;
-    }
+      return;
+    default:
+      return;
   }
-  return NAN;  // not reached: every function is a case
 }
 
 void MathFunction::CalcOutput(const BlockContext& c, int, double* y) const {
   const double* u = c.input(0);
   const double* v = TakesTwoInputs(function_) ? c.input(1) : nullptr;
-  for (int i = 0; i < width_; ++i) y[i] = Evaluate(u[i], v ? v[i] : 0.0, i);
+  const int function = static_cast<int>(function_);
+  if (!ChecksDomain()) {
+    kernels::MathFunctionOutput(function, width_, u, v, y);
+    return;
+  }
+  for (int i = 0; i < width_; ++i) {
+    const double vi = v ? v[i] : 0.0;
+    CheckDomain(u[i], vi, i);
+    y[i] = kernels::MathFunctionValue(function, u[i], vi);
+  }
+}
+
+bool MathFunction::EmitOutput(BlockCode& code, int) const {
+  if (ChecksDomain()) return false;  // it may throw
+  code.UseKernel("blocks/kernels/math_function.h");
+  code.Statement("blockflow::kernels::MathFunctionOutput(" + BlockCode::Int(static_cast<int>(function_)) + ", " +
+                 BlockCode::Int(width_) + ", " + code.input(0) + ", " +
+                 (TakesTwoInputs(function_) ? code.input(1) : std::string("nullptr")) + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

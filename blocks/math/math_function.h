@@ -22,6 +22,10 @@
 // Direct feedthrough; inherits its sample time; no zero crossings (rem and
 // mod jump where u / v is a whole number, as Simulink's block they are not
 // located).
+//
+// The values are computed by blocks/kernels/math_function.h; the functions
+// that never fail have a compiled form (docs/compiled.md), those that check
+// their domain stay interpreted, since compiled code cannot throw.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -48,11 +52,15 @@ class MathFunction final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   [[noreturn]] void FailDomain(const char* problem, int channel, double u) const;
-  // f(u) or f(u, v) of channel i; outside the domain, FailDomain.
-  double Evaluate(double u, double v, int i) const;
+  // Whether the function checks its domain (log, log10, sqrt, pow,
+  // reciprocal, asin, acos, rem): it may throw, and has no compiled form.
+  bool ChecksDomain() const;
+  // Throws through FailDomain when (u, v) of channel i is outside the domain.
+  void CheckDomain(double u, double v, int i) const;
 
   Function function_;
   int width_;

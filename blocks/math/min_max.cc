@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "blockflow/blocks/kernels/min_max.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -58,8 +61,24 @@ double MinMax::Candidate(const BlockContext& c, int j, int k) const {
 }
 
 void MinMax::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* mode = c.mode();
-  for (int j = 0; j < num_outputs_; ++j) y[j] = Candidate(c, j, static_cast<int>(mode[j]));
+  if (num_inputs_ == 1) {
+    kernels::MinMaxOfElements(c.mode(), c.input(0), y);
+    return;
+  }
+  for (int k = 0; k < num_inputs_; ++k) kernels::MinMaxPick(k, width_, c.mode(), c.input(k), y);
+}
+
+bool MinMax::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/min_max.h");
+  if (num_inputs_ == 1) {
+    code.Statement("blockflow::kernels::MinMaxOfElements(" + code.mode() + ", " + code.input(0) + ", " +
+                   code.output(0) + ")");
+    return true;
+  }
+  for (int k = 0; k < num_inputs_; ++k)
+    code.Statement("blockflow::kernels::MinMaxPick(" + BlockCode::Int(k) + ", " + BlockCode::Int(width_) + ", " +
+                   code.mode() + ", " + code.input(k) + ", " + code.output(0) + ")");
+  return true;
 }
 
 void MinMax::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/mux.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 Mux::Mux(std::string name, std::vector<int> widths)
@@ -60,10 +63,18 @@ std::unique_ptr<Block> Mux::Make(const BlockArgs& args) {
 }
 
 void Mux::CalcOutput(const BlockContext& c, int, double* y) const {
+  for (size_t k = 0; k < widths_.size(); ++k) y = kernels::MuxPiece(widths_[k], c.input(static_cast<int>(k)), y);
+}
+
+bool Mux::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/mux.h");
+  int offset = 0;
   for (size_t k = 0; k < widths_.size(); ++k) {
-    const double* u = c.input(static_cast<int>(k));
-    y = std::copy(u, u + widths_[k], y);
+    code.Statement("blockflow::kernels::MuxPiece(" + BlockCode::Int(widths_[k]) + ", " +
+                   code.input(static_cast<int>(k)) + ", " + code.output(0) + " + " + BlockCode::Int(offset) + ")");
+    offset += widths_[k];
   }
+  return true;
 }
 
 }  // namespace blockflow

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/product.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 Product::Product(std::string name, const std::string& ops, int width)
@@ -40,15 +43,18 @@ std::unique_ptr<Block> Product::Make(const BlockArgs& args) {
 }
 
 void Product::CalcOutput(const BlockContext& c, int, double* y) const {
-  for (int i = 0; i < width_; ++i) y[i] = 1.0;
-  for (size_t k = 0; k < divide_.size(); ++k) {
-    const double* u = c.input(static_cast<int>(k));
-    if (divide_[k]) {
-      for (int i = 0; i < width_; ++i) y[i] /= u[i];
-    } else {
-      for (int i = 0; i < width_; ++i) y[i] *= u[i];
-    }
-  }
+  kernels::ProductClear(width_, y);
+  for (size_t k = 0; k < divide_.size(); ++k) kernels::ProductApply(width_, divide_[k], c.input(static_cast<int>(k)), y);
+}
+
+bool Product::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/product.h");
+  const std::string width = BlockCode::Int(width_);
+  code.Statement("blockflow::kernels::ProductClear(" + width + ", " + code.output(0) + ")");
+  for (size_t k = 0; k < divide_.size(); ++k)
+    code.Statement("blockflow::kernels::ProductApply(" + width + ", " + BlockCode::Bool(divide_[k]) + ", " +
+                   code.input(static_cast<int>(k)) + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -1,5 +1,8 @@
 #include "blockflow/blocks/math/relational_operator.h"
 
+#include "blockflow/blocks/kernels/relational_operator.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -40,14 +43,17 @@ std::unique_ptr<Block> RelationalOperator::Make(const BlockArgs& args) {
 }
 
 void RelationalOperator::CalcOutput(const BlockContext& c, int, double* y) const {
-  if (IsOrdering(relation_)) {
-    const double* mode = c.mode();
-    for (int i = 0; i < width_; ++i) y[i] = mode[i];
-    return;
-  }
-  const double* u1 = c.input(0);
-  const double* u2 = c.input(1);
-  for (int i = 0; i < width_; ++i) y[i] = Holds(relation_, u1[i], u2[i]) ? 1.0 : 0.0;
+  // == and ~= have no modes: c.mode() is not read.
+  kernels::RelationalOperatorOutput(IsOrdering(relation_), relation_ == Relation::kNe, width_, c.mode(),
+                                    c.input(0), c.input(1), y);
+}
+
+bool RelationalOperator::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/relational_operator.h");
+  code.Statement("blockflow::kernels::RelationalOperatorOutput(" + BlockCode::Bool(IsOrdering(relation_)) + ", " +
+                 BlockCode::Bool(relation_ == Relation::kNe) + ", " + BlockCode::Int(width_) + ", " + code.mode() +
+                 ", " + code.input(0) + ", " + code.input(1) + ", " + code.output(0) + ")");
+  return true;
 }
 
 void RelationalOperator::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -4,6 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/selector.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 Selector::Selector(std::string name, std::vector<int> indices, int input_width)
@@ -58,8 +61,18 @@ std::unique_ptr<Block> Selector::Make(const BlockArgs& args) {
 }
 
 void Selector::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u = c.input(0);
-  for (size_t j = 0; j < indices_.size(); ++j) y[j] = u[indices_[j]];
+  kernels::SelectorOutput(static_cast<int>(indices_.size()), indices_.data(), c.input(0), y);
+}
+
+bool Selector::EmitOutput(BlockCode& code, int) const {
+  // The indices are the block's structure: a table of the statement's own.
+  code.UseKernel("blocks/kernels/selector.h");
+  std::string table;
+  for (size_t j = 0; j < indices_.size(); ++j) table += (j ? ", " : "") + BlockCode::Int(indices_[j]);
+  code.Statement("{ static const int indices[] = {" + table + "}; blockflow::kernels::SelectorOutput(" +
+                 BlockCode::Int(static_cast<long long>(indices_.size())) + ", indices, " + code.input(0) + ", " +
+                 code.output(0) + "); }");
+  return true;
 }
 
 }  // namespace blockflow

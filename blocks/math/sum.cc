@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/sum.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 Sum::Sum(std::string name, const std::string& signs, int width)
@@ -39,12 +42,18 @@ std::unique_ptr<Block> Sum::Make(const BlockArgs& args) {
 }
 
 void Sum::CalcOutput(const BlockContext& c, int, double* y) const {
-  for (int i = 0; i < width_; ++i) y[i] = 0.0;
-  for (size_t k = 0; k < signs_.size(); ++k) {
-    const double* u = c.input(static_cast<int>(k));
-    const double s = signs_[k];
-    for (int i = 0; i < width_; ++i) y[i] += s * u[i];
-  }
+  kernels::SumClear(width_, y);
+  for (size_t k = 0; k < signs_.size(); ++k) kernels::SumAccumulate(width_, signs_[k], c.input(static_cast<int>(k)), y);
+}
+
+bool Sum::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/sum.h");
+  const std::string width = BlockCode::Int(width_);
+  code.Statement("blockflow::kernels::SumClear(" + width + ", " + code.output(0) + ")");
+  for (size_t k = 0; k < signs_.size(); ++k)
+    code.Statement("blockflow::kernels::SumAccumulate(" + width + ", " + BlockCode::Real(signs_[k]) + ", " +
+                   code.input(static_cast<int>(k)) + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "blockflow/blocks/kernels/coulomb_viscous_friction.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -49,11 +52,15 @@ std::unique_ptr<Block> CoulombViscousFriction::Make(const BlockArgs& args) {
 }
 
 void CoulombViscousFriction::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u = c.input(0);
-  const double* offset = c.parameter(offset_);
-  const double* gain = c.parameter(gain_);
-  const double* sign = c.mode();
-  for (int i = 0; i < width_; ++i) y[i] = gain[i] * u[i] + offset[i] * sign[i];
+  kernels::CoulombViscousFrictionOutput(width_, c.parameter(offset_), c.parameter(gain_), c.mode(), c.input(0), y);
+}
+
+bool CoulombViscousFriction::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/coulomb_viscous_friction.h");
+  code.Statement("blockflow::kernels::CoulombViscousFrictionOutput(" + BlockCode::Int(width_) + ", " +
+                 code.parameter(offset_) + ", " + code.parameter(gain_) + ", " + code.mode() + ", " + code.input(0) +
+                 ", " + code.output(0) + ")");
+  return true;
 }
 
 void CoulombViscousFriction::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -1,5 +1,8 @@
 #include "blockflow/blocks/nonlinear/dead_zone.h"
 
+#include "blockflow/blocks/kernels/dead_zone.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -53,12 +56,15 @@ std::unique_ptr<Block> DeadZone::Make(const BlockArgs& args) {
 }
 
 void DeadZone::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u = c.input(0);
-  const double* start = c.parameter(start_);
-  const double* end = c.parameter(end_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i)
-    y[i] = mode[i] > 0.0 ? u[i] - end[i] : mode[i] < 0.0 ? u[i] - start[i] : 0.0;
+  kernels::DeadZoneOutput(width_, c.parameter(start_), c.parameter(end_), c.mode(), c.input(0), y);
+}
+
+bool DeadZone::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/dead_zone.h");
+  code.Statement("blockflow::kernels::DeadZoneOutput(" + BlockCode::Int(width_) + ", " + code.parameter(start_) +
+                 ", " + code.parameter(end_) + ", " + code.mode() + ", " + code.input(0) + ", " + code.output(0) +
+                 ")");
+  return true;
 }
 
 void DeadZone::CalcZeroCrossings(const BlockContext& c, double* g) const {

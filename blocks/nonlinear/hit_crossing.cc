@@ -2,6 +2,9 @@
 
 #include <limits>
 
+#include "blockflow/blocks/kernels/hit_crossing.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -50,9 +53,15 @@ std::unique_ptr<Block> HitCrossing::Make(const BlockArgs& args) {
 }
 
 void HitCrossing::CalcOutput(const BlockContext& c, int port, double* y) const {
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i)
-    y[i] = port == 1 ? mode[2 * i] : (mode[2 * i] > 0.0 && mode[2 * i + 1] == c.time() ? 1.0 : 0.0);
+  kernels::HitCrossingOutput(port == 1, width_, c.mode(), c.time(), y);
+}
+
+bool HitCrossing::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/hit_crossing.h");
+  code.Statement("blockflow::kernels::HitCrossingOutput(" + BlockCode::Bool(port == 1) + ", " +
+                 BlockCode::Int(width_) + ", " + code.mode() + ", " + BlockCode::time() + ", " + code.output(port) +
+                 ")");
+  return true;
 }
 
 void HitCrossing::CalcZeroCrossings(const BlockContext& c, double* g) const {

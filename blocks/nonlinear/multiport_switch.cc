@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "blockflow/blocks/nonlinear/quantizer.h"
+#include "blockflow/blocks/kernels/multiport_switch.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -74,9 +76,17 @@ std::unique_ptr<Block> MultiportSwitch::Make(const BlockArgs& args) {
 void MultiportSwitch::CalcOutput(const BlockContext& c, int, double* y) const {
   // Clipped here; UpdateModes refuses a level out of range when asked to
   // (before the modes are set at t = 0, the level is 0).
-  const double k = std::clamp(c.mode()[0] - base_, 0.0, static_cast<double>(num_inputs_ - 1));
-  const double* u = c.input(1 + static_cast<int>(k));
-  std::copy(u, u + width_, y);
+  const int k = kernels::MultiportSwitchIndex(c.mode()[0], base_, num_inputs_);
+  kernels::MultiportSwitchPick(k, base_, num_inputs_, width_, c.mode(), c.input(1 + k), y);
+}
+
+bool MultiportSwitch::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/multiport_switch.h");
+  for (int k = 0; k < num_inputs_; ++k)
+    code.Statement("blockflow::kernels::MultiportSwitchPick(" + BlockCode::Int(k) + ", " + BlockCode::Int(base_) +
+                   ", " + BlockCode::Int(num_inputs_) + ", " + BlockCode::Int(width_) + ", " + code.mode() + ", " +
+                   code.input(1 + k) + ", " + code.output(0) + ")");
+  return true;
 }
 
 void MultiportSwitch::CalcZeroCrossings(const BlockContext& c, double* g) const {

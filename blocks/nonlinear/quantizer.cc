@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "blockflow/blocks/kernels/quantizer.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -48,9 +51,14 @@ std::unique_ptr<Block> Quantizer::Make(const BlockArgs& args) {
 }
 
 void Quantizer::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* q = c.parameter(interval_);
-  const double* level = c.mode();
-  for (int i = 0; i < width_; ++i) y[i] = q[i] * level[i];
+  kernels::QuantizerOutput(width_, c.parameter(interval_), c.mode(), y);
+}
+
+bool Quantizer::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/quantizer.h");
+  code.Statement("blockflow::kernels::QuantizerOutput(" + BlockCode::Int(width_) + ", " + code.parameter(interval_) +
+                 ", " + code.mode() + ", " + code.output(0) + ")");
+  return true;
 }
 
 void Quantizer::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -1,5 +1,8 @@
 #include "blockflow/blocks/nonlinear/relay.h"
 
+#include "blockflow/blocks/kernels/relay.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -51,10 +54,14 @@ std::unique_ptr<Block> Relay::Make(const BlockArgs& args) {
 }
 
 void Relay::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* on = c.parameter(on_value_);
-  const double* off = c.parameter(off_value_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) y[i] = mode[i] > 0.0 ? on[i] : off[i];
+  kernels::RelayOutput(width_, c.parameter(on_value_), c.parameter(off_value_), c.mode(), y);
+}
+
+bool Relay::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/relay.h");
+  code.Statement("blockflow::kernels::RelayOutput(" + BlockCode::Int(width_) + ", " + code.parameter(on_value_) +
+                 ", " + code.parameter(off_value_) + ", " + code.mode() + ", " + code.output(0) + ")");
+  return true;
 }
 
 void Relay::CalcZeroCrossings(const BlockContext& c, double* g) const {

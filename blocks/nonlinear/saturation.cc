@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/saturation.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -57,14 +60,15 @@ std::unique_ptr<Block> Saturation::Make(const BlockArgs& args) {
 }
 
 void Saturation::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u = c.input(0);
-  const double* lower = c.parameter(lower_);
-  const double* upper = c.parameter(upper_);
-  const double* mode = c.mode();
-  // Written with min/max rather than std::clamp, so that an override that
-  // puts lower above upper is still defined (upper wins).
-  for (int i = 0; i < width_; ++i)
-    y[i] = mode[i] > 0.0 ? upper[i] : mode[i] < 0.0 ? lower[i] : u[i];
+  kernels::SaturationOutput(width_, c.parameter(lower_), c.parameter(upper_), c.mode(), c.input(0), y);
+}
+
+bool Saturation::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/saturation.h");
+  code.Statement("blockflow::kernels::SaturationOutput(" + BlockCode::Int(width_) + ", " + code.parameter(lower_) +
+                 ", " + code.parameter(upper_) + ", " + code.mode() + ", " + code.input(0) + ", " + code.output(0) +
+                 ")");
+  return true;
 }
 
 void Saturation::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "blockflow/blocks/kernels/sign.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 SignOrAbs::SignOrAbs(std::string name, Function function, int width, bool locate_crossings)
@@ -43,10 +46,14 @@ std::unique_ptr<Block> SignOrAbs::MakeAbs(const BlockArgs& args) {
 }
 
 void SignOrAbs::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u = c.input(0);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i)
-    y[i] = function_ == Function::kSign ? mode[i] : (mode[i] < 0.0 ? -u[i] : u[i]);
+  kernels::SignOrAbsOutput(function_ == Function::kSign, width_, c.mode(), c.input(0), y);
+}
+
+bool SignOrAbs::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/sign.h");
+  code.Statement("blockflow::kernels::SignOrAbsOutput(" + BlockCode::Bool(function_ == Function::kSign) + ", " +
+                 BlockCode::Int(width_) + ", " + code.mode() + ", " + code.input(0) + ", " + code.output(0) + ")");
+  return true;
 }
 
 void SignOrAbs::CalcZeroCrossings(const BlockContext& c, double* g) const {

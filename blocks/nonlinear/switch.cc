@@ -1,5 +1,8 @@
 #include "blockflow/blocks/nonlinear/switch.h"
 
+#include "blockflow/blocks/kernels/switch.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -57,10 +60,14 @@ bool Switch::Holds(double u2, double threshold) const {
 }
 
 void Switch::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u1 = c.input(0);
-  const double* u3 = c.input(2);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) y[i] = mode[i] > 0.0 ? u1[i] : u3[i];
+  kernels::SwitchOutput(width_, c.mode(), c.input(0), c.input(2), y);
+}
+
+bool Switch::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/switch.h");
+  code.Statement("blockflow::kernels::SwitchOutput(" + BlockCode::Int(width_) + ", " + code.mode() + ", " +
+                 code.input(0) + ", " + code.input(2) + ", " + code.output(0) + ")");
+  return true;
 }
 
 void Switch::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -1,0 +1,14 @@
+// The kernel of demux (blocks/math/demux.h), for its Calc method and for
+// compiled diagrams (docs/compiled.md): output `port` is the `width` values
+// of u from `offset` on.
+#pragma once
+
+#include <algorithm>
+
+namespace blockflow::kernels {
+
+inline void DemuxOutput(int offset, int width, const double* u, double* y) {
+  std::copy(u + offset, u + offset + width, y);
+}
+
+}  // namespace blockflow::kernels
