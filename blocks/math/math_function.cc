@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "blockflow/solvers/ode_system.h"
 #include "blockflow/blocks/kernels/math_function.h"
 #include "blockflow/engine/block_code.h"
+#include "blockflow/solvers/ode_system.h"
 
 namespace blockflow {
 
@@ -96,12 +96,30 @@ void MathFunction::FailDomain(const char* problem, int channel, double u) const 
 }
 
 // The kernel numbers the functions as the enum does.
-static_assert(static_cast<int>(F::kExp) == kernels::math_function::kExp &&
-              static_cast<int>(F::kPow) == kernels::math_function::kPow &&
-              static_cast<int>(F::kSin) == kernels::math_function::kSin &&
-              static_cast<int>(F::kAtan2) == kernels::math_function::kAtan2 &&
-              static_cast<int>(F::kSinh) == kernels::math_function::kSinh &&
-              static_cast<int>(F::kMod) == kernels::math_function::kMod);
+constexpr bool KernelNumbersFunctionsAsTheEnum() {
+  using namespace kernels::math_function;
+  return static_cast<int>(F::kExp) == kExp &&
+         static_cast<int>(F::kLog) == kLog &&
+         static_cast<int>(F::kLog10) == kLog10 &&
+         static_cast<int>(F::kSqrt) == kSqrt &&
+         static_cast<int>(F::kPow) == kPow &&
+         static_cast<int>(F::kSquare) == kSquare &&
+         static_cast<int>(F::kReciprocal) == kReciprocal &&
+         static_cast<int>(F::kSin) == kSin &&
+         static_cast<int>(F::kCos) == kCos &&
+         static_cast<int>(F::kTan) == kTan &&
+         static_cast<int>(F::kAsin) == kAsin &&
+         static_cast<int>(F::kAcos) == kAcos &&
+         static_cast<int>(F::kAtan) == kAtan &&
+         static_cast<int>(F::kAtan2) == kAtan2 &&
+         static_cast<int>(F::kSinh) == kSinh &&
+         static_cast<int>(F::kCosh) == kCosh &&
+         static_cast<int>(F::kTanh) == kTanh &&
+         static_cast<int>(F::kHypot) == kHypot &&
+         static_cast<int>(F::kRem) == kRem &&
+         static_cast<int>(F::kMod) == kMod;
+}
+static_assert(KernelNumbersFunctionsAsTheEnum());
 
 bool MathFunction::ChecksDomain() const {
   switch (function_) {

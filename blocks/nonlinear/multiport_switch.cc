@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "blockflow/blocks/nonlinear/quantizer.h"
 #include "blockflow/blocks/kernels/multiport_switch.h"
+#include "blockflow/blocks/nonlinear/quantizer.h"
 #include "blockflow/engine/block_code.h"
 
 namespace blockflow {

@@ -1,11 +1,10 @@
 #include "blockflow/blocks/nonlinear/saturation.h"
 
-#include "blockflow/blocks/nonlinear/dead_zone.h"
-
 #include <algorithm>
 #include <stdexcept>
 
 #include "blockflow/blocks/kernels/saturation.h"
+#include "blockflow/blocks/nonlinear/dead_zone.h"
 #include "blockflow/engine/block_code.h"
 
 namespace blockflow {
