@@ -3,6 +3,8 @@
 // hit_crossing and multiport_switch, each against the interpreter, bit for
 // bit, under RK4 and under CVODE. Their outputs read their modes, which
 // the crossings of these oscillators switch.
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "blockflow/tests/compiled/compiled_test_util.h"
@@ -112,6 +114,66 @@ TEST(CompiledNonlinear, EveryModeHeldBlockMatchesTheInterpreter) {
     EXPECT_EQ(c.interpreted_calls, 0) << solver;
     EXPECT_EQ(c.compiled_calls, 25) << solver;
   }
+}
+
+// An enabled subsystem's blocks run inside their group's condition in the
+// compiled schedule; a relay enables it. Its blocks hold a selector (whose
+// statement declares its table of indices) and a saturation.
+const char* const kGatedInner = R"yaml(file_format: 1
+name: inner
+inputs: {u: m.u0}
+outputs: {y: i.y}
+blocks:
+  c: {type: constant, value: 0.3}
+  m: {type: mux, widths: [1, 1]}
+  sel: {type: selector, width: 2, indices: [1, 0, 1]}
+  g: {type: gain, k: [1, 2, 3]}
+  s: {type: saturation, lower: -0.5, upper: 0.8, width: 3}
+  i: {type: transfer_function, num: [1], den: [1, 0], width: 3}
+connections:
+  - c.y -> m.u1
+  - m.y -> sel.u
+  - sel.y -> g.u
+  - g.y -> s.u
+  - s.y -> i.u
+)yaml";
+
+const char* const kGated = R"yaml(file_format: 1
+name: gated
+t_end: 8
+solver: SOLVER
+blocks:
+  drive: {type: constant, value: 1}
+  acc: {type: sum, signs: "+-"}
+  vel: {type: transfer_function, num: [1], den: [1, 0]}
+  pos: {type: transfer_function, num: [1], den: [1, 0]}
+  rl: {type: relay, on_point: 0.5, off_point: -0.5, on_value: 1, off_value: 0}
+  inner: {type: enabled_subsystem, file: inner.yaml}
+connections:
+  - drive.y -> acc.u0
+  - pos.y -> acc.u1
+  - acc.y -> vel.u
+  - vel.y -> pos.u
+  - vel.y -> rl.u
+  - rl.y -> inner.enable
+  - pos.y -> inner.u
+log: [pos.y, inner.y]
+)yaml";
+
+TEST(CompiledNonlinear, BlocksOfAnEnabledSubsystemMatchTheInterpreter) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "blockflow_compiled_gated";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "inner.yaml") << kGatedInner;
+  for (const char* solver : kSolvers) {
+    std::ofstream(dir / "gated.yaml") << WithSolver(kGated, solver);
+    const LoadedDiagram d = LoadDiagram((dir / "gated.yaml").string(), BuiltinBlockRegistry());
+    const CompiledComparison c = ExpectCompiledMatches(d, solver);
+    // acc, vel, pos and the inner m, sel, g, s; 3 derivatives (rl drives
+    // the enable only, which is read at major steps).
+    EXPECT_EQ(c.interpreted_calls, 0) << solver;
+    EXPECT_EQ(c.compiled_calls, 10) << solver;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
