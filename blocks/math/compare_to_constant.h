@@ -8,6 +8,9 @@
 // zero crossing a channel at u - constant = 0; the mode is the result,
 // held between crossings (docs/semantics.md, "Zero crossings and modes").
 // == and ~= have none and are computed from the input.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/compare_to_constant.h.
 #pragma once
 
 #include <vector>

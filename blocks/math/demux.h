@@ -5,6 +5,9 @@
 //   y_i = u[o_i .. o_i + widths[i] - 1],   o_i = widths[0] + ... + widths[i-1]
 //
 // Every output feeds through from u; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/demux.h.
 #pragma once
 
 #include <vector>

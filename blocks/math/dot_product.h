@@ -4,6 +4,9 @@
 //   u1 (width), u2 (width)  ->  y (1)
 //
 // Direct feedthrough; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/dot_product.h.
 #pragma once
 
 #include "blockflow/engine/block.h"

@@ -3,6 +3,9 @@
 //   u (width, or columns of k)  ->  y (width, or rows of k)
 //
 // Direct feedthrough; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/gain.h.
 #pragma once
 
 #include <Eigen/Dense>

@@ -11,6 +11,9 @@
 // continuous input is zero, false, only at instants, and inputs that
 // switch (relational_operator, compare_to_constant) have theirs located
 // where they switch, where this block's output follows them.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/logical_operator.h.
 #pragma once
 
 #include "blockflow/engine/block.h"

@@ -14,6 +14,9 @@
 // selection holds); one falling through zero is a candidate overtaking the
 // selected one, which it then becomes (docs/semantics.md, "Zero crossings
 // and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/min_max.h.
 #pragma once
 
 #include "blockflow/engine/block.h"

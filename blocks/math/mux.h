@@ -5,6 +5,9 @@
 //   y = [u0; u1; ...]
 //
 // Direct feedthrough from every input; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/mux.h.
 #pragma once
 
 #include <vector>

@@ -11,6 +11,9 @@
 // YAML the text must be quoted (ops: "*/"), since a bare '*' starts an alias.
 // Division by zero gives an infinite output, which stops the run with the
 // block named. Direct feedthrough from every input; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/product.h.
 #pragma once
 
 #include <string>

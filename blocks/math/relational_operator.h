@@ -8,6 +8,9 @@
 // between crossings (docs/semantics.md, "Zero crossings and modes"). ==
 // and ~= have none: with continuous inputs they change only at instants,
 // and they are computed from the inputs.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/relational_operator.h.
 #pragma once
 
 #include "blockflow/blocks/math/relation.h"

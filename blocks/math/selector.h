@@ -7,6 +7,9 @@
 // Indices may repeat and come in any order. `width` is the input's width
 // (else it is taken from the signal that drives u). Direct feedthrough;
 // inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/selector.h.
 #pragma once
 
 #include <vector>

@@ -4,6 +4,9 @@
 //
 // Direct feedthrough from every input; inherits its sample time. A '|' in
 // the signs is ignored (as in Simulink's "|+-").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/sum.h.
 #pragma once
 
 #include <string>

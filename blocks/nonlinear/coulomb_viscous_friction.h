@@ -10,6 +10,9 @@
 // u = 0; the mode is sign(u), held between crossings (docs/semantics.md,
 // "Zero crossings and modes"), so that in a solver's evaluations y stays
 // gain u + offset mode until the crossing is located.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/coulomb_viscous_friction.h.
 #pragma once
 
 #include <vector>

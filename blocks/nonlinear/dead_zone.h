@@ -9,6 +9,9 @@
 // Direct feedthrough; inherits its sample time. Zero crossings at u = start
 // and u = end; a mode per channel (-1 below, 0 inside, +1 above) holds the
 // branch between them (docs/semantics.md, "Zero crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/dead_zone.h.
 #pragma once
 
 #include <vector>

@@ -7,6 +7,9 @@
 // falling or either) and 0 otherwise; count is the number of crossings so
 // far. Every crossing is an event of the run (`blockflow run --events`).
 // Modes a channel: the count and the time of the last crossing.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/hit_crossing.h.
 #pragma once
 
 #include <vector>

@@ -14,6 +14,9 @@
 // crossings; two zero crossings move it, at the control values where
 // trunc(control) changes next above and below (docs/semantics.md, "Zero
 // crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/multiport_switch.h.
 #pragma once
 
 #include <vector>

@@ -10,6 +10,9 @@
 // two functions u - q (n + 1/2) (rising) and u - q (n - 1/2) (falling)
 // move it one level up or down (docs/semantics.md, "Zero crossings and
 // modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/quantizer.h.
 #pragma once
 
 #include <vector>

@@ -7,6 +7,9 @@
 // on when u(0) >= on_point. Two zero crossings a channel (u - on_point
 // rising, u - off_point falling); the mode is the on/off state
 // (docs/semantics.md, "Zero crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/relay.h.
 #pragma once
 
 #include <vector>

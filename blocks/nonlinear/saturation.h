@@ -10,6 +10,9 @@
 // u = lower and u = upper: a mode per channel (-1 at lower, 0 linear, +1
 // at upper) holds the branch between two crossings, so that in a solver's
 // evaluations y = u may pass a limit until the crossing is located.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/saturation.h.
 #pragma once
 
 #include <vector>

@@ -7,6 +7,9 @@
 // at t = 0) is held between crossings, so that abs is y = mode * u, smooth,
 // in a solver's evaluations (docs/semantics.md, "Zero crossings and
 // modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/sign.h.
 #pragma once
 
 #include "blockflow/engine/block.h"

@@ -9,6 +9,9 @@
 // Direct feedthrough; inherits its sample time. One zero crossing a
 // channel (u2 - threshold, or u2 for ne); the mode is the branch taken
 // (docs/semantics.md, "Zero crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/switch.h.
 #pragma once
 
 #include <vector>
