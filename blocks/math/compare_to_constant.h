@@ -8,6 +8,9 @@
 // zero crossing a channel at u - constant = 0; the mode is the result,
 // held between crossings (docs/semantics.md, "Zero crossings and modes").
 // == and ~= have none and are computed from the input.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/compare_to_constant.h.
 #pragma once
 
 #include <vector>
@@ -27,6 +30,7 @@ class CompareToConstant final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -5,6 +5,9 @@
 //   y_i = u[o_i .. o_i + widths[i] - 1],   o_i = widths[0] + ... + widths[i-1]
 //
 // Every output feeds through from u; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/demux.h.
 #pragma once
 
 #include <vector>
@@ -23,6 +26,7 @@ class Demux final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   std::vector<int> widths_;

@@ -4,6 +4,9 @@
 //   u1 (width), u2 (width)  ->  y (1)
 //
 // Direct feedthrough; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/dot_product.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -19,6 +22,7 @@ class DotProduct final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int width_;

@@ -3,6 +3,9 @@
 //   u (width, or columns of k)  ->  y (width, or rows of k)
 //
 // Direct feedthrough; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/gain.h.
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,6 +26,7 @@ class Gain final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int k_;

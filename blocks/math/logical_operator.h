@@ -11,6 +11,9 @@
 // continuous input is zero, false, only at instants, and inputs that
 // switch (relational_operator, compare_to_constant) have theirs located
 // where they switch, where this block's output follows them.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/logical_operator.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -27,6 +30,7 @@ class LogicalOperator final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   Operator op_;

@@ -14,6 +14,9 @@
 // selection holds); one falling through zero is a candidate overtaking the
 // selected one, which it then becomes (docs/semantics.md, "Zero crossings
 // and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/min_max.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -31,6 +34,7 @@ class MinMax final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

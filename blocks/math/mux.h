@@ -5,6 +5,9 @@
 //   y = [u0; u1; ...]
 //
 // Direct feedthrough from every input; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/mux.h.
 #pragma once
 
 #include <vector>
@@ -23,6 +26,7 @@ class Mux final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   std::vector<int> widths_;

@@ -11,6 +11,9 @@
 // YAML the text must be quoted (ops: "*/"), since a bare '*' starts an alias.
 // Division by zero gives an infinite output, which stops the run with the
 // block named. Direct feedthrough from every input; inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/product.h.
 #pragma once
 
 #include <string>
@@ -30,6 +33,7 @@ class Product final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   std::vector<bool> divide_;  // per input: divide by it, else multiply

@@ -8,6 +8,9 @@
 // between crossings (docs/semantics.md, "Zero crossings and modes"). ==
 // and ~= have none: with continuous inputs they change only at instants,
 // and they are computed from the inputs.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/relational_operator.h.
 #pragma once
 
 #include "blockflow/blocks/math/relation.h"
@@ -24,6 +27,7 @@ class RelationalOperator final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -7,6 +7,9 @@
 // Indices may repeat and come in any order. `width` is the input's width
 // (else it is taken from the signal that drives u). Direct feedthrough;
 // inherits its sample time.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/selector.h.
 #pragma once
 
 #include <vector>
@@ -25,6 +28,7 @@ class Selector final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   std::vector<int> indices_;

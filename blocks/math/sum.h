@@ -4,6 +4,9 @@
 //
 // Direct feedthrough from every input; inherits its sample time. A '|' in
 // the signs is ignored (as in Simulink's "|+-").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/sum.h.
 #pragma once
 
 #include <string>
@@ -22,6 +25,7 @@ class Sum final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   std::vector<double> signs_;

@@ -10,6 +10,9 @@
 // u = 0; the mode is sign(u), held between crossings (docs/semantics.md,
 // "Zero crossings and modes"), so that in a solver's evaluations y stays
 // gain u + offset mode until the crossing is located.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/coulomb_viscous_friction.h.
 #pragma once
 
 #include <vector>
@@ -29,6 +32,7 @@ class CoulombViscousFriction final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -9,6 +9,9 @@
 // Direct feedthrough; inherits its sample time. Zero crossings at u = start
 // and u = end; a mode per channel (-1 below, 0 inside, +1 above) holds the
 // branch between them (docs/semantics.md, "Zero crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/dead_zone.h.
 #pragma once
 
 #include <vector>
@@ -27,6 +30,7 @@ class DeadZone final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -7,6 +7,9 @@
 // falling or either) and 0 otherwise; count is the number of crossings so
 // far. Every crossing is an event of the run (`blockflow run --events`).
 // Modes a channel: the count and the time of the last crossing.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/hit_crossing.h.
 #pragma once
 
 #include <vector>
@@ -25,6 +28,7 @@ class HitCrossing final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -14,6 +14,9 @@
 // crossings; two zero crossings move it, at the control values where
 // trunc(control) changes next above and below (docs/semantics.md, "Zero
 // crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/multiport_switch.h.
 #pragma once
 
 #include <vector>
@@ -34,6 +37,7 @@ class MultiportSwitch final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -10,6 +10,9 @@
 // two functions u - q (n + 1/2) (rising) and u - q (n - 1/2) (falling)
 // move it one level up or down (docs/semantics.md, "Zero crossings and
 // modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/quantizer.h.
 #pragma once
 
 #include <vector>
@@ -28,6 +31,7 @@ class Quantizer final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

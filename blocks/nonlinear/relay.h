@@ -7,6 +7,9 @@
 // on when u(0) >= on_point. Two zero crossings a channel (u - on_point
 // rising, u - off_point falling); the mode is the on/off state
 // (docs/semantics.md, "Zero crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/relay.h.
 #pragma once
 
 #include <vector>
@@ -27,6 +30,7 @@ class Relay final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -10,6 +10,9 @@
 // u = lower and u = upper: a mode per channel (-1 at lower, 0 linear, +1
 // at upper) holds the branch between two crossings, so that in a solver's
 // evaluations y = u may pass a limit until the crossing is located.
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/saturation.h.
 #pragma once
 
 #include <vector>
@@ -29,6 +32,7 @@ class Saturation final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

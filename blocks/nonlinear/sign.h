@@ -7,6 +7,9 @@
 // at t = 0) is held between crossings, so that abs is y = mode * u, smooth,
 // in a solver's evaluations (docs/semantics.md, "Zero crossings and
 // modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/sign.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -25,6 +28,7 @@ class SignOrAbs final : public Block {
   static std::unique_ptr<Block> MakeAbs(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

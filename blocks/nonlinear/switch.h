@@ -9,6 +9,9 @@
 // Direct feedthrough; inherits its sample time. One zero crossing a
 // channel (u2 - threshold, or u2 for ne); the mode is the branch taken
 // (docs/semantics.md, "Zero crossings and modes").
+//
+// Its kernel, for the interpreter and for compiled diagrams
+// (docs/compiled.md): blocks/kernels/switch.h.
 #pragma once
 
 #include <vector>
@@ -28,6 +31,7 @@ class Switch final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 
