@@ -4,9 +4,11 @@
 // (not_equal) compare u with the constant.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void CompareToConstantOutput(bool ordering, bool not_equal, int width, const double* constant,
+BLOCKFLOW_KERNEL void CompareToConstantOutput(bool ordering, bool not_equal, int width, const double* constant,
                                     const double* mode, const double* u, double* y) {
   if (ordering) {
     for (int i = 0; i < width; ++i) y[i] = mode[i];

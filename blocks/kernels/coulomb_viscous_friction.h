@@ -4,9 +4,11 @@
 // held sign of u.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void CoulombViscousFrictionOutput(int width, const double* offset, const double* gain,
+BLOCKFLOW_KERNEL void CoulombViscousFrictionOutput(int width, const double* offset, const double* gain,
                                          const double* sign, const double* u, double* y) {
   for (int i = 0; i < width; ++i) y[i] = gain[i] * u[i] + offset[i] * sign[i];
 }

@@ -3,9 +3,11 @@
 // mode of the channel (-1 below, 0 inside, +1 above).
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void DeadZoneOutput(int width, const double* start, const double* end, const double* mode,
+BLOCKFLOW_KERNEL void DeadZoneOutput(int width, const double* start, const double* end, const double* mode,
                            const double* u, double* y) {
   for (int i = 0; i < width; ++i) y[i] = mode[i] > 0.0 ? u[i] - end[i] : mode[i] < 0.0 ? u[i] - start[i] : 0.0;
 }

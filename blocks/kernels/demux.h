@@ -3,11 +3,13 @@
 // of u from `offset` on.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <algorithm>
 
 namespace blockflow::kernels {
 
-inline void DemuxOutput(int offset, int width, const double* u, double* y) {
+BLOCKFLOW_KERNEL void DemuxOutput(int offset, int width, const double* u, double* y) {
   std::copy(u + offset, u + offset + width, y);
 }
 

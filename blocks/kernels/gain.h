@@ -4,9 +4,11 @@
 // by row, and u has cols entries.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void GainOutput(bool matrix, int rows, int cols, const double* k, const double* u, double* y) {
+BLOCKFLOW_KERNEL void GainOutput(bool matrix, int rows, int cols, const double* k, const double* u, double* y) {
   if (!matrix) {
     for (int i = 0; i < rows; ++i) y[i] = k[i] * u[i];
     return;

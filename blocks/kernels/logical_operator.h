@@ -5,21 +5,23 @@
 // operators numbered as LogicalOperator::Operator.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 namespace logical_operator {
 enum : int { kAnd, kOr, kNand, kNor, kXor, kNot };
 }  // namespace logical_operator
 
-inline void LogicalOperatorClear(int width, double* y) {
+BLOCKFLOW_KERNEL void LogicalOperatorClear(int width, double* y) {
   for (int i = 0; i < width; ++i) y[i] = 0.0;
 }
 
-inline void LogicalOperatorCount(int width, const double* u, double* y) {
+BLOCKFLOW_KERNEL void LogicalOperatorCount(int width, const double* u, double* y) {
   for (int i = 0; i < width; ++i) y[i] += u[i] != 0.0 ? 1.0 : 0.0;
 }
 
-inline void LogicalOperatorResult(int op, int num_inputs, int width, double* y) {
+BLOCKFLOW_KERNEL void LogicalOperatorResult(int op, int num_inputs, int width, double* y) {
   namespace o = logical_operator;
   for (int i = 0; i < width; ++i) {
     const int true_count = static_cast<int>(y[i]);

@@ -6,6 +6,8 @@
 // interpreted; MathFunctionOutput is for the others.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 
 namespace blockflow::kernels {
@@ -18,7 +20,7 @@ enum : int {
 };
 }  // namespace math_function
 
-inline double MathFunctionValue(int function, double u, double v) {
+BLOCKFLOW_KERNEL double MathFunctionValue(int function, double u, double v) {
   namespace f = math_function;
   switch (function) {
     case f::kExp: return std::exp(u);
@@ -50,7 +52,7 @@ inline double MathFunctionValue(int function, double u, double v) {
 }
 
 // v is null for a function of u alone.
-inline void MathFunctionOutput(int function, int width, const double* u, const double* v, double* y) {
+BLOCKFLOW_KERNEL void MathFunctionOutput(int function, int width, const double* u, const double* v, double* y) {
   for (int i = 0; i < width; ++i) y[i] = MathFunctionValue(function, u[i], v ? v[i] : 0.0);
 }
 

@@ -5,13 +5,15 @@
 // is the block's own) and sets the elements that select it.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void MinMaxOfElements(const double* mode, const double* u, double* y) {
+BLOCKFLOW_KERNEL void MinMaxOfElements(const double* mode, const double* u, double* y) {
   y[0] = u[static_cast<int>(mode[0])];
 }
 
-inline void MinMaxPick(int input, int width, const double* mode, const double* u, double* y) {
+BLOCKFLOW_KERNEL void MinMaxPick(int input, int width, const double* mode, const double* u, double* y) {
   for (int j = 0; j < width; ++j)
     if (static_cast<int>(mode[j]) == input) y[j] = u[j];
 }

@@ -6,15 +6,17 @@
 // is the block's own): the selected one copies itself to y.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <algorithm>
 
 namespace blockflow::kernels {
 
-inline int MultiportSwitchIndex(double level, int base, int num_inputs) {
+BLOCKFLOW_KERNEL int MultiportSwitchIndex(double level, int base, int num_inputs) {
   return static_cast<int>(std::clamp(level - base, 0.0, static_cast<double>(num_inputs - 1)));
 }
 
-inline void MultiportSwitchPick(int input, int base, int num_inputs, int width, const double* mode,
+BLOCKFLOW_KERNEL void MultiportSwitchPick(int input, int base, int num_inputs, int width, const double* mode,
                                 const double* u, double* y) {
   if (MultiportSwitchIndex(mode[0], base, num_inputs) == input) std::copy(u, u + width, y);
 }

@@ -4,10 +4,12 @@
 // since the number of inputs is the block's own.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <algorithm>
 
 namespace blockflow::kernels {
 
-inline double* MuxPiece(int width, const double* u, double* y) { return std::copy(u, u + width, y); }
+BLOCKFLOW_KERNEL double* MuxPiece(int width, const double* u, double* y) { return std::copy(u, u + width, y); }
 
 }  // namespace blockflow::kernels

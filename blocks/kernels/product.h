@@ -4,13 +4,15 @@
 // since the number of inputs is the block's own.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void ProductClear(int width, double* y) {
+BLOCKFLOW_KERNEL void ProductClear(int width, double* y) {
   for (int i = 0; i < width; ++i) y[i] = 1.0;
 }
 
-inline void ProductApply(int width, bool divide, const double* u, double* y) {
+BLOCKFLOW_KERNEL void ProductApply(int width, bool divide, const double* u, double* y) {
   if (divide) {
     for (int i = 0; i < width; ++i) y[i] /= u[i];
   } else {

@@ -3,9 +3,11 @@
 // channel is its level n, y = q n.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void QuantizerOutput(int width, const double* interval, const double* level, double* y) {
+BLOCKFLOW_KERNEL void QuantizerOutput(int width, const double* interval, const double* level, double* y) {
   for (int i = 0; i < width; ++i) y[i] = interval[i] * level[i];
 }
 

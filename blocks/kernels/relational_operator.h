@@ -4,9 +4,11 @@
 // (not_equal) compare u1 with u2.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void RelationalOperatorOutput(bool ordering, bool not_equal, int width, const double* mode,
+BLOCKFLOW_KERNEL void RelationalOperatorOutput(bool ordering, bool not_equal, int width, const double* mode,
                                      const double* u1, const double* u2, double* y) {
   if (ordering) {
     for (int i = 0; i < width; ++i) y[i] = mode[i];

@@ -3,9 +3,11 @@
 // on (> 0) or off state.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void RelayOutput(int width, const double* on_value, const double* off_value, const double* mode,
+BLOCKFLOW_KERNEL void RelayOutput(int width, const double* on_value, const double* off_value, const double* mode,
                         double* y) {
   for (int i = 0; i < width; ++i) y[i] = mode[i] > 0.0 ? on_value[i] : off_value[i];
 }

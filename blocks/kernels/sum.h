@@ -4,13 +4,15 @@
 // input, since the number of inputs is the block's own.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void SumClear(int width, double* y) {
+BLOCKFLOW_KERNEL void SumClear(int width, double* y) {
   for (int i = 0; i < width; ++i) y[i] = 0.0;
 }
 
-inline void SumAccumulate(int width, double sign, const double* u, double* y) {
+BLOCKFLOW_KERNEL void SumAccumulate(int width, double sign, const double* u, double* y) {
   for (int i = 0; i < width; ++i) y[i] += sign * u[i];
 }
 

@@ -27,6 +27,12 @@ check engine/cli engine/ solvers/
 check solvers solvers/ engine/constraint.h
 # The Python module's bindings: the engine's public rooms and the blocks.
 check python/src python/src/ engine/ blocks/ solvers/
-for family in blocks/*/; do check "${family%/}" blocks/ $core_headers solvers/; done
+for family in blocks/*/; do
+  [ "$family" = blocks/kernels/ ] && continue
+  check "${family%/}" blocks/ $core_headers solvers/
+done
+# Kernels are copied into generated files: the standard library and
+# kernel.h only.
+check blocks/kernels blocks/kernels/kernel.h
 [ $status = 0 ] && echo "every include keeps to the rooms"
 exit $status
