@@ -60,8 +60,10 @@ connections:
 log: [x.y]
 )";
 
-// The loop by hand: the PD at each hit, RK4 between hits.
-double HandWrittenPd() {
+// The loop by hand: the PD at each hit, RK4 between hits. The gains come
+// in as arguments the caller hides from the optimiser, which would
+// otherwise compute the whole run while compiling.
+double HandWrittenPd(double kKp, double kKdOverTs, double kDamping) {
   double x = 0.0, v = 0.0, e_prev = 0.0, last = 0.0;
   for (long long k = 0;; ++k) {
     const double t = static_cast<double>(k) * kTs;
@@ -98,7 +100,11 @@ void Pd(benchmark::State& state, bool compiled) {
   sim.Run();
   const SolverStats stats = sim.solver_stats();
   const double engine_last = sink.value(sink.num_rows() - 1, 0);
-  if (std::fabs(engine_last - HandWrittenPd()) > 1e-9) {
+  // Read through volatile (benchmark::DoNotOptimize on a double lvalue
+  // zeroes it with this GCC and Debian's Google Benchmark 1.7).
+  volatile double gains[3] = {kKp, kKdOverTs, kDamping};
+  const double kp = gains[0], kd = gains[1], c = gains[2];
+  if (std::fabs(engine_last - HandWrittenPd(kp, kd, c)) > 1e-9) {
     state.SkipWithError("the hand-written loop does not agree with the engine");
     return;
   }
@@ -110,7 +116,7 @@ void Pd(benchmark::State& state, bool compiled) {
     engine_total += Seconds(a, Clock::now());
     state.PauseTiming();
     const Clock::time_point b = Clock::now();
-    benchmark::DoNotOptimize(HandWrittenPd());
+    benchmark::DoNotOptimize(HandWrittenPd(gains[0], gains[1], gains[2]));  // read afresh: not hoisted
     hand_total += Seconds(b, Clock::now());
     state.ResumeTiming();
     ++n;
