@@ -46,6 +46,34 @@ bad=$("$cli" run "$d" --compiled-library "$src/diagrams/fig3_smc_leso.yaml" --ou
 [ $? = 2 ] || fail "a YAML file as library: exit not 2: $bad"
 grep -q "not a loadable library" <<<"$bad" || fail "no reason: $bad"
 
+# A sweep and a tune compiled: the same files, and one library for all
+# their runs.
+sweep_cache=$BLOCKFLOW_CACHE_DIR/sweep
+"$cli" sweep "$src/examples/fig3_gains.sweep.yaml" --threads 2 --out "$out/sweep.csv" --quiet > /dev/null || fail "sweep"
+BLOCKFLOW_CACHE_DIR=$sweep_cache "$cli" sweep "$src/examples/fig3_gains.sweep.yaml" --threads 2 --compiled \
+  --out "$out/sweep_compiled.csv" --quiet > /dev/null || fail "compiled sweep"
+cmp "$out/sweep.csv" "$out/sweep_compiled.csv" || fail "compiled sweep summary differs"
+[ "$(ls "$sweep_cache"/*.so | wc -l)" = 1 ] || fail "the sweep compiled more than one library: $(ls "$sweep_cache")"
+cat > "$out/small.tune.yaml" <<TUNE
+file_format: 1
+name: small
+diagram: $d
+t_end: 2
+tune:
+  ctrl.k: [0.5, 20]
+  observer.omega_o: [10, 400]
+objective:
+  - {itae: plant.angles, reference: ref.y, control: ctrl.u, w1: 1, w2: 0.01}
+abc: {colony_size: 4, max_cycles: 2, seed: 1}
+TUNE
+"$cli" tune "$out/small.tune.yaml" --threads 2 --out-dir "$out/tune_i" --quiet > /dev/null || fail "tune"
+"$cli" tune "$out/small.tune.yaml" --threads 2 --compiled --out-dir "$out/tune_c" --quiet > /dev/null || fail "compiled tune"
+for f in "$out"/tune_i/*; do
+  case $f in *.png|*.svg) continue ;; esac
+  # The overlay's comment names its own directory.
+  sed "s|/tune_c/|/tune_i/|g" "$out/tune_c/$(basename "$f")" | cmp "$f" - || fail "compiled tune: $(basename "$f") differs"
+done
+
 # The shipped diagram tests pass compiled.
 "$cli" test --compiled "$src/diagrams/tests" > "$out/tests.txt" 2>&1 || { cat "$out/tests.txt"; fail "diagram tests compiled"; }
 echo ok
