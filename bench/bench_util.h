@@ -60,4 +60,34 @@ inline bool ResetPeakRss() {
   return std::fclose(f) == 0 && ok;
 }
 
+// Runs `engine` (timed) and `hand` (with the timing paused) once in each
+// iteration, in alternating order, so that both meet the same noise, and
+// reports ratio, hand_ms and rt_factor (`t_end` simulated seconds a run).
+// Returns the engine's wall seconds per run.
+template <class Engine, class Hand>
+double TimeSideBySide(benchmark::State& state, double t_end, Engine&& engine, Hand&& hand) {
+  double engine_total = 0.0, hand_total = 0.0;
+  long long n = 0;
+  auto time_hand = [&] {
+    state.PauseTiming();
+    const Clock::time_point b = Clock::now();
+    hand();
+    hand_total += Seconds(b, Clock::now());
+    state.ResumeTiming();
+  };
+  for (auto _ : state) {
+    if (n % 2 == 1) time_hand();
+    const Clock::time_point a = Clock::now();
+    engine();
+    engine_total += Seconds(a, Clock::now());
+    if (n % 2 == 0) time_hand();
+    ++n;
+  }
+  const double runs = static_cast<double>(n);
+  state.counters["ratio"] = engine_total / hand_total;
+  state.counters["hand_ms"] = 1e3 * hand_total / runs;
+  state.counters["rt_factor"] = t_end * runs / engine_total;
+  return engine_total / runs;
+}
+
 }  // namespace blockflow::bench

@@ -99,28 +99,12 @@ void Chain(benchmark::State& state, int n, bool compiled) {
     return;
   }
 
-  double engine_total = 0.0, hand_total = 0.0;
-  long long iterations = 0;
-  for (auto _ : state) {
-    const Clock::time_point a = Clock::now();
-    sim.Run();
-    engine_total += Seconds(a, Clock::now());
-    state.PauseTiming();
-    const Clock::time_point b = Clock::now();
-    benchmark::DoNotOptimize(hand.Run());
-    hand_total += Seconds(b, Clock::now());
-    state.ResumeTiming();
-    ++iterations;
-  }
-  const double runs = static_cast<double>(iterations);
-  state.counters["ratio"] = engine_total / hand_total;
-  state.counters["hand_ms"] = 1e3 * hand_total / runs;
-  state.counters["rt_factor"] = kTEnd * runs / engine_total;
+  const double engine_s = TimeSideBySide(state, kTEnd, [&] { sim.Run(); },
+                                         [&] { benchmark::DoNotOptimize(hand.Run()); });
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["rhs"] = static_cast<double>(stats.rhs_evaluations);
   state.counters["blocks"] = diagram->num_blocks();
-  state.counters["ns_blk_step"] =
-      1e9 * engine_total / runs / (static_cast<double>(n) * static_cast<double>(stats.steps));
+  state.counters["ns_blk_step"] = 1e9 * engine_s / (static_cast<double>(n) * static_cast<double>(stats.steps));
 }
 
 // BM_Chain/N/interpreted and BM_Chain/N/compiled (docs/compiled.md), each

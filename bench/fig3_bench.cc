@@ -58,34 +58,15 @@ void Fig3EngineVersusHand(benchmark::State& state, bool ode4, bool compiled = fa
     return;
   }
 
-  double engine_total = 0.0, hand_total = 0.0;
-  long long n = 0;
-  for (auto _ : state) {
-    const bool hand_first = (n % 2) == 1;
-    if (hand_first) {
-      state.PauseTiming();
-      const Clock::time_point a = Clock::now();
-      hand.Run();
-      hand_total += Seconds(a, Clock::now());
-      state.ResumeTiming();
-    }
-    const Clock::time_point a = Clock::now();
-    sim.Run();
-    engine_total += Seconds(a, Clock::now());
-    if (!hand_first) {
-      state.PauseTiming();
-      const Clock::time_point b = Clock::now();
-      hand.Run();
-      hand_total += Seconds(b, Clock::now());
-      state.ResumeTiming();
-    }
-    benchmark::DoNotOptimize(sink.num_rows());
-    benchmark::DoNotOptimize(hand.result().last_row[0]);
-    ++n;
-  }
-  state.counters["ratio"] = engine_total / hand_total;
-  state.counters["hand_ms"] = 1e3 * hand_total / static_cast<double>(n);
-  state.counters["rt_factor"] = d.options.t_end * static_cast<double>(n) / engine_total;
+  TimeSideBySide(state, d.options.t_end,
+                 [&] {
+                   sim.Run();
+                   benchmark::DoNotOptimize(sink.num_rows());
+                 },
+                 [&] {
+                   hand.Run();
+                   benchmark::DoNotOptimize(hand.result().last_row[0]);
+                 });
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["rhs"] = static_cast<double>(stats.rhs_evaluations);
   state.counters["jac"] = static_cast<double>(stats.jacobian_evaluations);

@@ -108,22 +108,8 @@ void Pd(benchmark::State& state, bool compiled) {
     state.SkipWithError("the hand-written loop does not agree with the engine");
     return;
   }
-  double engine_total = 0.0, hand_total = 0.0;
-  long long n = 0;
-  for (auto _ : state) {
-    const Clock::time_point a = Clock::now();
-    sim.Run();
-    engine_total += Seconds(a, Clock::now());
-    state.PauseTiming();
-    const Clock::time_point b = Clock::now();
-    benchmark::DoNotOptimize(HandWrittenPd(gains[0], gains[1], gains[2]));  // read afresh: not hoisted
-    hand_total += Seconds(b, Clock::now());
-    state.ResumeTiming();
-    ++n;
-  }
-  state.counters["ratio"] = engine_total / hand_total;
-  state.counters["hand_ms"] = 1e3 * hand_total / static_cast<double>(n);
-  state.counters["rt_factor"] = kTEnd * static_cast<double>(n) / engine_total;
+  TimeSideBySide(state, kTEnd, [&] { sim.Run(); },
+                 [&] { benchmark::DoNotOptimize(HandWrittenPd(gains[0], gains[1], gains[2])); });  // read afresh
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["rhs"] = static_cast<double>(stats.rhs_evaluations);
   state.counters["blocks"] = d.diagram->num_blocks();

@@ -73,6 +73,13 @@ class CompiledFallbackTest : public ::testing::Test {
   std::string Library(const Diagram& d) const {
     return settings_.cache_dir + "/" + CompiledKey(GenerateCode(d, RhsSchedule(d)).source, settings_) + ".so";
   }
+  // Compiles `source` into the library `path` (in the cache).
+  bool CompileInto(const std::string& path, const std::string& source) {
+    fs::create_directories(settings_.cache_dir);
+    const std::string src = dir_->File("library.cc");
+    WriteFileAtomically(src, source);
+    return RunProgram({settings_.compiler, "-shared", "-fPIC", "-o", path, src}).ok();
+  }
   // Asserts that `compiled` is nullptr after exactly one warning naming `what`.
   void ExpectFallback(const std::shared_ptr<const CompiledDiagram>& compiled, const std::string& what) {
     EXPECT_EQ(compiled, nullptr);
@@ -192,11 +199,8 @@ TEST_F(CompiledFallbackTest, ATruncatedCachedLibraryIsCompiledAgain) {
 
 TEST_F(CompiledFallbackTest, AForeignLibraryInTheCacheIsCompiledAgain) {
   auto d = Chain(2, "foreign");
-  fs::create_directories(settings_.cache_dir);
   // A library, but not a compiled diagram.
-  const std::string src = dir_->File("foreign.cc");
-  WriteFileAtomically(src, "extern \"C\" int something() { return 1; }\n");
-  ASSERT_TRUE(RunProgram({settings_.compiler, "-shared", "-fPIC", "-o", Library(*d), src}).ok());
+  ASSERT_TRUE(CompileInto(Library(*d), "extern \"C\" int something() { return 1; }\n"));
   auto compiled = GetCompiledDiagram(*d, settings_);
   ExpectRecompiled(warnings_, compiled, "is not a compiled diagram");
   EXPECT_EQ(LastLag(*d, compiled), LastLag(*d, nullptr));
@@ -204,13 +208,10 @@ TEST_F(CompiledFallbackTest, AForeignLibraryInTheCacheIsCompiledAgain) {
 
 TEST_F(CompiledFallbackTest, ALibraryOfAnotherAbiInTheCacheIsCompiledAgain) {
   auto d = Chain(2, "other_abi");
-  fs::create_directories(settings_.cache_dir);
-  const std::string src = dir_->File("abi.cc");
-  WriteFileAtomically(src,
-                      "extern \"C\" int blockflow_compiled_abi() { return 999; }\n"
-                      "extern \"C\" const char* blockflow_compiled_key() { return \"x\"; }\n"
-                      "extern \"C\" void blockflow_compiled_rhs(const void*, double, const double*, double*) {}\n");
-  ASSERT_TRUE(RunProgram({settings_.compiler, "-shared", "-fPIC", "-o", Library(*d), src}).ok());
+  ASSERT_TRUE(CompileInto(Library(*d),
+                          "extern \"C\" int blockflow_compiled_abi() { return 999; }\n"
+                          "extern \"C\" const char* blockflow_compiled_key() { return \"x\"; }\n"
+                          "extern \"C\" void blockflow_compiled_rhs(const void*, double, const double*, double*) {}\n"));
   auto compiled = GetCompiledDiagram(*d, settings_);
   ExpectRecompiled(warnings_, compiled, "ABI version 999");
   EXPECT_EQ(LastLag(*d, compiled), LastLag(*d, nullptr));
