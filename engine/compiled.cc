@@ -155,16 +155,31 @@ std::shared_ptr<CompiledDiagram> Describe(const GeneratedCode& code, const std::
   return d;
 }
 
+// A cache directory, or a library in it, that another user could have
+// written is not trusted: loading a library runs its code. Empty when
+// `path` is the user's own and only the user may write it.
+std::string Untrusted(const std::string& path, const char* what) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return "";
+  if (st.st_uid != ::geteuid())
+    return std::string("the ") + what + " '" + path + "' belongs to another user";
+  if (st.st_mode & (S_IWGRP | S_IWOTH))
+    return std::string("the ") + what + " '" + path + "' may be written by other users";
+  return "";
+}
+
 // From the cache, or compiled into it. Throws CompileError or WriteError.
 std::shared_ptr<const CompiledDiagram> FromCache(const GeneratedCode& code, const std::string& key,
                                                  const CompilerSettings& settings) {
   if (settings.cache_dir.empty()) throw CompileError("no cache directory (set BLOCKFLOW_CACHE_DIR or HOME)");
   if (!MakeDirectories(settings.cache_dir))
     throw CompileError("the cache directory '" + settings.cache_dir + "' cannot be made: " + std::strerror(errno));
+  if (std::string why = Untrusted(settings.cache_dir, "cache directory"); !why.empty()) throw CompileError(why);
   const std::string library = settings.cache_dir + "/" + key + ".so";
   auto d = Describe(code, key, library);
   if (::access(library.c_str(), F_OK) == 0) {
     try {
+      if (std::string why = Untrusted(library, "library"); !why.empty()) throw CompileError(why);
       d->rhs = Load(library, key);
       d->from_cache = true;
       return d;
@@ -177,6 +192,7 @@ std::shared_ptr<const CompiledDiagram> FromCache(const GeneratedCode& code, cons
     throw CompileError("the cache directory '" + settings.cache_dir + "' is not writable");
   const std::string temp = library + UniqueSuffix() + ".tmp";
   d->compile_seconds = Compile(KeyedSource(code.source, key), temp, settings);
+  ::chmod(temp.c_str(), 0755);  // whatever the umask: only its owner writes it (Untrusted)
   WriteFileAtomically(settings.cache_dir + "/" + key + ".cc", KeyedSource(code.source, key));
   if (::rename(temp.c_str(), library.c_str()) != 0) {
     const std::string why = std::strerror(errno);

@@ -57,6 +57,17 @@ std::vector<double> LastLag(const Diagram& d, std::shared_ptr<const CompiledDiag
   return sink.values();
 }
 
+// A cached library that cannot be used is said so, removed and compiled
+// again: the run is compiled, and right.
+void ExpectRecompiled(const std::vector<std::string>& warnings,
+                      const std::shared_ptr<const CompiledDiagram>& compiled, const std::string& why) {
+  ASSERT_NE(compiled, nullptr);
+  EXPECT_FALSE(compiled->from_cache);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("ignoring the cached library"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find(why), std::string::npos) << warnings[0];
+}
+
 class CompiledFallbackTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -167,21 +178,30 @@ TEST_F(CompiledFallbackTest, ACacheThatCannotBeWrittenWarnsAndRunsInterpreted) {
   ExpectFallback(GetCompiledDiagram(*d, settings_), "not writable");
 }
 
+TEST_F(CompiledFallbackTest, ACacheOthersMayWriteIsNotUsed) {
+  // A library there could be anyone's code.
+  auto d = Chain(2, "shared_cache");
+  fs::create_directories(settings_.cache_dir);
+  ::chmod(settings_.cache_dir.c_str(), 0777);
+  ExpectFallback(GetCompiledDiagram(*d, settings_), "may be written by other users");
+  EXPECT_TRUE(fs::is_empty(settings_.cache_dir));
+}
+
+TEST_F(CompiledFallbackTest, ACachedLibraryOthersMayWriteIsCompiledAgain) {
+  auto d = Chain(2, "shared_library");
+  fs::create_directories(settings_.cache_dir);
+  const std::string lib = Library(*d);
+  CompileDiagramTo(*d, lib, "", settings_);
+  ::chmod(lib.c_str(), 0666);
+  auto compiled = GetCompiledDiagram(*d, settings_);
+  ExpectRecompiled(warnings_, compiled, "may be written by other users");
+  EXPECT_EQ(fs::status(lib).permissions() & (fs::perms::group_write | fs::perms::others_write), fs::perms::none);
+}
+
 TEST_F(CompiledFallbackTest, ACacheThatIsAFileWarnsAndRunsInterpreted) {
   auto d = Chain(2, "cache_is_file");
   WriteFileAtomically(settings_.cache_dir, "not a directory");
   ExpectFallback(GetCompiledDiagram(*d, settings_), "cannot be made");
-}
-
-// A cached library that cannot be used is said so, removed and compiled
-// again: the run is compiled, and right.
-void ExpectRecompiled(const std::vector<std::string>& warnings,
-                      const std::shared_ptr<const CompiledDiagram>& compiled, const std::string& why) {
-  ASSERT_NE(compiled, nullptr);
-  EXPECT_FALSE(compiled->from_cache);
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("ignoring the cached library"), std::string::npos) << warnings[0];
-  EXPECT_NE(warnings[0].find(why), std::string::npos) << warnings[0];
 }
 
 TEST_F(CompiledFallbackTest, ATruncatedCachedLibraryIsCompiledAgain) {
