@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "blockflow/blocks/kernels/itae.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -54,25 +57,26 @@ std::unique_ptr<Block> Itae::Make(const BlockArgs& args) {
 }
 
 void Itae::CalcOutput(const BlockContext& c, int port, double* y) const {
-  const double* x = c.continuous_state();
-  const double w1 = c.scalar_parameter(w1_), w2 = c.scalar_parameter(w2_);
-  double total = 0.0;
-  for (int i = 0; i < width_; ++i) {
-    const double share = w1 * x[i] + w2 * x[width_ + i];
-    if (port == 1) y[i] = share;
-    total += share;
-  }
-  if (port == 0) y[0] = total;
+  kernels::ItaeOutput(port, width_, c.parameter(w1_), c.parameter(w2_), c.continuous_state(), y);
 }
 
 void Itae::CalcDerivatives(const BlockContext& c, double* xdot) const {
-  const double* e = c.input(0);
-  const double* u = c.input(1);
-  const double t = c.time();
-  for (int i = 0; i < width_; ++i) {
-    xdot[i] = t * std::fabs(e[i]);
-    xdot[width_ + i] = u[i] * u[i];
-  }
+  kernels::ItaeDerivatives(width_, c.time(), c.input(0), c.input(1), xdot);
+}
+
+bool Itae::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/itae.h");
+  code.Statement("blockflow::kernels::ItaeOutput(" + BlockCode::Int(port) + ", " + BlockCode::Int(width_) + ", " +
+                 code.parameter(w1_) + ", " + code.parameter(w2_) + ", " + code.state() + ", " +
+                 code.output(port) + ")");
+  return true;
+}
+
+bool Itae::EmitDerivatives(BlockCode& code) const {
+  code.UseKernel("blocks/kernels/itae.h");
+  code.Statement("blockflow::kernels::ItaeDerivatives(" + BlockCode::Int(width_) + ", " + BlockCode::time() +
+                 ", " + code.input(0) + ", " + code.input(1) + ", " + code.derivative() + ")");
+  return true;
 }
 
 }  // namespace blockflow

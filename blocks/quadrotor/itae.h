@@ -5,7 +5,8 @@
 //   J = sum over channels of  w1 * integral(t |e_i|) + w2 * integral(u_i^2)
 //
 // Continuous, with two states per channel (the two integrals); no direct
-// feedthrough. `per_channel` gives each channel's share of J.
+// feedthrough. `per_channel` gives each channel's share of J. The kernel is
+// blocks/kernels/itae.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -22,6 +23,8 @@ class Itae final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   int width_;

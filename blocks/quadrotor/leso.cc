@@ -4,8 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/leso.h"
 #include "blockflow/blocks/quadrotor/leso_discrete.h"
 #include "blockflow/blocks/quadrotor/shared_params.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -105,23 +107,30 @@ std::unique_ptr<Block> Leso::Make(const BlockArgs& args) {
 
 void Leso::CalcOutput(const BlockContext& c, int, double* z) const {
   if (discrete_) return CalcCurrentEstimate(c, z);
-  std::copy(c.continuous_state(), c.continuous_state() + 3 * width_, z);
+  kernels::LesoEstimate(width_, c.continuous_state(), z);
 }
 
 void Leso::CalcDerivatives(const BlockContext& c, double* zdot) const {
   if (discrete_) return;
-  const double* z = c.continuous_state();
-  const double* y = c.input(0);
-  const double* u = c.input(1);
-  const double* omega_o = c.parameter(omega_o_);
-  const double* b = c.parameter(b_);
-  for (int i = 0; i < width_; ++i) {
-    const double w = omega_o[i];
-    const double e = y[i] - z[3 * i];
-    zdot[3 * i] = z[3 * i + 1] + 3.0 * w * e;
-    zdot[3 * i + 1] = z[3 * i + 2] + 3.0 * w * w * e + b[i] * u[i];
-    zdot[3 * i + 2] = w * w * w * e;
-  }
+  kernels::LesoDerivatives(width_, c.parameter(omega_o_), c.parameter(b_), c.input(0), c.input(1),
+                           c.continuous_state(), zdot);
+}
+
+bool Leso::EmitOutput(BlockCode& code, int) const {
+  if (discrete_) return false;
+  code.UseKernel("blocks/kernels/leso.h");
+  code.Statement("blockflow::kernels::LesoEstimate(" + BlockCode::Int(width_) + ", " + code.state() +
+                 ", " + code.output(0) + ")");
+  return true;
+}
+
+bool Leso::EmitDerivatives(BlockCode& code) const {
+  if (discrete_) return true;  // no continuous state: nothing to compute
+  code.UseKernel("blocks/kernels/leso.h");
+  code.Statement("blockflow::kernels::LesoDerivatives(" + BlockCode::Int(width_) + ", " +
+                 code.parameter(omega_o_) + ", " + code.parameter(b_) + ", " + code.input(0) + ", " +
+                 code.input(1) + ", " + code.state() + ", " + code.derivative() + ")");
+  return true;
 }
 
 void Leso::CalcDiscreteUpdate(const BlockContext& c, double* xd_next, AbstractState*) const {

@@ -18,7 +18,7 @@
 // with every error pole at exp(-w T). The output at hit k is z[k]: it feeds
 // through from y, not from u. The discrete state is [z[k-1] (3*width),
 // u[k-1] (width)]; the update at hit k stores z[k] and the current u.
-// z[-1] = initial and u[-1] = 0.
+// z[-1] = initial and u[-1] = 0. The continuous kernel is blocks/kernels/leso.h.
 #pragma once
 
 #include <memory>
@@ -50,6 +50,9 @@ class Leso final : public Block {
                           AbstractState* abstract) const override;
   void SetInitialState(const BlockContext& c, double* x0, double* xd0,
                        AbstractState* abstract) const override;
+  // Continuous mode only (the discrete estimate is computed at its hits).
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   // Discrete mode: z[k] from the discrete state and y[k].

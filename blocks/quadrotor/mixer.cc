@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/mixer.h"
 #include "blockflow/blocks/quadrotor/shared_params.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -72,21 +74,16 @@ std::unique_ptr<Block> Mixer::Make(const BlockArgs& args) {
 }
 
 void Mixer::CalcOutput(const BlockContext& c, int, double* omega) const {
-  const double* u = c.input(0);
-  const double l = c.scalar_parameter(l_);
-  const double k_thrust = c.scalar_parameter(k_thrust_);
-  const double k_moment = c.scalar_parameter(k_moment_);
-  const double omega_min = c.scalar_parameter(omega_min_);
-  const double omega_max = c.scalar_parameter(omega_max_);
-  const double s = u[0] / k_thrust, a = u[1] / (l * k_thrust), b = u[2] / (l * k_thrust);
-  const double yaw = u[3] / k_moment;
-  const double even = 0.5 * (s + yaw);  // w2 + w4
-  const double odd = 0.5 * (s - yaw);   // w1 + w3
-  const double w[4] = {0.5 * (odd - b), 0.5 * (even - a), 0.5 * (odd + b), 0.5 * (even + a)};
-  // Tested against the limits' squares; a clamped rotor gets the limit itself.
-  const double w_min = omega_min * omega_min, w_max = omega_max * omega_max;
-  for (int i = 0; i < 4; ++i)
-    omega[i] = w[i] <= w_min ? omega_min : w[i] >= w_max ? omega_max : std::sqrt(w[i]);
+  kernels::MixerOutput(c.parameter(l_), c.parameter(k_thrust_), c.parameter(k_moment_),
+                       c.parameter(omega_min_), c.parameter(omega_max_), c.input(0), omega);
+}
+
+bool Mixer::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/mixer.h");
+  code.Statement("blockflow::kernels::MixerOutput(" + code.parameter(l_) + ", " + code.parameter(k_thrust_) +
+                 ", " + code.parameter(k_moment_) + ", " + code.parameter(omega_min_) + ", " +
+                 code.parameter(omega_max_) + ", " + code.input(0) + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -13,7 +13,8 @@
 // clamps each w_i to [omega_min^2, omega_max^2] and outputs Omega_i =
 // sqrt(w_i) (exactly omega_min or omega_max for a clamped rotor). Rotors are
 // clamped one by one: the others keep their unclamped speeds, so a saturated
-// command changes the torques (see `rotors`). Inherited sample time.
+// command changes the torques (see `rotors`). Inherited sample time. The
+// kernel is blocks/kernels/mixer.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -32,6 +33,7 @@ class Mixer final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int l_, k_thrust_, k_moment_, omega_min_, omega_max_;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
+#include "blockflow/blocks/kernels/neso.h"
 #include "blockflow/blocks/quadrotor/shared_params.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -51,9 +54,7 @@ const ParamSpec kB0{.name = "b0",
 }  // namespace
 
 double Fal(double e, double alpha, double delta) {
-  const double magnitude = std::fabs(e);
-  if (magnitude <= delta) return e / std::pow(delta, 1.0 - alpha);
-  return std::copysign(std::pow(magnitude, alpha), e);
+  return kernels::NesoFal(e, alpha, delta);
 }
 
 Neso::Neso(std::string name, NesoParameters p, int width)
@@ -114,23 +115,29 @@ std::unique_ptr<Block> Neso::Make(const BlockArgs& args) {
 }
 
 void Neso::CalcOutput(const BlockContext& c, int, double* z) const {
-  std::copy(c.continuous_state(), c.continuous_state() + 3 * width_, z);
+  kernels::NesoEstimate(width_, c.continuous_state(), z);
 }
 
 void Neso::CalcDerivatives(const BlockContext& c, double* zdot) const {
-  const double* z = c.continuous_state();
-  const double* y = c.input(0);
-  const double* u = c.input(1);
-  const double *beta1 = c.parameter(beta1_), *beta2 = c.parameter(beta2_),
-               *beta3 = c.parameter(beta3_);
-  const double *alpha1 = c.parameter(alpha1_), *alpha2 = c.parameter(alpha2_);
-  const double *delta = c.parameter(delta_), *b0 = c.parameter(b0_);
-  for (int i = 0; i < width_; ++i) {
-    const double e = z[3 * i] - y[i];
-    zdot[3 * i] = z[3 * i + 1] - beta1[i] * e;
-    zdot[3 * i + 1] = z[3 * i + 2] - beta2[i] * Fal(e, alpha1[i], delta[i]) + b0[i] * u[i];
-    zdot[3 * i + 2] = -beta3[i] * Fal(e, alpha2[i], delta[i]);
-  }
+  kernels::NesoDerivatives(width_, c.parameter(beta1_), c.parameter(beta2_), c.parameter(beta3_),
+                           c.parameter(alpha1_), c.parameter(alpha2_), c.parameter(delta_),
+                           c.parameter(b0_), c.input(0), c.input(1), c.continuous_state(), zdot);
+}
+
+bool Neso::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/neso.h");
+  code.Statement("blockflow::kernels::NesoEstimate(" + BlockCode::Int(width_) + ", " + code.state() + ", " +
+                 code.output(0) + ")");
+  return true;
+}
+
+bool Neso::EmitDerivatives(BlockCode& code) const {
+  code.UseKernel("blocks/kernels/neso.h");
+  std::string args = BlockCode::Int(width_);
+  for (int p : {beta1_, beta2_, beta3_, alpha1_, alpha2_, delta_, b0_}) args += ", " + code.parameter(p);
+  code.Statement("blockflow::kernels::NesoDerivatives(" + args + ", " + code.input(0) + ", " + code.input(1) +
+                 ", " + code.state() + ", " + code.derivative() + ")");
+  return true;
 }
 
 }  // namespace blockflow

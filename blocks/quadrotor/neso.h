@@ -13,7 +13,7 @@
 //
 // Inside |e| <= delta, fal is linear with slope delta^(alpha - 1), so the
 // NESO there is a LESO with gains [beta1, beta2 delta^(alpha1-1),
-// beta3 delta^(alpha2-1)].
+// beta3 delta^(alpha2-1)]. The kernel is blocks/kernels/neso.h.
 #pragma once
 
 #include <memory>
@@ -47,6 +47,8 @@ class Neso final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   int width_;

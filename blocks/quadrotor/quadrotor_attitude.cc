@@ -3,6 +3,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "blockflow/blocks/kernels/quadrotor_attitude.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -108,34 +111,36 @@ std::unique_ptr<Block> QuadrotorAttitude::Make(const BlockArgs& args) {
       args.Vector(kInertiaScale.name));
 }
 
-void QuadrotorAttitude::CalcAccel(const BlockContext& c, double* a) const {
-  const double* rate = c.continuous_state() + 3;
-  const double* tau = c.input(kTau);
-  const double* dist = c.input(kDisturbance);
-  const double* scale = c.parameter(inertia_scale_);
-  const double ixx = c.scalar_parameter(ixx_) * scale[0];
-  const double iyy = c.scalar_parameter(iyy_) * scale[1];
-  const double izz = c.scalar_parameter(izz_) * scale[2];
-  const double inv_x = 1.0 / ixx, inv_y = 1.0 / iyy, inv_z = 1.0 / izz;
-  a[0] = ((iyy - izz) * rate[1] * rate[2] + tau[0]) * inv_x + dist[0];
-  a[1] = ((izz - ixx) * rate[0] * rate[2] + tau[1]) * inv_y + dist[1];
-  a[2] = ((ixx - iyy) * rate[0] * rate[1] + tau[2]) * inv_z + dist[2];
-}
-
 void QuadrotorAttitude::CalcOutput(const BlockContext& c, int port, double* y) const {
-  const double* x = c.continuous_state();
-  if (port == kAccel) {
-    CalcAccel(c, y);
-    return;
-  }
-  const double* part = port == kRates ? x + 3 : x;
-  for (int i = 0; i < 3; ++i) y[i] = part[i];
+  kernels::QuadrotorAttitudeOutput(port, c.parameter(ixx_), c.parameter(iyy_), c.parameter(izz_),
+                                   c.parameter(inertia_scale_), c.continuous_state(), c.input(kTau),
+                                   c.input(kDisturbance), y);
 }
 
 void QuadrotorAttitude::CalcDerivatives(const BlockContext& c, double* xdot) const {
-  const double* x = c.continuous_state();
-  for (int i = 0; i < 3; ++i) xdot[i] = x[3 + i];
-  CalcAccel(c, xdot + 3);
+  kernels::QuadrotorAttitudeDerivatives(c.parameter(ixx_), c.parameter(iyy_), c.parameter(izz_),
+                                        c.parameter(inertia_scale_), c.continuous_state(),
+                                        c.input(kTau), c.input(kDisturbance), xdot);
+}
+
+std::string QuadrotorAttitude::KernelArguments(const BlockCode& code) const {
+  return code.parameter(ixx_) + ", " + code.parameter(iyy_) + ", " + code.parameter(izz_) + ", " +
+         code.parameter(inertia_scale_) + ", " + code.state() + ", " + code.input(kTau) + ", " +
+         code.input(kDisturbance);
+}
+
+bool QuadrotorAttitude::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/quadrotor_attitude.h");
+  code.Statement("blockflow::kernels::QuadrotorAttitudeOutput(" + BlockCode::Int(port) + ", " +
+                 KernelArguments(code) + ", " + code.output(port) + ")");
+  return true;
+}
+
+bool QuadrotorAttitude::EmitDerivatives(BlockCode& code) const {
+  code.UseKernel("blocks/kernels/quadrotor_attitude.h");
+  code.Statement("blockflow::kernels::QuadrotorAttitudeDerivatives(" + KernelArguments(code) + ", " +
+                 code.derivative() + ")");
+  return true;
 }
 
 void QuadrotorAttitude::SetInitialState(const BlockContext& c, double* x0, double*,

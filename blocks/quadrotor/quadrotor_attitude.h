@@ -12,9 +12,11 @@
 // angles = x[0..2] and rates = x[3..5] do not feed through; accel (the
 // angular accelerations above) feeds through from tau and d. An unconnected
 // d reads zero. Every number, initial states included, is a parameter in the
-// context, so a run may override it.
+// context, so a run may override it. The kernel is
+// blocks/kernels/quadrotor_attitude.h.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "blockflow/engine/block.h"
@@ -39,10 +41,13 @@ class QuadrotorAttitude final : public Block {
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
   void SetInitialState(const BlockContext& c, double* x0, double* xd0,
                        AbstractState* abstract) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
-  // The angular accelerations [phi'', theta'', psi''] into a.
-  void CalcAccel(const BlockContext& c, double* a) const;
+  // The arguments of its kernel (blocks/kernels/quadrotor_attitude.h)
+  // after the port: parameters, state, inputs.
+  std::string KernelArguments(const BlockCode& code) const;
 
   int ixx_, iyy_, izz_, initial_angles_, initial_rates_, inertia_scale_;
 };

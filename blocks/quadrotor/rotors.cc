@@ -3,7 +3,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "blockflow/blocks/kernels/rotors.h"
 #include "blockflow/blocks/quadrotor/shared_params.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -79,24 +81,28 @@ std::unique_ptr<Block> Rotors::Make(const BlockArgs& args) {
 
 void Rotors::CalcOutput(const BlockContext& c, int port, double* y) const {
   const double* speed = has_motor_lag() ? c.continuous_state() : c.input(0);
-  const double l = c.scalar_parameter(l_);
-  const double k_thrust = c.scalar_parameter(k_thrust_);
-  const double k_moment = c.scalar_parameter(k_moment_);
-  double w[4];
-  for (int i = 0; i < 4; ++i) w[i] = speed[i] * speed[i];
-  const double torque[3] = {l * k_thrust * (w[3] - w[1]), l * k_thrust * (w[2] - w[0]),
-                            k_moment * (w[1] + w[3] - w[0] - w[2])};
-  double* out = y;
-  if (port == 0) *out++ = k_thrust * (w[0] + w[1] + w[2] + w[3]);
-  for (int i = 0; i < 3; ++i) out[i] = torque[i];
+  kernels::RotorsOutput(port, c.parameter(l_), c.parameter(k_thrust_), c.parameter(k_moment_), speed, y);
 }
 
 void Rotors::CalcDerivatives(const BlockContext& c, double* xdot) const {
   if (!has_motor_lag()) return;
-  const double* speed = c.continuous_state();
-  const double* command = c.input(0);
-  const double tau_motor = c.scalar_parameter(tau_motor_);
-  for (int i = 0; i < 4; ++i) xdot[i] = (command[i] - speed[i]) / tau_motor;
+  kernels::RotorsDerivatives(c.parameter(tau_motor_), c.input(0), c.continuous_state(), xdot);
+}
+
+bool Rotors::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/rotors.h");
+  code.Statement("blockflow::kernels::RotorsOutput(" + BlockCode::Int(port) + ", " + code.parameter(l_) + ", " +
+                 code.parameter(k_thrust_) + ", " + code.parameter(k_moment_) + ", " +
+                 (has_motor_lag() ? code.state() : code.input(0)) + ", " + code.output(port) + ")");
+  return true;
+}
+
+bool Rotors::EmitDerivatives(BlockCode& code) const {
+  if (!has_motor_lag()) return true;  // no state: nothing to compute
+  code.UseKernel("blocks/kernels/rotors.h");
+  code.Statement("blockflow::kernels::RotorsDerivatives(" + code.parameter(tau_motor_) + ", " + code.input(0) +
+                 ", " + code.state() + ", " + code.derivative() + ")");
+  return true;
 }
 
 }  // namespace blockflow

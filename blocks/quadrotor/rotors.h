@@ -16,7 +16,7 @@
 // feedthrough. Whether there is a lag is fixed when the block is made: with
 // tau_motor = 0 neither tau_motor nor initial_omega is a parameter in the
 // context (as state_space's zero D); with a lag, an override of tau_motor
-// must stay > 0.
+// must stay > 0. The kernel is blocks/kernels/rotors.h.
 #pragma once
 
 #include <vector>
@@ -40,6 +40,8 @@ class Rotors final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   int l_, k_thrust_, k_moment_;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "blockflow/blocks/kernels/shaping_filter.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -61,15 +64,27 @@ std::unique_ptr<Block> ShapingFilter::Make(const BlockArgs& args) {
 }
 
 void ShapingFilter::CalcOutput(const BlockContext& c, int, double* y) const {
-  std::copy(c.continuous_state(), c.continuous_state() + width_, y);
+  kernels::ShapingFilterOutput(width_, c.continuous_state(), y);
 }
 
 void ShapingFilter::CalcDerivatives(const BlockContext& c, double* xdot) const {
-  const double* d = c.continuous_state();
-  const double* q = c.input(0);
-  const double* tau_s = c.parameter(tau_s_);
-  const double* rho = c.parameter(rho_);
-  for (int i = 0; i < width_; ++i) xdot[i] = -d[i] / tau_s[i] + rho[i] * q[i];
+  kernels::ShapingFilterDerivatives(width_, c.parameter(tau_s_), c.parameter(rho_), c.input(0),
+                                    c.continuous_state(), xdot);
+}
+
+bool ShapingFilter::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/shaping_filter.h");
+  code.Statement("blockflow::kernels::ShapingFilterOutput(" + BlockCode::Int(width_) + ", " + code.state() +
+                 ", " + code.output(0) + ")");
+  return true;
+}
+
+bool ShapingFilter::EmitDerivatives(BlockCode& code) const {
+  code.UseKernel("blocks/kernels/shaping_filter.h");
+  code.Statement("blockflow::kernels::ShapingFilterDerivatives(" + BlockCode::Int(width_) + ", " +
+                 code.parameter(tau_s_) + ", " + code.parameter(rho_) + ", " + code.input(0) + ", " +
+                 code.state() + ", " + code.derivative() + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -6,7 +6,7 @@
 //   q (width)  ->  d (width), no direct feedthrough; continuous.
 //
 // Driven by white noise of power P (band_limited_noise), the stationary
-// variance of d is rho^2 P tau_s / 2.
+// variance of d is rho^2 P tau_s / 2. The kernel is blocks/kernels/shaping_filter.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -24,6 +24,8 @@ class ShapingFilter final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   int width_;
