@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "blockflow/blocks/kernels/integrator.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -109,20 +113,26 @@ std::unique_ptr<Block> Integrator::Make(const BlockArgs& args) {
 }
 
 void Integrator::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* x = c.continuous_state();
-  const double* lo = c.parameter(lower_);
-  const double* hi = c.parameter(upper_);
-  for (int i = 0; i < width_; ++i) y[i] = std::clamp(x[i], lo[i], hi[i]);
+  kernels::IntegratorOutput(width_, c.parameter(lower_), c.parameter(upper_), c.continuous_state(), y);
 }
 
 void Integrator::CalcDerivatives(const BlockContext& c, double* xdot) const {
-  const double* u = c.input(0);
-  if (!limited_) {
-    for (int i = 0; i < width_; ++i) xdot[i] = u[i];
-    return;
-  }
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) xdot[i] = mode[i] != 0.0 ? 0.0 : u[i];
+  kernels::IntegratorDerivatives(width_, limited_, c.input(0), limited_ ? c.mode() : nullptr, xdot);
+}
+
+bool Integrator::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/integrator.h");
+  code.Statement("blockflow::kernels::IntegratorOutput(" + BlockCode::Int(width_) + ", " + code.parameter(lower_) +
+                 ", " + code.parameter(upper_) + ", " + code.state() + ", " + code.output(0) + ")");
+  return true;
+}
+
+bool Integrator::EmitDerivatives(BlockCode& code) const {
+  code.UseKernel("blocks/kernels/integrator.h");
+  code.Statement("blockflow::kernels::IntegratorDerivatives(" + BlockCode::Int(width_) + ", " +
+                 BlockCode::Bool(limited_) + ", " + code.input(0) + ", " +
+                 (limited_ ? code.mode() : std::string("nullptr")) + ", " + code.derivative() + ")");
+  return true;
 }
 
 void Integrator::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -9,7 +9,9 @@
 // happens; u changing sign frees it. `reset: rising|falling|either` adds
 // the port `reset`: when it crosses zero that way, x is set back to its
 // initial condition, `initial` or, with `initial_source: external`, the
-// port x0 (read at that instant; x0 does not feed y directly).
+// port x0 (read at that instant; x0 does not feed y directly). The kernel
+// of y and x' is blocks/kernels/integrator.h; the crossings and modes are
+// not compiled.
 #pragma once
 
 #include <vector>
@@ -38,6 +40,8 @@ class Integrator final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

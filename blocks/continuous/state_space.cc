@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace state_space {
@@ -128,13 +130,30 @@ std::unique_ptr<Block> StateSpace::Make(const BlockArgs& args) {
 }
 
 void StateSpace::CalcOutput(const BlockContext& c, int, double* y) const {
-  state_space::MultiplyRowMajor(c.parameter(c_), p_, n_, c.continuous_state(), y, false);
-  if (d_ >= 0) state_space::MultiplyRowMajor(c.parameter(d_), p_, m_, c.input(0), y, true);
+  kernels::StateSpaceOutput(n_, m_, p_, c.parameter(c_), d_ >= 0 ? c.parameter(d_) : nullptr,
+                            c.continuous_state(), c.input(0), y);
 }
 
 void StateSpace::CalcDerivatives(const BlockContext& c, double* xdot) const {
-  state_space::MultiplyRowMajor(c.parameter(a_), n_, n_, c.continuous_state(), xdot, false);
-  state_space::MultiplyRowMajor(c.parameter(b_), n_, m_, c.input(0), xdot, true);
+  kernels::StateSpaceDerivatives(n_, m_, c.parameter(a_), c.parameter(b_), c.continuous_state(), c.input(0),
+                                 xdot);
+}
+
+bool StateSpace::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/state_space.h");
+  code.Statement("blockflow::kernels::StateSpaceOutput(" + BlockCode::Int(n_) + ", " + BlockCode::Int(m_) + ", " +
+                 BlockCode::Int(p_) + ", " + code.parameter(c_) + ", " +
+                 (d_ >= 0 ? code.parameter(d_) : std::string("nullptr")) + ", " + code.state() + ", " +
+                 code.input(0) + ", " + code.output(0) + ")");
+  return true;
+}
+
+bool StateSpace::EmitDerivatives(BlockCode& code) const {
+  code.UseKernel("blocks/kernels/state_space.h");
+  code.Statement("blockflow::kernels::StateSpaceDerivatives(" + BlockCode::Int(n_) + ", " + BlockCode::Int(m_) +
+                 ", " + code.parameter(a_) + ", " + code.parameter(b_) + ", " + code.state() + ", " +
+                 code.input(0) + ", " + code.derivative() + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -8,7 +8,8 @@
 // from u only when D has a nonzero entry, so a strictly proper plant breaks
 // an algebraic loop. A, B, C, initial (and D when nonzero) are row-major
 // parameters in the context, so a run may override them; D's zero pattern
-// is fixed when the block is made (a zero D is no parameter at all).
+// is fixed when the block is made (a zero D is no parameter at all). The
+// kernel is blocks/kernels/state_space.h.
 #pragma once
 
 #include <Eigen/Dense>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "blockflow/blocks/kernels/state_space.h"
 #include "blockflow/engine/block.h"
 #include "blockflow/engine/descriptor.h"
 
@@ -34,6 +36,8 @@ class StateSpace final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   int n_, m_, p_;
@@ -70,11 +74,7 @@ std::vector<ParamSpec> Params();
 // out = M v (+ out when `accumulate`), M row-major rows x cols.
 inline void MultiplyRowMajor(const double* m, int rows, int cols, const double* v, double* out,
                              bool accumulate) {
-  for (int r = 0; r < rows; ++r) {
-    double acc = accumulate ? out[r] : 0.0;
-    for (int j = 0; j < cols; ++j) acc += m[r * cols + j] * v[j];
-    out[r] = acc;
-  }
+  kernels::StateSpaceMultiply(m, rows, cols, v, out, accumulate);
 }
 
 }  // namespace state_space

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "blockflow/blocks/kernels/chirp.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -71,22 +74,17 @@ std::unique_ptr<Block> Chirp::Make(const BlockArgs& args) {
 }
 
 void Chirp::CalcOutput(const BlockContext& c, int port, double* y) const {
-  const double t = c.time();
-  const double* amplitude = c.parameter(amplitude_);
-  const double* f0 = c.parameter(initial_frequency_);
-  const double* target_time = c.parameter(target_time_);
-  const double* f1 = c.parameter(target_frequency_);
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  for (int i = 0; i < width_; ++i) {
-    const double rate = (f1[i] - f0[i]) / target_time[i];  // Hz/s
-    const double phi = kTwoPi * (f0[i] + 0.5 * rate * t) * t;
-    const double dphi = kTwoPi * (f0[i] + rate * t);
-    switch (port) {
-      case 0: y[i] = amplitude[i] * std::sin(phi); break;
-      case 1: y[i] = amplitude[i] * dphi * std::cos(phi); break;
-      default: y[i] = amplitude[i] * (kTwoPi * rate * std::cos(phi) - dphi * dphi * std::sin(phi)); break;
-    }
-  }
+  kernels::ChirpOutput(port, width_, c.time(), c.parameter(amplitude_), c.parameter(initial_frequency_),
+                       c.parameter(target_time_), c.parameter(target_frequency_), y);
+}
+
+bool Chirp::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/chirp.h");
+  code.Statement("blockflow::kernels::ChirpOutput(" + BlockCode::Int(port) + ", " + BlockCode::Int(width_) + ", " +
+                 BlockCode::time() + ", " + code.parameter(amplitude_) + ", " + code.parameter(initial_frequency_) +
+                 ", " + code.parameter(target_time_) + ", " + code.parameter(target_frequency_) + ", " +
+                 code.output(port) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -11,6 +11,8 @@
 // the target time T, and on past T at the same rate, as Simulink's block
 // keeps sweeping. Continuous by default; with a sample_time it is sampled
 // and held.
+//
+// The kernel is blocks/kernels/chirp.h.
 #pragma once
 
 #include <vector>
@@ -33,6 +35,7 @@ class Chirp final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int width_;

@@ -1,5 +1,8 @@
 #include "blockflow/blocks/sources/clock.h"
 
+#include "blockflow/blocks/kernels/clock.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 Clock::Clock(std::string name) : Block(std::move(name), "clock") {
@@ -20,6 +23,12 @@ BlockDescriptor Clock::Describe() {
 
 std::unique_ptr<Block> Clock::Make(const BlockArgs& args) { return std::make_unique<Clock>(args.id()); }
 
-void Clock::CalcOutput(const BlockContext& c, int, double* y) const { y[0] = c.time(); }
+void Clock::CalcOutput(const BlockContext& c, int, double* y) const { kernels::ClockOutput(c.time(), y); }
+
+bool Clock::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/clock.h");
+  code.Statement("blockflow::kernels::ClockOutput(" + BlockCode::time() + ", " + code.output(0) + ")");
+  return true;
+}
 
 }  // namespace blockflow

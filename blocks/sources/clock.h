@@ -6,6 +6,8 @@
 //
 // Continuous: computed at every solver evaluation, so that an integrator
 // of it gives t^2/2 exactly. `digital_clock` is the sampled one.
+//
+// The kernel is blocks/kernels/clock.h.
 #pragma once
 
 #include "blockflow/engine/block.h"
@@ -21,6 +23,7 @@ class Clock final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 };
 
 }  // namespace blockflow

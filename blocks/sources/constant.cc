@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "blockflow/blocks/kernels/constant.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -37,8 +40,14 @@ std::unique_ptr<Block> Constant::Make(const BlockArgs& args) {
 }
 
 void Constant::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* v = c.parameter(value_);
-  std::copy(v, v + width_, y);
+  kernels::ConstantOutput(width_, c.parameter(value_), y);
+}
+
+bool Constant::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/constant.h");
+  code.Statement("blockflow::kernels::ConstantOutput(" + BlockCode::Int(width_) + ", " + code.parameter(value_) +
+                 ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -4,6 +4,8 @@
 //
 // Sample time: constant (computed once). `value` is a parameter in the
 // context, so a run may override it.
+//
+// The kernel is blocks/kernels/constant.h.
 #pragma once
 
 #include <vector>
@@ -21,6 +23,7 @@ class Constant final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int value_;

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/piecewise.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -79,21 +82,15 @@ std::unique_ptr<Block> Piecewise::Make(const BlockArgs& args) {
 }
 
 void Piecewise::CalcOutput(const BlockContext& c, int port, double* y) const {
-  if (port != 0) {
-    for (int i = 0; i < width_; ++i) y[i] = 0.0;
-    return;
-  }
-  const double t = c.time();
-  const double* points = c.parameter(points_);
-  const int stride = width_ + 1;
-  int row = 0;
-  while (row + 1 < rows_) {
-    const double next = points[(row + 1) * stride];
-    if (!(t >= next || SameHit(t, next))) break;
-    ++row;
-  }
-  const double* v = points + row * stride + 1;
-  for (int i = 0; i < width_; ++i) y[i] = v[i];
+  kernels::PiecewiseOutput(port, width_, rows_, c.time(), c.parameter(points_), y);
+}
+
+bool Piecewise::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/piecewise.h");
+  code.Statement("blockflow::kernels::PiecewiseOutput(" + BlockCode::Int(port) + ", " + BlockCode::Int(width_) +
+                 ", " + BlockCode::Int(rows_) + ", " + BlockCode::time() + ", " + code.parameter(points_) + ", " +
+                 code.output(port) + ")");
+  return true;
 }
 
 }  // namespace blockflow

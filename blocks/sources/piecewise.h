@@ -8,6 +8,8 @@
 // y = the value of the last row whose time has been reached (times within
 // 1e-12 count as reached, as for step); before the first time, the first
 // row's value. Continuous by default (a function of t).
+//
+// The kernel is blocks/kernels/piecewise.h.
 #pragma once
 
 #include <vector>
@@ -27,6 +29,7 @@ class Piecewise final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int width_;

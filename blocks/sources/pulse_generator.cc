@@ -4,7 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "blockflow/blocks/kernels/pulse_generator.h"
 #include "blockflow/blocks/sources/time_events.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -98,12 +100,15 @@ double PulseGenerator::EdgesReached(const BlockContext& c, int i, double t) cons
 }
 
 void PulseGenerator::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* amplitude = c.parameter(amplitude_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) {
-    const double edges = mode[time_events::kModesPerChannel * i];
-    y[i] = std::fmod(edges, 2.0) == 1.0 ? amplitude[i] : 0.0;
-  }
+  kernels::PulseGeneratorOutput(width_, time_events::kModesPerChannel, c.parameter(amplitude_), c.mode(), y);
+}
+
+bool PulseGenerator::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/pulse_generator.h");
+  code.Statement("blockflow::kernels::PulseGeneratorOutput(" + BlockCode::Int(width_) + ", " +
+                 BlockCode::Int(time_events::kModesPerChannel) + ", " + code.parameter(amplitude_) + ", " +
+                 code.mode() + ", " + code.output(0) + ")");
+  return true;
 }
 
 void PulseGenerator::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -12,6 +12,8 @@
 // w : 0); the output is high when an odd number of edges was reached.
 // Continuous by default; with a sample_time the same waveform is sampled
 // at the hits and held.
+//
+// The kernel is blocks/kernels/pulse_generator.h.
 #pragma once
 
 #include <vector>
@@ -35,6 +37,7 @@ class PulseGenerator final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/ramp.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -60,12 +63,16 @@ std::unique_ptr<Block> Ramp::Make(const BlockArgs& args) {
 }
 
 void Ramp::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double t = c.time();
-  const double* slope = c.parameter(slope_);
-  const double* start = c.parameter(start_time_);
-  const double* initial = c.parameter(initial_output_);
-  for (int i = 0; i < width_; ++i)
-    y[i] = initial[i] + (t > start[i] ? slope[i] * (t - start[i]) : 0.0);
+  kernels::RampOutput(width_, c.time(), c.parameter(slope_), c.parameter(start_time_),
+                      c.parameter(initial_output_), y);
+}
+
+bool Ramp::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/ramp.h");
+  code.Statement("blockflow::kernels::RampOutput(" + BlockCode::Int(width_) + ", " + BlockCode::time() + ", " +
+                 code.parameter(slope_) + ", " + code.parameter(start_time_) + ", " +
+                 code.parameter(initial_output_) + ", " + code.output(0) + ")");
+  return true;
 }
 
 }  // namespace blockflow

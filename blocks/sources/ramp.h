@@ -7,6 +7,8 @@
 //
 // Continuous by default (a function of t); with a sample_time it is
 // sampled and held.
+//
+// The kernel is blocks/kernels/ramp.h.
 #pragma once
 
 #include <vector>
@@ -27,6 +29,7 @@ class Ramp final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int width_;

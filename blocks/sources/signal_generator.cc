@@ -4,7 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "blockflow/blocks/kernels/signal_generator.h"
 #include "blockflow/blocks/sources/time_events.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -87,22 +89,17 @@ double SignalGenerator::EventsReached(const BlockContext& c, int i, double t) co
 }
 
 void SignalGenerator::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double t = c.time();
-  const double* amplitude = c.parameter(amplitude_);
-  const double* frequency = c.parameter(frequency_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) {
-    const double a = amplitude[i], f = hz_per_unit_ * frequency[i];
-    switch (wave_) {
-      case Wave::kSine: y[i] = a * std::sin(2.0 * std::numbers::pi * f * t); break;
-      case Wave::kSquare:  // flips reached: even is the first half period
-        y[i] = std::fmod(mode[time_events::kModesPerChannel * i], 2.0) == 0.0 ? a : -a;
-        break;
-      case Wave::kSawtooth:  // the ramp through 0 at t = k / f, k = the drops reached
-        y[i] = 2.0 * a * (f * t - mode[time_events::kModesPerChannel * i]);
-        break;
-    }
-  }
+  kernels::SignalGeneratorOutput(static_cast<int>(wave_), width_, time_events::kModesPerChannel, hz_per_unit_,
+                                 c.time(), c.parameter(amplitude_), c.parameter(frequency_), c.mode(), y);
+}
+
+bool SignalGenerator::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/signal_generator.h");
+  code.Statement("blockflow::kernels::SignalGeneratorOutput(" + BlockCode::Int(static_cast<int>(wave_)) + ", " +
+                 BlockCode::Int(width_) + ", " + BlockCode::Int(time_events::kModesPerChannel) + ", " +
+                 BlockCode::Real(hz_per_unit_) + ", " + BlockCode::time() + ", " + code.parameter(amplitude_) +
+                 ", " + code.parameter(frequency_) + ", " + code.mode() + ", " + code.output(0) + ")");
+  return true;
 }
 
 void SignalGenerator::CalcZeroCrossings(const BlockContext& c, double* g) const {

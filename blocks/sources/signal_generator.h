@@ -14,6 +14,8 @@
 // solver locates them, and between two events the output is the smooth
 // branch of the events reached (the sawtooth's ramp of its period).
 // Continuous by default; with a sample_time it is sampled and held.
+//
+// The kernel is blocks/kernels/signal_generator.h.
 #pragma once
 
 #include <vector>
@@ -36,6 +38,7 @@ class SignalGenerator final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -5,6 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "blockflow/blocks/kernels/sine.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -75,20 +78,16 @@ std::unique_ptr<Block> Sine::Make(const BlockArgs& args) {
 }
 
 void Sine::CalcOutput(const BlockContext& c, int port, double* y) const {
-  const double t = c.time();
-  const double* amplitude = c.parameter(amplitude_);
-  const double* frequency = c.parameter(frequency_);
-  const double* phase = c.parameter(phase_);
-  const double* bias = c.parameter(bias_);
-  for (int i = 0; i < width_; ++i) {
-    const double w = 2.0 * std::numbers::pi * frequency[i];
-    const double angle = w * t + phase[i];
-    switch (port) {
-      case 0: y[i] = bias[i] + amplitude[i] * std::sin(angle); break;
-      case 1: y[i] = amplitude[i] * w * std::cos(angle); break;
-      default: y[i] = -amplitude[i] * w * w * std::sin(angle); break;
-    }
-  }
+  kernels::SineOutput(port, width_, c.time(), c.parameter(amplitude_), c.parameter(frequency_),
+                      c.parameter(phase_), c.parameter(bias_), y);
+}
+
+bool Sine::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/sine.h");
+  code.Statement("blockflow::kernels::SineOutput(" + BlockCode::Int(port) + ", " + BlockCode::Int(width_) + ", " +
+                 BlockCode::time() + ", " + code.parameter(amplitude_) + ", " + code.parameter(frequency_) + ", " +
+                 code.parameter(phase_) + ", " + code.parameter(bias_) + ", " + code.output(port) + ")");
+  return true;
 }
 
 }  // namespace blockflow

@@ -8,6 +8,8 @@
 // The derivatives are exact, so a law that needs the reference's rate and
 // acceleration gets them without differencing. Continuous by default (a
 // function of t); with a sample_time it is sampled and held.
+//
+// The kernel is blocks/kernels/sine.h.
 #pragma once
 
 #include <vector>
@@ -29,6 +31,7 @@ class Sine final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
 
  private:
   int width_;

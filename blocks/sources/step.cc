@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "blockflow/blocks/kernels/step.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -64,14 +67,15 @@ std::unique_ptr<Block> Step::Make(const BlockArgs& args) {
 }
 
 void Step::CalcOutput(const BlockContext& c, int port, double* y) const {
-  if (port != 0) {
-    for (int i = 0; i < width_; ++i) y[i] = 0.0;
-    return;
-  }
-  const double* initial = c.parameter(initial_);
-  const double* final_value = c.parameter(final_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) y[i] = mode[i] > 0.0 ? final_value[i] : initial[i];
+  kernels::StepOutput(port, width_, c.parameter(initial_), c.parameter(final_), c.mode(), y);
+}
+
+bool Step::EmitOutput(BlockCode& code, int port) const {
+  code.UseKernel("blocks/kernels/step.h");
+  code.Statement("blockflow::kernels::StepOutput(" + BlockCode::Int(port) + ", " + BlockCode::Int(width_) + ", " +
+                 code.parameter(initial_) + ", " + code.parameter(final_) + ", " + code.mode() + ", " +
+                 code.output(port) + ")");
+  return true;
 }
 
 void Step::CalcZeroCrossings(const BlockContext& c, double* g) const {

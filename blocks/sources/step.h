@@ -9,6 +9,8 @@
 // switches there, so that a solver's evaluations at the end of an interval
 // that ends at the step still see the value before it, and a step inside
 // an interval is located (docs/semantics.md, "Zero crossings and modes").
+//
+// The kernel is blocks/kernels/step.h.
 #pragma once
 
 #include <vector>
@@ -28,6 +30,7 @@ class Step final : public Block {
   static std::unique_ptr<Block> Make(const BlockArgs& args);
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -1,0 +1,55 @@
+// integrator and state_space compiled (blocks/kernels/integrator.h,
+// state_space.h).
+#include "blockflow/tests/compiled/compiled_test_util.h"
+
+namespace blockflow::testing {
+namespace {
+
+const char* const kSolvers[] = {"{type: ode4, h: 1e-3}", "{type: cvode}"};
+
+TEST(CompiledContinuous, IntegratorsWithAndWithoutLimitsMatchTheInterpreter) {
+  // A free integrator of three channels, one held at its limits (a mode
+  // per channel), one with a lower limit only, one with a reset:
+  // integrators feeding integrators.
+  for (const char* solver : kSolvers) {
+    const std::string yaml = std::string(
+        "file_format: 1\nname: integrators\nt_end: 3\nsolver: ") + solver + "\n"
+        "blocks:\n"
+        "  src: {type: sine, width: 3, amplitude: [1, 2, 3], frequency: [1, 0.7, 0.4]}\n"
+        "  free: {type: integrator, width: 3, initial: [0, 0.1, -0.2]}\n"
+        "  held: {type: integrator, width: 3, lower: [-0.2, -0.1, -1e9], upper: [0.2, 0.3, 1e9]}\n"
+        "  floor: {type: integrator, width: 3, lower: 0}\n"
+        "  again: {type: integrator, width: 3, reset: rising}\n"
+        "  pulse: {type: sine, frequency: 0.8}\n"
+        "connections:\n  - src.y -> held.u\n  - src.y -> floor.u\n  - held.y -> free.u\n  - free.y -> again.u\n"
+        "  - pulse.y -> again.reset\n"
+        "log: [free.y, held.y, floor.y, again.y]\n";
+    const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, solver);
+    EXPECT_EQ(c.interpreted_calls, 0) << solver;
+    EXPECT_GE(c.compiled_calls, 7) << solver;  // src.y, held.y, free.y and four derivatives
+  }
+}
+
+TEST(CompiledContinuous, StateSpaceOfEveryShapeMatchesTheInterpreter) {
+  // Two inputs and two outputs with a D (feedthrough), a strictly proper
+  // oscillator of one input and one output.
+  for (const char* solver : kSolvers) {
+    const std::string yaml = std::string(
+        "file_format: 1\nname: state_space\nt_end: 2\nsolver: ") + solver + "\n"
+        "blocks:\n"
+        "  src: {type: sine, width: 2, amplitude: [1, 0.5], frequency: [1, 3]}\n"
+        "  mimo: {type: state_space, A: [[-1, 2, 0], [-2, -1, 0], [0, 0, -3]], B: [[1, 0], [0, 1], [1, 1]],\n"
+        "         C: [[1, 0, 1], [0, 1, 0]], D: [[0.5, 0], [0, -0.25]], initial: [0.1, 0, -0.1]}\n"
+        "  kick: {type: sine, frequency: 0.5}\n"
+        "  osc: {type: state_space, A: [[0, 1], [-4, -0.4]], B: [[0], [1]], C: [[1, 0]], initial: 1}\n"
+        "  sum_in: {type: integrator, width: 2}\n"
+        "connections:\n  - src.y -> mimo.u\n  - mimo.y -> sum_in.u\n  - kick.y -> osc.u\n"
+        "log: [mimo.y, osc.y, sum_in.y]\n";
+    const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, solver);
+    EXPECT_EQ(c.interpreted_calls, 0) << solver;
+    EXPECT_GE(c.compiled_calls, 5) << solver;
+  }
+}
+
+}  // namespace
+}  // namespace blockflow::testing
