@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -279,27 +282,17 @@ std::unique_ptr<Block> Pid::Make(const BlockArgs& args) {
 }
 
 Pid::Channel Pid::Signals(const BlockContext& c, int i, double xf) const {
-  const double r = c.input(r_port_)[i];
-  const double y = c.input(y_port_)[i];
-  const double p = c.parameter(p_)[i];
-  const double n = c.parameter(n_)[i];
-  const double e_p = c.parameter(b_)[i] * r - y;
-  const double e_d = c.parameter(c_)[i] * r - y;
-  double d = n * (c.parameter(d_)[i] * e_d - xf);
-  if (discrete_) d /= 1.0 + Alpha(options_.filter_method) * n * period_;
+  const kernels::PidChannelSignals k = kernels::PidSignals(
+      options_.form == Form::kIdeal, discrete_, Alpha(options_.filter_method), period_, c.input(r_port_)[i],
+      c.input(y_port_)[i], c.parameter(p_)[i], c.parameter(i_)[i], c.parameter(d_)[i], c.parameter(n_)[i],
+      c.parameter(b_)[i], c.parameter(c_)[i], xf);
   Channel s;
-  s.e_i = r - y;
-  s.d = d;
-  if (options_.form == Form::kParallel) {
-    s.a = p * e_p + d;
-    s.g = 1.0;
-  } else {
-    s.a = p * (e_p + d);
-    s.g = p;
-  }
-  const double gain_i = c.parameter(i_)[i];
-  s.w = gain_i * s.e_i;
-  s.push = s.g * gain_i * s.e_i;
+  s.e_i = k.e_i;
+  s.a = k.a;
+  s.g = k.g;
+  s.d = k.d;
+  s.w = k.w;
+  s.push = k.push;
   return s;
 }
 
@@ -355,33 +348,46 @@ void Pid::DiscreteHits(const BlockContext& c, double* u, double* xd_next) const 
 
 void Pid::CalcOutput(const BlockContext& c, int, double* u) const {
   if (discrete_) return DiscreteHits(c, u, nullptr);
-  const double* x = c.continuous_state();
-  const double* lo = c.parameter(lower_);
-  const double* hi = c.parameter(upper_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) {
-    const Channel sg = Signals(c, i, x[2 * i + 1]);
-    const double v = sg.V(x[2 * i]);
-    u[i] = !limited_ ? v : mode[2 * i] > 0.0 ? hi[i] : mode[2 * i] < 0.0 ? lo[i] : v;
-  }
+  kernels::PidOutput(width_, options_.form == Form::kIdeal, limited_, KernelGains(c), c.input(r_port_),
+                     c.input(y_port_), limited_ ? c.mode() : nullptr, c.continuous_state(), u);
 }
 
 void Pid::CalcDerivatives(const BlockContext& c, double* xdot) const {
   if (discrete_) return;
-  const double* x = c.continuous_state();
-  const double* lo = c.parameter(lower_);
-  const double* hi = c.parameter(upper_);
-  const double* kb = c.parameter(kb_);
-  const double* mode = c.mode();
-  for (int i = 0; i < width_; ++i) {
-    const Channel sg = Signals(c, i, x[2 * i + 1]);
-    double w = sg.w;
-    if (options_.anti_windup == AntiWindup::kClamping && mode[2 * i + 1] != 0.0) w = 0.0;
-    if (options_.anti_windup == AntiWindup::kBackCalculation && mode[2 * i] != 0.0)
-      w += kb[i] * ((mode[2 * i] > 0.0 ? hi[i] : lo[i]) - sg.V(x[2 * i]));
-    xdot[2 * i] = w;
-    xdot[2 * i + 1] = sg.d;
-  }
+  kernels::PidDerivatives(width_, options_.form == Form::kIdeal, static_cast<int>(options_.anti_windup),
+                          KernelGains(c), c.input(r_port_), c.input(y_port_), limited_ ? c.mode() : nullptr,
+                          c.continuous_state(), xdot);
+}
+
+kernels::PidGains Pid::KernelGains(const BlockContext& c) const {
+  return {c.parameter(p_), c.parameter(i_),     c.parameter(d_),     c.parameter(n_), c.parameter(b_),
+          c.parameter(c_), c.parameter(lower_), c.parameter(upper_), c.parameter(kb_)};
+}
+
+std::string Pid::KernelArguments(const BlockCode& code) const {
+  std::string gains = "blockflow::kernels::PidGains{";
+  for (int p : {p_, i_, d_, n_, b_, c_, lower_, upper_, kb_}) gains += code.parameter(p) + (p == kb_ ? "}" : ", ");
+  return gains + ", " + code.input(r_port_) + ", " + code.input(y_port_) + ", " +
+         (limited_ ? code.mode() : std::string("nullptr")) + ", " + code.state();
+}
+
+bool Pid::EmitOutput(BlockCode& code, int) const {
+  if (discrete_) return false;
+  code.UseKernel("blocks/kernels/pid.h");
+  code.Statement("blockflow::kernels::PidOutput(" + BlockCode::Int(width_) + ", " +
+                 BlockCode::Bool(options_.form == Form::kIdeal) + ", " + BlockCode::Bool(limited_) + ", " +
+                 KernelArguments(code) + ", " + code.output(0) + ")");
+  return true;
+}
+
+bool Pid::EmitDerivatives(BlockCode& code) const {
+  if (discrete_) return true;  // no continuous state: nothing to compute
+  code.UseKernel("blocks/kernels/pid.h");
+  code.Statement("blockflow::kernels::PidDerivatives(" + BlockCode::Int(width_) + ", " +
+                 BlockCode::Bool(options_.form == Form::kIdeal) + ", " +
+                 BlockCode::Int(static_cast<int>(options_.anti_windup)) + ", " + KernelArguments(code) + ", " +
+                 code.derivative() + ")");
+  return true;
 }
 
 void Pid::CalcDiscreteUpdate(const BlockContext& c, double* xd_next, AbstractState*) const {

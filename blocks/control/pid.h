@@ -40,11 +40,14 @@
 // Ts Kb: v = (v0 + kappa limit) / (1 + kappa) past a limit. The reset is
 // read at the hits: a rising edge (previous <= 0 < now, or previous < 0 <=
 // now) starts this hit from the initial states, so u feeds through from
-// reset too.
+// reset too. The kernel is blocks/kernels/pid.h (the continuous form's
+// output and derivatives compile).
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "blockflow/blocks/kernels/pid.h"
 #include "blockflow/engine/block.h"
 #include "blockflow/engine/descriptor.h"
 
@@ -87,6 +90,9 @@ class Pid final : public Block {
                        AbstractState* abstract) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
+  // The continuous form only (the discrete one is computed at its hits).
+  bool EmitOutput(BlockCode& code, int port) const override;
+  bool EmitDerivatives(BlockCode& code) const override;
 
  private:
   // The signals of channel i at one instant.
@@ -109,6 +115,10 @@ class Pid final : public Block {
   void DiscreteHit(const BlockContext& c, int i, double s, double f, double* u, double* s_next,
                    double* f_next) const;
   bool ResetRises(const BlockContext& c) const;  // discrete
+  // The arguments of the continuous kernels (blocks/kernels/pid.h) from the
+  // gains on: the gains, r, y, the modes (nullptr without a limit), x.
+  std::string KernelArguments(const BlockCode& code) const;
+  kernels::PidGains KernelGains(const BlockContext& c) const;
   // Continuous: the output branch (-1, 0, +1) and whether the integrator is
   // held, from the signals (at t = 0 and after a reset).
   void ModesFromSignals(const BlockContext& c, const double* x, double* mode) const;

@@ -1,5 +1,5 @@
-// integrator and state_space compiled (blocks/kernels/integrator.h,
-// state_space.h).
+// integrator, state_space and the continuous pid compiled
+// (blocks/kernels/integrator.h, state_space.h, pid.h).
 #include "blockflow/tests/compiled/compiled_test_util.h"
 
 namespace blockflow::testing {
@@ -48,6 +48,42 @@ TEST(CompiledContinuous, StateSpaceOfEveryShapeMatchesTheInterpreter) {
     const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, solver);
     EXPECT_EQ(c.interpreted_calls, 0) << solver;
     EXPECT_GE(c.compiled_calls, 5) << solver;
+  }
+}
+
+TEST(CompiledContinuous, PidOfEveryFormAndAntiWindupMatchesTheInterpreter) {
+  // Each pid closes a loop around a mass-spring-damper (state_space):
+  // parallel and unlimited; ideal, limited, clamping; two channels with
+  // back-calculation, setpoint weights and a reset; one with y unconnected.
+  const std::string plant =
+      "{type: state_space, A: [[0, 1], [-5, -2]], B: [[0], [1]], C: [[1, 0]]}";
+  for (const char* solver : kSolvers) {
+    const std::string yaml = std::string(
+        "file_format: 1\nname: pid\nt_end: 3\nsolver: ") + solver + "\n"
+        "blocks:\n"
+        "  ref: {type: step, width: 2, time: [0, 0.2], final: [1, -0.5]}\n"
+        "  pulse: {type: pulse_generator, period: 1, width_percent: 10, delay: 0.5, amplitude: 2}\n"
+        "  pa: {type: pid, P: 20, I: 30, D: 5, N: 50}\n"
+        "  pb: {type: pid, form: ideal, P: 12, I: 3, D: 0.5, N: 40, b: 0.8, c: 0, lower: -8, upper: 8,\n"
+        "       anti_windup: clamping}\n"
+        "  pc: {type: pid, width: 2, P: [20, 10], I: [30, 20], D: [5, 1], N: 50, b: [1, 0.5], c: [0, 1],\n"
+        "       lower: [-6, -3], upper: [6, 4], anti_windup: back_calculation, Kb: [5, 2], reset: rising,\n"
+        "       initial_integrator: [0.1, 0], initial_filter: [0, 0.2]}\n"
+        "  pd: {type: pid, P: 2, I: 1, D: 0.1, N: 20}\n"
+        "  plant_a: " + plant + "\n  plant_b: " + plant + "\n"
+        "  plant_c: {type: state_space, A: [[0, 1, 0, 0], [-5, -2, 0, 0], [0, 0, 0, 1], [0, 0, -3, -1]],\n"
+        "            B: [[0, 0], [1, 0], [0, 0], [0, 1]], C: [[1, 0, 0, 0], [0, 0, 1, 0]]}\n"
+        "  plant_d: " + plant + "\n"
+        "  one: {type: constant, value: 1}\n"
+        "connections:\n"
+        "  - one.y -> pa.r\n  - plant_a.y -> pa.y\n  - pa.u -> plant_a.u\n"
+        "  - one.y -> pb.r\n  - plant_b.y -> pb.y\n  - pb.u -> plant_b.u\n"
+        "  - ref.y -> pc.r\n  - plant_c.y -> pc.y\n  - pc.u -> plant_c.u\n  - pulse.y -> pc.reset\n"
+        "  - one.y -> pd.r\n  - pd.u -> plant_d.u\n"
+        "log: [pa.u, plant_a.y, pb.u, plant_b.y, pc.u, plant_c.y, pd.u, plant_d.y]\n";
+    const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, solver);
+    EXPECT_EQ(c.interpreted_calls, 0) << solver;
+    EXPECT_GE(c.compiled_calls, 14) << solver;
   }
 }
 
