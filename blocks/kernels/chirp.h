@@ -3,13 +3,15 @@
 // (2 T)) t, and its exact derivatives.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 #include <numbers>
 
 namespace blockflow::kernels {
 
 // Output `port`: 0 y, 1 ydot, 2 yddot.
-inline void ChirpOutput(int port, int width, double t, const double* amplitude, const double* f0,
+BLOCKFLOW_KERNEL void ChirpOutput(int port, int width, double t, const double* amplitude, const double* f0,
                         const double* target_time, const double* f1, double* y) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   for (int i = 0; i < width; ++i) {

@@ -2,8 +2,10 @@
 // for compiled diagrams: y = t.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void ClockOutput(double t, double* y) { y[0] = t; }
+BLOCKFLOW_KERNEL void ClockOutput(double t, double* y) { y[0] = t; }
 
 }  // namespace blockflow::kernels

@@ -2,9 +2,11 @@
 // and for compiled diagrams: y = value.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void ConstantOutput(int width, const double* value, double* y) {
+BLOCKFLOW_KERNEL void ConstantOutput(int width, const double* value, double* y) {
   for (int i = 0; i < width; ++i) y[i] = value[i];
 }
 

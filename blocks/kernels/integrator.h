@@ -5,16 +5,18 @@
 // the modes are not read and may be null.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <algorithm>
 
 namespace blockflow::kernels {
 
-inline void IntegratorOutput(int width, const double* lower, const double* upper, const double* x,
+BLOCKFLOW_KERNEL void IntegratorOutput(int width, const double* lower, const double* upper, const double* x,
                              double* y) {
   for (int i = 0; i < width; ++i) y[i] = std::clamp(x[i], lower[i], upper[i]);
 }
 
-inline void IntegratorDerivatives(int width, bool limited, const double* u, const double* mode,
+BLOCKFLOW_KERNEL void IntegratorDerivatives(int width, bool limited, const double* u, const double* mode,
                                   double* xdot) {
   if (!limited) {
     for (int i = 0; i < width; ++i) xdot[i] = u[i];

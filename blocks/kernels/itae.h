@@ -4,12 +4,14 @@
 // point at one value each.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 
 namespace blockflow::kernels {
 
 // Output `port`: 0 J (1 value), 1 per_channel (width).
-inline void ItaeOutput(int port, int width, const double* w1_value, const double* w2_value,
+BLOCKFLOW_KERNEL void ItaeOutput(int port, int width, const double* w1_value, const double* w2_value,
                        const double* x, double* y) {
   const double w1 = w1_value[0], w2 = w2_value[0];
   double total = 0.0;
@@ -21,7 +23,7 @@ inline void ItaeOutput(int port, int width, const double* w1_value, const double
   if (port == 0) y[0] = total;
 }
 
-inline void ItaeDerivatives(int width, double t, const double* e, const double* u, double* xdot) {
+BLOCKFLOW_KERNEL void ItaeDerivatives(int width, double t, const double* e, const double* u, double* xdot) {
   for (int i = 0; i < width; ++i) {
     xdot[i] = t * std::fabs(e[i]);
     xdot[width + i] = u[i] * u[i];

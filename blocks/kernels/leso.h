@@ -3,14 +3,16 @@
 // states of channel i are z[3i .. 3i + 2]; omega_o and b have width values.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // z, the state, into out (3 * width values).
-inline void LesoEstimate(int width, const double* z, double* out) {
+BLOCKFLOW_KERNEL void LesoEstimate(int width, const double* z, double* out) {
   for (int i = 0; i < 3 * width; ++i) out[i] = z[i];
 }
 
-inline void LesoDerivatives(int width, const double* omega_o, const double* b, const double* y,
+BLOCKFLOW_KERNEL void LesoDerivatives(int width, const double* omega_o, const double* b, const double* y,
                             const double* u, const double* z, double* zdot) {
   for (int i = 0; i < width; ++i) {
     const double w = omega_o[i];

@@ -3,11 +3,13 @@
 // pointer points at one value.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 
 namespace blockflow::kernels {
 
-inline void MixerOutput(const double* arm, const double* thrust, const double* moment,
+BLOCKFLOW_KERNEL void MixerOutput(const double* arm, const double* thrust, const double* moment,
                         const double* speed_min, const double* speed_max, const double* u,
                         double* omega) {
   const double l = arm[0], k_thrust = thrust[0], k_moment = moment[0];

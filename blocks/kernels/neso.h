@@ -3,22 +3,24 @@
 // i are z[3i .. 3i + 2]; every parameter has width values.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 
 namespace blockflow::kernels {
 
 // Han's fal: e / delta^(1-alpha) for |e| <= delta, |e|^alpha sign(e) otherwise.
-inline double NesoFal(double e, double alpha, double delta) {
+BLOCKFLOW_KERNEL double NesoFal(double e, double alpha, double delta) {
   const double magnitude = std::fabs(e);
   if (magnitude <= delta) return e / std::pow(delta, 1.0 - alpha);
   return std::copysign(std::pow(magnitude, alpha), e);
 }
 
-inline void NesoEstimate(int width, const double* z, double* out) {
+BLOCKFLOW_KERNEL void NesoEstimate(int width, const double* z, double* out) {
   for (int i = 0; i < 3 * width; ++i) out[i] = z[i];
 }
 
-inline void NesoDerivatives(int width, const double* beta1, const double* beta2, const double* beta3,
+BLOCKFLOW_KERNEL void NesoDerivatives(int width, const double* beta1, const double* beta2, const double* beta3,
                             const double* alpha1, const double* alpha2, const double* delta,
                             const double* b0, const double* y, const double* u, const double* z,
                             double* zdot) {

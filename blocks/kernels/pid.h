@@ -8,6 +8,8 @@
 // back_calculation (Pid::AntiWindup).
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // One channel's signals at one instant (Pid::Channel).
@@ -21,7 +23,7 @@ struct PidChannelSignals {
 };
 
 // `filter_divisor`: whether d is divided by 1 + alpha_f N Ts (discrete).
-inline PidChannelSignals PidSignals(bool ideal, bool filter_divisor, double alpha_f, double period, double r,
+BLOCKFLOW_KERNEL PidChannelSignals PidSignals(bool ideal, bool filter_divisor, double alpha_f, double period, double r,
                                     double y, double p, double gain_i, double gain_d, double n, double b,
                                     double c, double xf) {
   const double e_p = b * r - y;
@@ -49,7 +51,7 @@ struct PidGains {
 };
 
 // The continuous form's u. mode is read only when `limited`.
-inline void PidOutput(int width, bool ideal, bool limited, PidGains k, const double* r, const double* y,
+BLOCKFLOW_KERNEL void PidOutput(int width, bool ideal, bool limited, PidGains k, const double* r, const double* y,
                       const double* mode, const double* x, double* u) {
   for (int i = 0; i < width; ++i) {
     const PidChannelSignals sg =
@@ -61,7 +63,7 @@ inline void PidOutput(int width, bool ideal, bool limited, PidGains k, const dou
 
 // The continuous form's [xi', xf'] per channel. mode is read only with an
 // anti-windup (which needs a limit).
-inline void PidDerivatives(int width, bool ideal, int anti_windup, PidGains k, const double* r, const double* y,
+BLOCKFLOW_KERNEL void PidDerivatives(int width, bool ideal, int anti_windup, PidGains k, const double* r, const double* y,
                            const double* mode, const double* x, double* xdot) {
   for (int i = 0; i < width; ++i) {
     const PidChannelSignals sg =

@@ -4,11 +4,13 @@
 // whose time t has reached, ydot and yddot 0.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // t has reached `next`: at or past it, or within 1e-12 (relative, for |t|
 // > 1) of it, the tolerance of two coinciding hits (docs/semantics.md).
-inline bool PiecewiseReached(double t, double next) {
+BLOCKFLOW_KERNEL bool PiecewiseReached(double t, double next) {
   if (t >= next) return true;
   const double scale = (t < 0 ? -t : t) > 1.0 ? (t < 0 ? -t : t) : 1.0;
   const double d = t - next;
@@ -16,7 +18,7 @@ inline bool PiecewiseReached(double t, double next) {
 }
 
 // Output `port`: 0 y, 1 ydot, 2 yddot.
-inline void PiecewiseOutput(int port, int width, int rows, double t, const double* points, double* y) {
+BLOCKFLOW_KERNEL void PiecewiseOutput(int port, int width, int rows, double t, const double* points, double* y) {
   if (port != 0) {
     for (int i = 0; i < width; ++i) y[i] = 0.0;
     return;

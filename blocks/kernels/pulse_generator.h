@@ -5,11 +5,13 @@
 // modes"), are odd in number.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 
 namespace blockflow::kernels {
 
-inline void PulseGeneratorOutput(int width, int modes_per_channel, const double* amplitude,
+BLOCKFLOW_KERNEL void PulseGeneratorOutput(int width, int modes_per_channel, const double* amplitude,
                                  const double* mode, double* y) {
   for (int i = 0; i < width; ++i) {
     const double edges = mode[modes_per_channel * i];

@@ -4,10 +4,12 @@
 // nominal inertias and scale at inertia_scale (3 values).
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // The angular accelerations [phi'', theta'', psi''] into a.
-inline void QuadrotorAttitudeAccel(const double* ixx_nominal, const double* iyy_nominal,
+BLOCKFLOW_KERNEL void QuadrotorAttitudeAccel(const double* ixx_nominal, const double* iyy_nominal,
                                    const double* izz_nominal, const double* scale, const double* x,
                                    const double* tau, const double* dist, double* a) {
   const double* rate = x + 3;
@@ -21,7 +23,7 @@ inline void QuadrotorAttitudeAccel(const double* ixx_nominal, const double* iyy_
 }
 
 // Output `port`: 0 angles, 1 rates, 2 accel.
-inline void QuadrotorAttitudeOutput(int port, const double* ixx, const double* iyy, const double* izz,
+BLOCKFLOW_KERNEL void QuadrotorAttitudeOutput(int port, const double* ixx, const double* iyy, const double* izz,
                                     const double* scale, const double* x, const double* tau,
                                     const double* dist, double* y) {
   if (port == 2) {
@@ -32,7 +34,7 @@ inline void QuadrotorAttitudeOutput(int port, const double* ixx, const double* i
   for (int i = 0; i < 3; ++i) y[i] = part[i];
 }
 
-inline void QuadrotorAttitudeDerivatives(const double* ixx, const double* iyy, const double* izz,
+BLOCKFLOW_KERNEL void QuadrotorAttitudeDerivatives(const double* ixx, const double* iyy, const double* izz,
                                          const double* scale, const double* x, const double* tau,
                                          const double* dist, double* xdot) {
   for (int i = 0; i < 3; ++i) xdot[i] = x[3 + i];

@@ -3,9 +3,11 @@
 // is past start_time.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
-inline void RampOutput(int width, double t, const double* slope, const double* start,
+BLOCKFLOW_KERNEL void RampOutput(int width, double t, const double* slope, const double* start,
                        const double* initial, double* y) {
   for (int i = 0; i < width; ++i)
     y[i] = initial[i] + (t > start[i] ? slope[i] * (t - start[i]) : 0.0);

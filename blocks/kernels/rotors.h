@@ -4,10 +4,12 @@
 // parameter pointer points at one value.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // Output `port`: 0 U (4 values), 1 tau (3).
-inline void RotorsOutput(int port, const double* arm, const double* thrust, const double* moment,
+BLOCKFLOW_KERNEL void RotorsOutput(int port, const double* arm, const double* thrust, const double* moment,
                          const double* speed, double* y) {
   const double l = arm[0], k_thrust = thrust[0], k_moment = moment[0];
   double w[4];
@@ -20,7 +22,7 @@ inline void RotorsOutput(int port, const double* arm, const double* thrust, cons
 }
 
 // The motor lag: Omega' = (omega - Omega) / tau_motor.
-inline void RotorsDerivatives(const double* tau_motor, const double* command, const double* speed,
+BLOCKFLOW_KERNEL void RotorsDerivatives(const double* tau_motor, const double* command, const double* speed,
                               double* xdot) {
   for (int i = 0; i < 4; ++i) xdot[i] = (command[i] - speed[i]) / tau_motor[0];
 }

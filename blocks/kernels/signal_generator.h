@@ -5,12 +5,14 @@
 // channel's modes_per_channel modes (blocks/sources/time_events.h).
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 #include <numbers>
 
 namespace blockflow::kernels {
 
-inline void SignalGeneratorOutput(int wave, int width, int modes_per_channel, double hz_per_unit, double t,
+BLOCKFLOW_KERNEL void SignalGeneratorOutput(int wave, int width, int modes_per_channel, double hz_per_unit, double t,
                                   const double* amplitude, const double* frequency, const double* mode,
                                   double* y) {
   for (int i = 0; i < width; ++i) {

@@ -3,13 +3,15 @@
 // phase), w = 2 pi f, and its exact derivatives.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <cmath>
 #include <numbers>
 
 namespace blockflow::kernels {
 
 // Output `port`: 0 y, 1 ydot, 2 yddot.
-inline void SineOutput(int port, int width, double t, const double* amplitude, const double* frequency,
+BLOCKFLOW_KERNEL void SineOutput(int port, int width, double t, const double* amplitude, const double* frequency,
                        const double* phase, const double* bias, double* y) {
   for (int i = 0; i < width; ++i) {
     const double w = 2.0 * std::numbers::pi * frequency[i];

@@ -3,10 +3,12 @@
 // with the matrices row-major (A n x n, B n x m, C p x n, D p x m).
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // out = M v (+ out when `accumulate`), M row-major rows x cols.
-inline void StateSpaceMultiply(const double* m, int rows, int cols, const double* v, double* out,
+BLOCKFLOW_KERNEL void StateSpaceMultiply(const double* m, int rows, int cols, const double* v, double* out,
                                bool accumulate) {
   for (int r = 0; r < rows; ++r) {
     double acc = accumulate ? out[r] : 0.0;
@@ -16,13 +18,13 @@ inline void StateSpaceMultiply(const double* m, int rows, int cols, const double
 }
 
 // d is null when D is zero (no feedthrough).
-inline void StateSpaceOutput(int n, int m, int p, const double* c, const double* d, const double* x,
+BLOCKFLOW_KERNEL void StateSpaceOutput(int n, int m, int p, const double* c, const double* d, const double* x,
                              const double* u, double* y) {
   StateSpaceMultiply(c, p, n, x, y, false);
   if (d) StateSpaceMultiply(d, p, m, u, y, true);
 }
 
-inline void StateSpaceDerivatives(int n, int m, const double* a, const double* b, const double* x,
+BLOCKFLOW_KERNEL void StateSpaceDerivatives(int n, int m, const double* a, const double* b, const double* x,
                                   const double* u, double* xdot) {
   StateSpaceMultiply(a, n, n, x, xdot, false);
   StateSpaceMultiply(b, n, m, u, xdot, true);

@@ -4,10 +4,12 @@
 // time was reached, else initial; ydot and yddot are 0.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 namespace blockflow::kernels {
 
 // Output `port`: 0 y, 1 ydot, 2 yddot.
-inline void StepOutput(int port, int width, const double* initial, const double* final_value,
+BLOCKFLOW_KERNEL void StepOutput(int port, int width, const double* initial, const double* final_value,
                        const double* mode, double* y) {
   if (port != 0) {
     for (int i = 0; i < width; ++i) y[i] = 0.0;
