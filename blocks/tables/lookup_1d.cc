@@ -1,5 +1,8 @@
 #include "blockflow/blocks/tables/lookup_1d.h"
 
+#include "blockflow/blocks/kernels/lookup_1d.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -76,18 +79,18 @@ std::unique_ptr<Block> Lookup1d::Make(const BlockArgs& args) {
 }
 
 void Lookup1d::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u = c.input(0);
-  const double* table = c.parameter(table_);
-  if (flat_) {
-    const double* cell = c.mode();
-    for (int i = 0; i < width_; ++i) y[i] = table[static_cast<int>(cell[i])];
-    return;
-  }
-  for (int i = 0; i < width_; ++i) {
-    const int k = axis_.Interval(u[i]);
-    const double a = axis_.Fraction(u[i], k, extrapolate_);
-    y[i] = table[k] + a * (table[k + 1] - table[k]);
-  }
+  kernels::Lookup1dOutput(width_, axis_.size(), flat_, extrapolate_, axis_.breakpoints(), c.parameter(table_),
+                          flat_ ? c.mode() : nullptr, c.input(0), y);
+}
+
+bool Lookup1d::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/lookup_1d.h");
+  code.Statement("{ static const double bp[] = " + axis_.ArrayInitializer() +
+                 "; blockflow::kernels::Lookup1dOutput(" + BlockCode::Int(width_) + ", " + BlockCode::Int(axis_.size()) +
+                 ", " + BlockCode::Bool(flat_) + ", " + BlockCode::Bool(extrapolate_) + ", bp, " +
+                 code.parameter(table_) + ", " + (flat_ ? code.mode() : std::string("nullptr")) + ", " +
+                 code.input(0) + ", " + code.output(0) + "); }");
+  return true;
 }
 
 void Lookup1d::CalcZeroCrossings(const BlockContext& c, double* g) const {

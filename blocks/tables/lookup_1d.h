@@ -28,7 +28,8 @@
 //
 // The breakpoints are kept in the block (a study cannot change them: they
 // must stay increasing); the table is a context parameter, so that a sweep
-// or a tune may vary table[k].
+// or a tune may vary table[k]. The kernel of y is blocks/kernels/lookup_1d.h
+// (a compiled diagram holds the breakpoints as a constant array).
 #pragma once
 
 #include <vector>
@@ -53,6 +54,7 @@ class Lookup1d final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 
  private:

@@ -1,5 +1,8 @@
 #include "blockflow/blocks/tables/lookup_2d.h"
 
+#include "blockflow/blocks/kernels/lookup_2d.h"
+#include "blockflow/engine/block_code.h"
+
 namespace blockflow {
 
 namespace {
@@ -97,25 +100,21 @@ std::unique_ptr<Block> Lookup2d::Make(const BlockArgs& args) {
 }
 
 void Lookup2d::CalcOutput(const BlockContext& c, int, double* y) const {
-  const double* u0 = c.input(0);
-  const double* u1 = c.input(1);
-  const double* t = c.parameter(table_);
-  const int n = cols_.size();
-  if (flat_) {
-    const double* cell = c.mode();
-    for (int i = 0; i < width_; ++i)
-      y[i] = t[static_cast<int>(cell[2 * i]) * n + static_cast<int>(cell[2 * i + 1])];
-    return;
-  }
-  for (int ch = 0; ch < width_; ++ch) {
-    const int i = rows_.Interval(u0[ch]);
-    const int j = cols_.Interval(u1[ch]);
-    const double a = rows_.Fraction(u0[ch], i, extrapolate_);
-    const double b = cols_.Fraction(u1[ch], j, extrapolate_);
-    const double* lo = t + i * n + j;  // T[i][j], T[i][j+1]
-    const double* hi = lo + n;         // T[i+1][j], T[i+1][j+1]
-    y[ch] = (1 - a) * (1 - b) * lo[0] + a * (1 - b) * hi[0] + (1 - a) * b * lo[1] + a * b * hi[1];
-  }
+  kernels::Lookup2dOutput(width_, rows_.size(), cols_.size(), flat_, extrapolate_, rows_.breakpoints(),
+                          cols_.breakpoints(), c.parameter(table_), flat_ ? c.mode() : nullptr, c.input(0),
+                          c.input(1), y);
+}
+
+bool Lookup2d::EmitOutput(BlockCode& code, int) const {
+  code.UseKernel("blocks/kernels/lookup_2d.h");
+  code.Statement("{ static const double rows[] = " + rows_.ArrayInitializer() +
+                 "; static const double cols[] = " + cols_.ArrayInitializer() +
+                 "; blockflow::kernels::Lookup2dOutput(" + BlockCode::Int(width_) + ", " + BlockCode::Int(rows_.size()) +
+                 ", " + BlockCode::Int(cols_.size()) + ", " + BlockCode::Bool(flat_) + ", " +
+                 BlockCode::Bool(extrapolate_) + ", rows, cols, " + code.parameter(table_) + ", " +
+                 (flat_ ? code.mode() : std::string("nullptr")) + ", " + code.input(0) + ", " + code.input(1) + ", " +
+                 code.output(0) + "); }");
+  return true;
 }
 
 void Lookup2d::CalcZeroCrossings(const BlockContext& c, double* g) const {

@@ -28,7 +28,9 @@
 // its slope jumps on the breakpoint lines), as lookup_1d.
 //
 // The breakpoints are kept in the block; the table (row-major) is a context
-// parameter, which a sweep may vary (table[i*n + j]).
+// parameter, which a sweep may vary (table[i*n + j]). The kernel of y is
+// blocks/kernels/lookup_2d.h (a compiled diagram holds the breakpoints as
+// constant arrays).
 #pragma once
 
 #include <vector>
@@ -54,6 +56,7 @@ class Lookup2d final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
+  bool EmitOutput(BlockCode& code, int port) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 
  private:

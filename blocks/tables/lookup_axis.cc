@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "blockflow/blocks/nonlinear/quantizer.h"
+#include "blockflow/engine/block_code.h"
 
 namespace blockflow {
 
@@ -91,16 +92,10 @@ LookupAxis::LookupAxis(std::vector<double> breakpoints, Interpolation interpolat
   }
 }
 
-int LookupAxis::Interval(double u) const {
-  // The first breakpoint above u, less one, kept to a real interval.
-  const auto above = std::upper_bound(breakpoints_.begin(), breakpoints_.end(), u);
-  const int i = static_cast<int>(above - breakpoints_.begin()) - 1;
-  return std::clamp(i, 0, size() - 2);
-}
-
-double LookupAxis::Fraction(double u, int i, bool extrapolate) const {
-  const double a = (u - breakpoints_[i]) / (breakpoints_[i + 1] - breakpoints_[i]);
-  return extrapolate ? a : std::clamp(a, 0.0, 1.0);
+std::string LookupAxis::ArrayInitializer() const {
+  std::string out = "{";
+  for (size_t k = 0; k < breakpoints_.size(); ++k) out += (k ? ", " : "") + BlockCode::Real(breakpoints_[k]);
+  return out + "}";
 }
 
 int LookupAxis::Cell(double u) const {

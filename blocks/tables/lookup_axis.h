@@ -49,11 +49,12 @@ class LookupAxis {
   int size() const { return static_cast<int>(breakpoints_.size()); }
   double breakpoint(int k) const { return breakpoints_[k]; }
 
-  // Linear interpolation: the interval of u, in [0, size() - 2].
-  int Interval(double u) const;
-  // The fraction of the way from bp[i] to bp[i+1]; in [0, 1] unless
-  // `extrapolate`.
-  double Fraction(double u, int i, bool extrapolate) const;
+  // The breakpoints, for the tables' kernels (linear interpolation: the
+  // interval and its fraction; blocks/kernels/lookup_1d.h, lookup_2d.h).
+  const double* breakpoints() const { return breakpoints_.data(); }
+  // Their values as a C++ array's initializer, "{(0x1p+0), ...}", for a
+  // compiled diagram (docs/compiled.md): exact, written by BlockCode::Real.
+  std::string ArrayInitializer() const;
 
   // Flat tables: the cell of u, in [0, size() - 1].
   int Cell(double u) const;

@@ -1,5 +1,6 @@
-// integrator, state_space and the continuous pid compiled
-// (blocks/kernels/integrator.h, state_space.h, pid.h).
+// integrator, state_space, the continuous pid and the lookup tables in
+// continuous loops, compiled (blocks/kernels/integrator.h, state_space.h,
+// pid.h, lookup_1d.h, lookup_2d.h).
 #include "blockflow/tests/compiled/compiled_test_util.h"
 
 namespace blockflow::testing {
@@ -84,6 +85,43 @@ TEST(CompiledContinuous, PidOfEveryFormAndAntiWindupMatchesTheInterpreter) {
     const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, solver);
     EXPECT_EQ(c.interpreted_calls, 0) << solver;
     EXPECT_GE(c.compiled_calls, 14) << solver;
+  }
+}
+
+TEST(CompiledContinuous, LookupTablesOfEveryInterpolationMatchTheInterpreter) {
+  // Sines sweep the tables beyond their ends; every interpolation, linear
+  // extrapolation, widths 1 and 2; the outputs feed integrators.
+  for (const char* solver : kSolvers) {
+    std::string blocks =
+        "  u: {type: sine, width: 2, amplitude: [3, 2.5], frequency: [0.7, 1.1], bias: [0.2, -0.1]}\n"
+        "  v: {type: sine, width: 2, amplitude: [2, 1.5], frequency: [0.3, 0.9]}\n"
+        "  l_ex: {type: lookup_1d, breakpoints: [-1, 0, 0.5, 2], table: [1, -1, 2, 0], extrapolation: linear}\n"
+        "  l2_lin: {type: lookup_2d, row_breakpoints: [-1, 0, 2], column_breakpoints: [-1, 1],\n"
+        "           table: [[0, 1], [2, -1], [0.5, 3]]}\n"
+        "  l2_ex: {type: lookup_2d, row_breakpoints: [-1, 0, 2], column_breakpoints: [-1, 1],\n"
+        "          table: [[0, 1], [2, -1], [0.5, 3]], extrapolation: linear}\n"
+        "  l2_near: {type: lookup_2d, row_breakpoints: [-1, 0, 2], column_breakpoints: [-1, 0.5, 1],\n"
+        "            table: [[0, 1, 2], [2, -1, 0], [0.5, 3, 1]], interpolation: nearest}\n"
+        "  i_ex: {type: integrator, width: 2}\n  i2_lin: {type: integrator, width: 2}\n"
+        "  i2_ex: {type: integrator, width: 2}\n  i2_near: {type: integrator, width: 2}\n";
+    std::string connections =
+        "  - u.y -> l_ex.u\n  - l_ex.y -> i_ex.u\n"
+        "  - u.y -> l2_lin.u0\n  - v.y -> l2_lin.u1\n  - l2_lin.y -> i2_lin.u\n"
+        "  - u.y -> l2_ex.u0\n  - v.y -> l2_ex.u1\n  - l2_ex.y -> i2_ex.u\n"
+        "  - u.y -> l2_near.u0\n  - v.y -> l2_near.u1\n  - l2_near.y -> i2_near.u\n";
+    std::string log = "[i_ex.y, i2_lin.y, i2_ex.y, i2_near.y";
+    for (const char* interpolation : {"linear", "nearest", "below", "above"}) {
+      const std::string id = std::string("l_") + interpolation;
+      blocks += "  " + id + ": {type: lookup_1d, breakpoints: [-1, 0, 0.5, 2], table: [1, -1, 2, 0],"
+                " interpolation: " + interpolation + "}\n  i" + id + ": {type: integrator, width: 2}\n";
+      connections += "  - u.y -> " + id + ".u\n  - " + id + ".y -> i" + id + ".u\n";
+      log += ", i" + id + ".y";
+    }
+    const std::string yaml = std::string("file_format: 1\nname: tables\nt_end: 4\nsolver: ") + solver +
+                             "\nblocks:\n" + blocks + "connections:\n" + connections + "log: " + log + "]\n";
+    const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, solver);
+    EXPECT_EQ(c.interpreted_calls, 0) << solver;
+    EXPECT_GE(c.compiled_calls, 18) << solver;  // 2 sines, 8 tables, 8 derivatives
   }
 }
 
