@@ -249,6 +249,19 @@ void Simulator::CheckFinite(double t) {
 
 namespace {
 constexpr size_t kPrefetchAhead = 8;  // calls
+
+// One pass without branches: 0 * v is NaN exactly when v is not finite.
+// Four sums, so that the additions do not wait on each other (the
+// compiler pairs them into vector operations).
+bool AllFinite(const double* v, int n) {
+  double probe[4] = {0.0, 0.0, 0.0, 0.0};
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int j = 0; j < 4; ++j) probe[j] += 0.0 * v[i + j];
+  for (; i < n; ++i) probe[0] += 0.0 * v[i];
+  const double all = (probe[0] + probe[1]) + (probe[2] + probe[3]);
+  return all == all;
+}
 }  // namespace
 
 void Simulator::CalcRhs(double t, const double* x, double* xdot) {
@@ -276,18 +289,9 @@ void Simulator::CalcRhs(double t, const double* x, double* xdot) {
     throw;
   }
   current_block_ = -1;
-  // One pass without branches: 0 * xdot is NaN exactly when xdot is not
-  // finite. Four sums, so that the additions do not wait on each other.
-  // Only when one is NaN look for the block to blame.
   const int n = diagram_.num_continuous_states();
-  double probe[4] = {0.0, 0.0, 0.0, 0.0};
-  int i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int j = 0; j < 4; ++j) probe[j] += 0.0 * xdot[i + j];
-  for (; i < n; ++i) probe[0] += 0.0 * xdot[i];
-  const double all = (probe[0] + probe[1]) + (probe[2] + probe[3]);
-  if (all == all) return;
-  for (i = 0; i < n; ++i) {
+  if (AllFinite(xdot, n)) return;
+  for (int i = 0; i < n; ++i) {
     if (!std::isfinite(xdot[i])) {
       current_block_ = diagram_.BlockOfContinuousState(i);
       throw RecoverableRhsError("the derivative of state " +

@@ -7,23 +7,25 @@
 // then.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <algorithm>
 
 namespace blockflow::kernels {
 
 // The interval of u, in [0, n - 2]: the first breakpoint above u, less one.
-inline int Lookup1dInterval(const double* bp, int n, double u) {
+BLOCKFLOW_KERNEL int Lookup1dInterval(const double* bp, int n, double u) {
   const double* above = std::upper_bound(bp, bp + n, u);
   const int i = static_cast<int>(above - bp) - 1;
   return std::clamp(i, 0, n - 2);
 }
 
-inline double Lookup1dFraction(const double* bp, double u, int i, bool extrapolate) {
+BLOCKFLOW_KERNEL double Lookup1dFraction(const double* bp, double u, int i, bool extrapolate) {
   const double a = (u - bp[i]) / (bp[i + 1] - bp[i]);
   return extrapolate ? a : std::clamp(a, 0.0, 1.0);
 }
 
-inline void Lookup1dOutput(int width, int n, bool flat, bool extrapolate, const double* bp, const double* table,
+BLOCKFLOW_KERNEL void Lookup1dOutput(int width, int n, bool flat, bool extrapolate, const double* bp, const double* table,
                            const double* mode, const double* u, double* y) {
   if (flat) {
     for (int i = 0; i < width; ++i) y[i] = table[static_cast<int>(mode[i])];

@@ -8,23 +8,25 @@
 // then.
 #pragma once
 
+#include "blockflow/blocks/kernels/kernel.h"
+
 #include <algorithm>
 
 namespace blockflow::kernels {
 
 // The interval of u on an axis of n breakpoints, in [0, n - 2].
-inline int Lookup2dInterval(const double* bp, int n, double u) {
+BLOCKFLOW_KERNEL int Lookup2dInterval(const double* bp, int n, double u) {
   const double* above = std::upper_bound(bp, bp + n, u);
   const int i = static_cast<int>(above - bp) - 1;
   return std::clamp(i, 0, n - 2);
 }
 
-inline double Lookup2dFraction(const double* bp, double u, int i, bool extrapolate) {
+BLOCKFLOW_KERNEL double Lookup2dFraction(const double* bp, double u, int i, bool extrapolate) {
   const double a = (u - bp[i]) / (bp[i + 1] - bp[i]);
   return extrapolate ? a : std::clamp(a, 0.0, 1.0);
 }
 
-inline void Lookup2dOutput(int width, int m, int n, bool flat, bool extrapolate, const double* rows,
+BLOCKFLOW_KERNEL void Lookup2dOutput(int width, int m, int n, bool flat, bool extrapolate, const double* rows,
                            const double* cols, const double* t, const double* mode, const double* u0,
                            const double* u1, double* y) {
   if (flat) {
