@@ -746,13 +746,28 @@ bool DiagramTestResult::bad_input() const {
   return !input_error.empty() || CountIf(*this, BadInputOf) > 0;
 }
 
+namespace {
+// A test file's load options: its own, with the run's consent and mode.
+LoadOptions TestLoadOptions(const TestFile& file, const DiagramTestOptions& options) {
+  LoadOptions load = file.load;
+  load.allow_plugins = options.load.allow_plugins;
+  load.compiled = options.load.compiled;
+  load.before_plugin = options.load.before_plugin;
+  return load;
+}
+}  // namespace
+
+LoadedDiagram LoadTestDiagram(const std::string& path, const BlockRegistry& registry,
+                              const DiagramTestOptions& options) {
+  const TestFile file = ParseTestFile(path);
+  return LoadDiagram(file.diagram, registry, TestLoadOptions(file, options));
+}
+
 DiagramTestResult RunDiagramTest(const std::string& path, const BlockRegistry& registry,
                                  const DiagramTestOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   TestFile file = ParseTestFile(path);
-  file.load.allow_plugins = options.load.allow_plugins;
-  file.load.compiled = options.load.compiled;
-  file.load.before_plugin = options.load.before_plugin;
+  file.load = TestLoadOptions(file, options);
   DiagramRun run(file.diagram, registry, file.load);
   CheckExpectations(file, run, options);
 

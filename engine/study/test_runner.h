@@ -117,6 +117,12 @@ struct DiagramTestOptions {
 DiagramTestResult RunDiagramTest(const std::string& path, const BlockRegistry& registry,
                                  const DiagramTestOptions& options = {});
 
+// The diagram a test file runs, loaded as the test loads it (its
+// overrides and overlays, `options.load`'s consent and compiled mode).
+// Throws InputError as RunDiagramTest does.
+LoadedDiagram LoadTestDiagram(const std::string& path, const BlockRegistry& registry,
+                              const DiagramTestOptions& options = {});
+
 // The files a test reads: the test file, its diagram, its --params
 // overlays and its golden files, as far as the test file can be parsed (a
 // malformed one gives itself alone). No output may be written over them.

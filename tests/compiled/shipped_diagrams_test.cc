@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/study/test_runner.h"
 #include "blockflow/tests/compiled/compiled_test_util.h"
 
 namespace blockflow::testing {
@@ -54,6 +55,27 @@ TEST(CompiledShippedDiagrams, EveryShippedDiagramLogsWhatTheInterpreterLogs) {
   RecordProperty("interpreted_calls", interpreted_calls);
   std::cout << compared << " diagrams; " << compiled_calls << " calls compiled, " << interpreted_calls
             << " interpreted\n";
+}
+
+TEST(CompiledShippedDiagrams, EveryDiagramTestsDiagramLogsWhatTheInterpreterLogs) {
+  // The diagrams of the shipped diagram tests, with their overrides, and
+  // the runner's own lag test; and the tests' results, measured either way.
+  std::vector<std::string> tests = FindDiagramTests({std::string(BLOCKFLOW_SOURCE_DIR) + "/diagrams/tests"});
+  tests.push_back(std::string(BLOCKFLOW_SOURCE_DIR) + "/tests/diagram_tests/lag.test.yaml");
+  ASSERT_GE(tests.size(), 5u);
+  const BlockRegistry registry = BuiltinBlockRegistry();
+  for (const std::string& test : tests) {
+    ExpectCompiledMatches(LoadTestDiagram(test, registry), test);
+    DiagramTestOptions compiled;
+    compiled.load.compiled = true;
+    const DiagramTestResult a = RunDiagramTest(test, registry), b = RunDiagramTest(test, registry, compiled);
+    EXPECT_TRUE(a.passed()) << test;
+    ASSERT_EQ(a.expectations.size(), b.expectations.size()) << test;
+    for (size_t i = 0; i < a.expectations.size(); ++i) {
+      EXPECT_EQ(a.expectations[i].measured, b.expectations[i].measured) << test << ": " << a.expectations[i].signal;
+      EXPECT_EQ(a.expectations[i].passed, b.expectations[i].passed) << test;
+    }
+  }
 }
 
 }  // namespace
