@@ -40,6 +40,7 @@ std::string BlockCode::Real(double value) {
 }
 
 void BlockCode::UseKernel(std::string_view path) {
+  for (std::string_view include : EmbeddedIncludes(path)) UseKernel(include);
   std::string_view text = EmbeddedSource(path);
   if (text.empty()) throw std::logic_error("no kernel header " + std::string(path) + " is built into the engine");
   sources_.emplace_back(std::string(path), std::string(text));

@@ -49,7 +49,8 @@ class BlockCode {
 
   // The kernel header at `path` ("blocks/kernels/gain.h"), one of the
   // headers built into the engine (EmbeddedSource); its text is written
-  // once at the top of the generated file. Throws std::logic_error when
+  // once at the top of the generated file, after the kernels it includes.
+  // Throws std::logic_error when
   // the engine has no such header (a bug of the block).
   void UseKernel(std::string_view path);
   // Source text of the caller's own (a plugin's kernel), under a name that
@@ -72,5 +73,8 @@ class BlockCode {
 // kernels of blocks/kernels/ and engine/compiled_abi.h), by its path in
 // the source tree, without its #pragma once; empty when there is none.
 std::string_view EmbeddedSource(std::string_view path);
+// The kernels the kernel header at `path` includes (but kernel.h), whose
+// text must come before its own.
+std::vector<std::string_view> EmbeddedIncludes(std::string_view path);
 
 }  // namespace blockflow

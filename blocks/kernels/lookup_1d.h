@@ -7,23 +7,9 @@
 // then.
 #pragma once
 
-#include "blockflow/blocks/kernels/kernel.h"
-
-#include <algorithm>
+#include "blockflow/blocks/kernels/lookup_axis.h"
 
 namespace blockflow::kernels {
-
-// The interval of u, in [0, n - 2]: the first breakpoint above u, less one.
-BLOCKFLOW_KERNEL int Lookup1dInterval(const double* bp, int n, double u) {
-  const double* above = std::upper_bound(bp, bp + n, u);
-  const int i = static_cast<int>(above - bp) - 1;
-  return std::clamp(i, 0, n - 2);
-}
-
-BLOCKFLOW_KERNEL double Lookup1dFraction(const double* bp, double u, int i, bool extrapolate) {
-  const double a = (u - bp[i]) / (bp[i + 1] - bp[i]);
-  return extrapolate ? a : std::clamp(a, 0.0, 1.0);
-}
 
 BLOCKFLOW_KERNEL void Lookup1dOutput(int width, int n, bool flat, bool extrapolate, const double* bp, const double* table,
                            const double* mode, const double* u, double* y) {
@@ -32,8 +18,8 @@ BLOCKFLOW_KERNEL void Lookup1dOutput(int width, int n, bool flat, bool extrapola
     return;
   }
   for (int i = 0; i < width; ++i) {
-    const int k = Lookup1dInterval(bp, n, u[i]);
-    const double a = Lookup1dFraction(bp, u[i], k, extrapolate);
+    const int k = LookupInterval(bp, n, u[i]);
+    const double a = LookupFraction(bp, u[i], k, extrapolate);
     y[i] = table[k] + a * (table[k + 1] - table[k]);
   }
 }

@@ -8,23 +8,9 @@
 // then.
 #pragma once
 
-#include "blockflow/blocks/kernels/kernel.h"
-
-#include <algorithm>
+#include "blockflow/blocks/kernels/lookup_axis.h"
 
 namespace blockflow::kernels {
-
-// The interval of u on an axis of n breakpoints, in [0, n - 2].
-BLOCKFLOW_KERNEL int Lookup2dInterval(const double* bp, int n, double u) {
-  const double* above = std::upper_bound(bp, bp + n, u);
-  const int i = static_cast<int>(above - bp) - 1;
-  return std::clamp(i, 0, n - 2);
-}
-
-BLOCKFLOW_KERNEL double Lookup2dFraction(const double* bp, double u, int i, bool extrapolate) {
-  const double a = (u - bp[i]) / (bp[i + 1] - bp[i]);
-  return extrapolate ? a : std::clamp(a, 0.0, 1.0);
-}
 
 BLOCKFLOW_KERNEL void Lookup2dOutput(int width, int m, int n, bool flat, bool extrapolate, const double* rows,
                            const double* cols, const double* t, const double* mode, const double* u0,
@@ -35,10 +21,10 @@ BLOCKFLOW_KERNEL void Lookup2dOutput(int width, int m, int n, bool flat, bool ex
     return;
   }
   for (int ch = 0; ch < width; ++ch) {
-    const int i = Lookup2dInterval(rows, m, u0[ch]);
-    const int j = Lookup2dInterval(cols, n, u1[ch]);
-    const double a = Lookup2dFraction(rows, u0[ch], i, extrapolate);
-    const double b = Lookup2dFraction(cols, u1[ch], j, extrapolate);
+    const int i = LookupInterval(rows, m, u0[ch]);
+    const int j = LookupInterval(cols, n, u1[ch]);
+    const double a = LookupFraction(rows, u0[ch], i, extrapolate);
+    const double b = LookupFraction(cols, u1[ch], j, extrapolate);
     const double* lo = t + i * n + j;  // T[i][j], T[i][j+1]
     const double* hi = lo + n;         // T[i+1][j], T[i+1][j+1]
     y[ch] = (1 - a) * (1 - b) * lo[0] + a * (1 - b) * hi[0] + (1 - a) * b * lo[1] + a * b * hi[1];

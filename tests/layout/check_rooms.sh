@@ -31,8 +31,8 @@ for family in blocks/*/; do
   [ "$family" = blocks/kernels/ ] && continue
   check "${family%/}" blocks/ $core_headers solvers/
 done
-# Kernels are copied into generated files: the standard library and
-# kernel.h only.
-check blocks/kernels blocks/kernels/kernel.h
+# Kernels are copied into generated files: the standard library and other
+# kernels only.
+check blocks/kernels blocks/kernels/
 [ $status = 0 ] && echo "every include keeps to the rooms"
 exit $status
