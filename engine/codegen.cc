@@ -157,15 +157,22 @@ GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCa
   }
   s += "\n#define BLOCKFLOW_EXPORT extern \"C\" __attribute__((visibility(\"default\")))\n\n";
   s += "BLOCKFLOW_EXPORT int blockflow_compiled_abi() { return BLOCKFLOW_COMPILED_ABI; }\n";
+  const std::string signature = "(const BlockflowFrame* f, double t, const double* x_, double* xdot_)";
+  if (parts.size() <= 1) {
+    // One part: the entry point is it, one call less per evaluation.
+    s += "\nBLOCKFLOW_EXPORT void blockflow_compiled_rhs" + signature + " {\n";
+    if (!parts.empty()) s += Locals(!interprets[0]) + parts[0];
+    s += "}\n";
+    return out;
+  }
   for (size_t p = 0; p < parts.size(); ++p) {
     s += "\n// Calls " + std::to_string(p * kCallsPerPart) + " to " +
          std::to_string(std::min(rhs.size(), (p + 1) * kCallsPerPart) - 1) + " of the schedule.\n";
-    s += "__attribute__((noinline)) static void part_" + std::to_string(p) +
-         "(const BlockflowFrame* f, double t, const double* x_, double* xdot_) {\n";
+    s += "__attribute__((noinline)) static void part_" + std::to_string(p) + signature + " {\n";
     s += Locals(!interprets[p]) + parts[p] + "}\n";
   }
-  s += "\nBLOCKFLOW_EXPORT void blockflow_compiled_rhs(const BlockflowFrame* f, double t, const double* x, double* xdot) {\n";
-  for (size_t p = 0; p < parts.size(); ++p) s += "  part_" + std::to_string(p) + "(f, t, x, xdot);\n";
+  s += "\nBLOCKFLOW_EXPORT void blockflow_compiled_rhs" + signature + " {\n";
+  for (size_t p = 0; p < parts.size(); ++p) s += "  part_" + std::to_string(p) + "(f, t, x_, xdot_);\n";
   s += "}\n";
   return out;
 }
