@@ -39,6 +39,12 @@ std::string BlockCode::Real(double value) {
   return "(" + std::string(text) + ")";
 }
 
+std::string BlockCode::Interpret() {
+  if (call_ < 0) throw std::logic_error("BlockCode::Interpret outside a schedule");
+  interprets_ = true;
+  return "f->interpret(f->simulator, " + std::to_string(call_) + ", t, x, xdot)";
+}
+
 void BlockCode::UseKernel(std::string_view path) {
   for (std::string_view include : EmbeddedIncludes(path)) UseKernel(include);
   std::string_view text = EmbeddedSource(path);

@@ -26,7 +26,8 @@ namespace blockflow {
 
 class BlockCode {
  public:
-  BlockCode(const Diagram& diagram, int block) : diagram_(diagram), block_(block) {}
+  // `call` is the call's index in the schedule.
+  BlockCode(const Diagram& diagram, int block, int call = -1) : diagram_(diagram), block_(block), call_(call) {}
 
   // Pointers (const double* or double*) into the frame.
   std::string input(int port) const;      // what drives input `port` (zeros when unconnected)
@@ -58,6 +59,12 @@ class BlockCode {
   void UseSource(std::string name, std::string text);
   // One statement (without the semicolon's newline).
   void Statement(std::string text) { statements_.push_back(std::move(text)); }
+  // A statement that runs this call through the interpreter instead (the
+  // block's Calc method, which may throw): for a kernel that finds what it
+  // cannot compute (an input outside a function's domain) and leaves the
+  // block to say so.
+  std::string Interpret();
+  bool interprets() const { return interprets_; }
 
   const std::vector<std::string>& statements() const { return statements_; }
   const std::vector<std::pair<std::string, std::string>>& sources() const { return sources_; }
@@ -65,6 +72,8 @@ class BlockCode {
  private:
   const Diagram& diagram_;
   int block_;
+  int call_;
+  bool interprets_ = false;
   std::vector<std::string> statements_;
   std::vector<std::pair<std::string, std::string>> sources_;
 };

@@ -71,7 +71,7 @@ void WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, std
                std::vector<std::pair<std::string, std::string>>& sources, GeneratedCode& out) {
   const Block& block = diagram.block(call.block);
   const BlockLayout& l = diagram.layout(call.block);
-  BlockCode code(diagram, call.block);
+  BlockCode code(diagram, call.block, index);
   const bool compiled = call.port >= 0 ? block.EmitOutput(code, call.port) : block.EmitDerivatives(code);
   body += "  // " + CommentText(block.name()) + " (" + CommentText(block.type_name()) + "): " +
           (call.port >= 0 ? CommentText(block.output(call.port).name) : std::string("derivatives")) +
@@ -80,6 +80,7 @@ void WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, std
   if (l.group >= 0) body += "  if (A[" + std::to_string(l.group) + "]) {\n";
   if (compiled) {
     ++out.compiled_calls;
+    if (code.interprets()) ++out.calls_that_may_interpret;
     for (const std::string& s : code.statements()) body += indent + s + ";\n";
     for (const auto& source : code.sources()) sources.push_back(source);
   } else {
@@ -136,9 +137,9 @@ GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCa
       parts.emplace_back();
       interprets.push_back(false);
     }
-    const int before = out.interpreted_calls;
+    const int before = out.interpreted_calls + out.calls_that_may_interpret;
     WriteCall(diagram, rhs[i], static_cast<int>(i), parts.back(), sources, out);
-    if (out.interpreted_calls != before) interprets.back() = true;
+    if (out.interpreted_calls + out.calls_that_may_interpret != before) interprets.back() = true;
   }
 
   std::string& s = out.source;

@@ -1,9 +1,11 @@
 // The kernel of math (blocks/math/math_function.h), for its Calc method and
 // for compiled diagrams (docs/compiled.md): the value of one function,
-// numbered as MathFunction::Function, with no check of its domain. The
+// numbered as MathFunction::Function, and the check of its domain. The
 // functions that check theirs (log, log10, sqrt, pow, reciprocal, asin,
-// acos, rem) throw from the block before this is called, and stay
-// interpreted; MathFunctionOutput is for the others.
+// acos, rem) are refused outside it by the block, which throws; a
+// compiled diagram computes them when every channel is inside
+// (MathFunctionInDomain) and otherwise calls the block through the
+// interpreter, which throws the same.
 #pragma once
 
 #include "blockflow/blocks/kernels/kernel.h"
@@ -49,6 +51,32 @@ BLOCKFLOW_KERNEL double MathFunctionValue(int function, double u, double v) {
     }
   }
   return NAN;  // not reached: every function is a case
+}
+
+// Why u (and v) lie outside the function's domain, or nullptr when they
+// do not (always, for a function without a check).
+BLOCKFLOW_KERNEL const char* MathFunctionDomainError(int function, double u, double v) {
+  namespace f = math_function;
+  switch (function) {
+    case f::kLog: return u > 0.0 ? nullptr : "log of an input <= 0";
+    case f::kLog10: return u > 0.0 ? nullptr : "log10 of an input <= 0";
+    case f::kSqrt: return u >= 0.0 ? nullptr : "sqrt of an input < 0";
+    case f::kPow:
+      if (u < 0.0 && v != std::trunc(v)) return "pow of an input < 0 to a power that is not a whole number";
+      return u == 0.0 && v < 0.0 ? "pow of 0 to a power < 0" : nullptr;
+    case f::kReciprocal: return u == 0.0 ? "reciprocal of 0" : nullptr;
+    case f::kAsin: return std::abs(u) <= 1.0 ? nullptr : "asin of an input outside [-1, 1]";
+    case f::kAcos: return std::abs(u) <= 1.0 ? nullptr : "acos of an input outside [-1, 1]";
+    case f::kRem: return v == 0.0 ? "rem by a divisor v = 0" : nullptr;
+    default: return nullptr;
+  }
+}
+
+// Every channel inside the domain.
+BLOCKFLOW_KERNEL bool MathFunctionInDomain(int function, int width, const double* u, const double* v) {
+  for (int i = 0; i < width; ++i)
+    if (MathFunctionDomainError(function, u[i], v ? v[i] : 0.0)) return false;
+  return true;
 }
 
 // v is null for a function of u alone.

@@ -132,35 +132,8 @@ bool MathFunction::ChecksDomain() const {
 }
 
 void MathFunction::CheckDomain(double u, double v, int i) const {
-  switch (function_) {
-    case F::kLog:
-      if (!(u > 0.0)) FailDomain("log of an input <= 0", i, u);
-      return;
-    case F::kLog10:
-      if (!(u > 0.0)) FailDomain("log10 of an input <= 0", i, u);
-      return;
-    case F::kSqrt:
-      if (!(u >= 0.0)) FailDomain("sqrt of an input < 0", i, u);
-      return;
-    case F::kPow:
-      if (u < 0.0 && v != std::trunc(v)) FailDomain("pow of an input < 0 to a power that is not a whole number", i, u);
-      if (u == 0.0 && v < 0.0) FailDomain("pow of 0 to a power < 0", i, u);
-      return;
-    case F::kReciprocal:
-      if (u == 0.0) FailDomain("reciprocal of 0", i, u);
-      return;
-    case F::kAsin:
-      if (!(std::abs(u) <= 1.0)) FailDomain("asin of an input outside [-1, 1]", i, u);
-      return;
-    case F::kAcos:
-      if (!(std::abs(u) <= 1.0)) FailDomain("acos of an input outside [-1, 1]", i, u);
-      return;
-    case F::kRem:
-      if (v == 0.0) FailDomain("rem by a divisor v = 0", i, u);
-      return;
-    default:
-      return;
-  }
+  if (const char* problem = kernels::MathFunctionDomainError(static_cast<int>(function_), u, v))
+    FailDomain(problem, i, u);
 }
 
 void MathFunction::CalcOutput(const BlockContext& c, int, double* y) const {
@@ -179,11 +152,18 @@ void MathFunction::CalcOutput(const BlockContext& c, int, double* y) const {
 }
 
 bool MathFunction::EmitOutput(BlockCode& code, int) const {
-  if (ChecksDomain()) return false;  // it may throw
   code.UseKernel("blocks/kernels/math_function.h");
-  code.Statement("blockflow::kernels::MathFunctionOutput(" + BlockCode::Int(static_cast<int>(function_)) + ", " +
-                 BlockCode::Int(width_) + ", " + code.input(0) + ", " +
-                 (TakesTwoInputs(function_) ? code.input(1) : std::string("nullptr")) + ", " + code.output(0) + ")");
+  const std::string fn = BlockCode::Int(static_cast<int>(function_));
+  const std::string v = TakesTwoInputs(function_) ? code.input(1) : std::string("nullptr");
+  const std::string output = "blockflow::kernels::MathFunctionOutput(" + fn + ", " + BlockCode::Int(width_) + ", " +
+                             code.input(0) + ", " + v + ", " + code.output(0) + ")";
+  if (!ChecksDomain()) {
+    code.Statement(output);
+    return true;
+  }
+  // Outside the domain, the interpreter's call throws with the channel.
+  code.Statement("if (blockflow::kernels::MathFunctionInDomain(" + fn + ", " + BlockCode::Int(width_) + ", " +
+                 code.input(0) + ", " + v + ")) " + output + "; else " + code.Interpret());
   return true;
 }
 

@@ -18,6 +18,7 @@ struct CompiledComparison {
   int compiled_calls = 0;
   int interpreted_calls = 0;  // calls the compiled schedule left to the interpreter
   size_t rows = 0;
+  std::string failure;  // the run's error, the same both ways ("" when it reached t_end)
 };
 
 // Runs `diagram` (a loaded diagram) interpreted and compiled and expects
@@ -46,6 +47,7 @@ inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const st
     }
   }
   EXPECT_EQ(reason[0], reason[1]) << what;
+  out.failure = reason[0];
   out.rows = interpreted.num_rows();
   EXPECT_EQ(interpreted.num_rows(), compiled.num_rows()) << what;
   EXPECT_EQ(interpreted.values().size(), compiled.values().size()) << what;

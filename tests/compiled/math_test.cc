@@ -105,8 +105,7 @@ TEST(CompiledMath, ArithmeticAndRoutingOfEveryShapeMatchTheInterpreter) {
 }
 
 // pos = 1 - cos t in [0, 2] and vel = sin t; every function of math that
-// never fails (each compiled), and sqrt, which checks its domain (left to
-// the interpreter).
+// never fails, and sqrt, which checks its domain (inside it here).
 const char* const kFunctions = R"yaml(file_format: 1
 name: functions
 t_end: 4
@@ -178,13 +177,13 @@ connections:
 log: [pos.y, vel.y, sink.y]
 )yaml";
 
-TEST(CompiledMath, EveryFunctionThatCannotFailIsCompiledAndMatches) {
+TEST(CompiledMath, TheFunctionsAreCompiledAndMatch) {
   for (const char* solver : kSolvers) {
     const CompiledComparison c = ExpectCompiledMatchesYaml(WithSolver(kFunctions, solver), solver);
     // acc, vel, pos, uv, vu, small, 13 functions and all; 3 derivatives.
-    // sqrt may throw (outside its domain), so it is interpreted.
-    EXPECT_EQ(c.interpreted_calls, 1) << solver;
-    EXPECT_EQ(c.compiled_calls, 22) << solver;
+    // sqrt checks its domain: compiled, and interpreted only outside it.
+    EXPECT_EQ(c.interpreted_calls, 0) << solver;
+    EXPECT_EQ(c.compiled_calls, 23) << solver;
   }
 }
 
@@ -342,6 +341,42 @@ TEST(CompiledMath, ParametersAreReadAtRunTimeNotWrittenIntoTheCode) {
   const std::string from = "constant: 0.5", to = "constant: 0.75";
   changed.replace(changed.find(from), from.size(), to);
   EXPECT_EQ(source(logic), source(changed));
+}
+
+// The functions that check their domain compute it compiled inside it, and
+// outside it fail where and as the interpreter fails: the same time, block
+// and channel (ExpectCompiledMatches compares the errors' messages).
+const char* const kDomains = R"yaml(file_format: 1
+name: domains
+t_end: 4
+solver: SOLVER
+blocks:
+  one: {type: constant, value: 1}
+  x:   {type: integrator, initial: 1}
+  neg: {type: gain, k: -1}
+  f:   {type: math, function: FUNCTION}
+  v:   {type: constant, value: 0.5}
+  y:   {type: integrator}
+connections:
+  - one.y -> neg.u
+  - neg.y -> x.u
+  - x.y -> f.u
+  - f.y -> y.u
+log: [x.y, f.y, y.y]
+)yaml";
+
+TEST(CompiledMath, FunctionsThatCheckTheirDomainFailAsTheInterpreterDoes) {
+  // x = 1 - t leaves the domains of sqrt, log and log10 at t = 1, of asin
+  // and acos at t = 2; the reciprocal fails only if a step lands on x = 0.
+  for (const char* fn : {"sqrt", "log", "log10", "asin", "acos", "reciprocal"}) {
+    for (const char* solver : kSolvers) {
+      std::string yaml = WithSolver(kDomains, solver);
+      yaml.replace(yaml.find("FUNCTION"), 8, fn);
+      const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, std::string(fn) + " " + solver);
+      EXPECT_EQ(c.interpreted_calls, 0) << fn;
+      if (std::string(fn) != "reciprocal") EXPECT_FALSE(c.failure.empty()) << fn << " " << solver;
+    }
+  }
 }
 
 }  // namespace
