@@ -11,7 +11,7 @@ file(RELATIVE_PATH PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_LIBRARY_OUTPUT
 set(TEST_BLOCKS ${CMAKE_SHARED_MODULE_PREFIX}blockflow_test_blocks${CMAKE_SHARED_MODULE_SUFFIX})
 set(DUPLICATE_TYPE ${CMAKE_SHARED_MODULE_PREFIX}blockflow_duplicate_type${CMAKE_SHARED_MODULE_SUFFIX})
 set(MARKER ${CMAKE_SHARED_MODULE_PREFIX}blockflow_marker${CMAKE_SHARED_MODULE_SUFFIX})
-foreach(diagram offset_loop factory_throws duplicate_type marker)
+foreach(diagram offset_loop offset_integrator factory_throws duplicate_type marker)
   configure_file(${diagram}.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/${diagram}.yaml @ONLY)
 endforeach()
 
@@ -77,3 +77,13 @@ add_test(NAME plugin.named_on_the_command_line_is_consent
 set_tests_properties(plugin.check_loads_nothing_without_consent plugin.graph_loads_nothing_without_consent
                      plugin.run_loads_nothing_without_consent plugin.allow_plugins_loads_them
                      plugin.named_on_the_command_line_is_consent PROPERTIES LABELS plugin TIMEOUT 60)
+
+# Compiled, a plugin's block (which has no compiled form) is called through
+# the interpreter from the compiled schedule: the same log, byte for byte.
+add_test(NAME plugin.compiled_calls_the_plugins_block
+         COMMAND sh -c "\"$1\" run \"$2\" --allow-plugins --out \"$3/interp.csv\" --quiet && \
+                        \"$1\" run \"$2\" --allow-plugins --compiled --out \"$3/compiled.csv\" 2>&1 | \
+                        grep -q '^compiled: 2 of 3 calls' && cmp \"$3/interp.csv\" \"$3/compiled.csv\""
+                 sh ${CLI} ${OUT}/offset_integrator.yaml ${OUT})
+set_tests_properties(plugin.compiled_calls_the_plugins_block PROPERTIES LABELS plugin TIMEOUT 60
+                     ENVIRONMENT BLOCKFLOW_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache)
