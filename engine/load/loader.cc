@@ -633,7 +633,16 @@ void Elaborator::Block(const RawBlock& rb, const RawDiagram& raw, const std::str
     ParamValue v;
     bool uses_traced = false;
     bool evaluated = false;
-    if (spec->type == ParamType::kString && p.value.IsScalar()) {
+    // A choice is a word, never a number: "==" is no expression and NAND
+    // no NaN in unit "D". A word that is one of the choices is taken as
+    // written; another, unless it names a parameter (whose value is then
+    // the choice), is checked as text below, so that a slip ("NANDD") is
+    // told the choices.
+    const bool is_choice =
+        spec->type == ParamType::kChoice && p.value.IsScalar() &&
+        (std::find(spec->choices.begin(), spec->choices.end(), p.value.Scalar()) != spec->choices.end() ||
+         (!p.value.Scalar().empty() && p.value.Scalar()[0] != '=' && !scope.Find(p.value.Scalar())));
+    if ((spec->type == ParamType::kString || is_choice) && p.value.IsScalar()) {
       // Text is taken as written: "2*u0" is an fcn's expression, not a
       // quantity, and "= ..." could never give text. A text that names a
       // traced parameter reaches the block (which a study then refuses to

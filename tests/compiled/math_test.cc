@@ -189,8 +189,8 @@ TEST(CompiledMath, TheFunctionsAreCompiledAndMatch) {
 
 // Two oscillators, pos_i = (1 - cos(w_i t)) / w_i^2 and vel_i = sin(w_i t)
 // / w_i with w = 1, 2, whose crossings switch the modes of min_max and of
-// the orderings; ~= reads its inputs. (== and NAND cannot be written in a
-// diagram's text: ExpectEqualityAndNand builds them.)
+// the orderings; ~= reads its inputs. (ExpectEqualityAndNand builds == and
+// NAND in C++.)
 const char* const kLogic = R"yaml(file_format: 1
 name: logic
 t_end: 6
@@ -285,7 +285,7 @@ TEST(CompiledMath, SelectionsComparisonsAndLogicMatchTheInterpreter) {
 }
 
 // == of compare_to_constant and relational_operator, and NAND, built in
-// C++: the loader reads "==" as an expression and NAND as NaN in a unit D.
+// C++.
 // Quantized levels of pos are equal over intervals of time.
 void ExpectEqualityAndNand(const char* solver) {
   LoadedDiagram d = LoadDiagramFromString(WithSolver(

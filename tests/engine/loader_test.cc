@@ -9,6 +9,8 @@
 
 #include "blockflow/blocks/register.h"
 #include "blockflow/engine/context.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
 
 namespace blockflow {
 namespace {
@@ -399,6 +401,46 @@ TEST_F(LoaderTest, ContextParametersMayBeOverriddenPerRun) {
   EXPECT_EQ(ctx->parameter(k, 0)[1], 20.0);
   EXPECT_EQ(d.diagram->block(k).parameter(0).value[1], 2.0);  // the diagram is untouched
   EXPECT_THROW(ctx->SetParameter(k, 0, std::vector<double>{1, 2}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace blockflow
+
+namespace blockflow {
+namespace {
+
+// A choice written as itself is the choice, even when it reads as
+// something else: "==" as an expression, NAND as NaN in a unit D.
+TEST(LoaderChoicesTest, ChoicesThatLookLikeExpressionsOrQuantitiesAreTheirText) {
+  LoadedDiagram d = LoadDiagramFromString(
+      "file_format: 1\n"
+      "t_end: 1\n"
+      "blocks:\n"
+      "  a: {type: constant, value: 1}\n"
+      "  b: {type: constant, value: 0}\n"
+      "  eq: {type: relational_operator, operator: ==}\n"
+      "  eq2: {type: compare_to_constant, operator: \"==\", constant: 1}\n"
+      "  nand: {type: logical_operator, operator: NAND, inputs: 2}\n"
+      "connections:\n"
+      "  - a.y -> eq.u1\n  - b.y -> eq.u2\n  - a.y -> eq2.u\n"
+      "  - a.y -> nand.u0\n  - a.y -> nand.u1\n"
+      "log: [eq.y, eq2.y, nand.y]\n",
+      "choices.yaml", BuiltinBlockRegistry());
+  MemorySink sink;
+  Simulator sim(*d.diagram, d.options);
+  sim.SetLog(d.log_signals, &sink);
+  sim.Run();
+  EXPECT_EQ(sink.value(0, 0), 0.0);  // 1 == 0
+  EXPECT_EQ(sink.value(0, 1), 1.0);  // 1 == 1
+  EXPECT_EQ(sink.value(0, 2), 0.0);  // NAND(1, 1)
+  // A word that is no choice is still refused, with the choices.
+  try {
+    LoadDiagramFromString("file_format: 1\nblocks:\n  n: {type: logical_operator, operator: NANDD}\n", "bad.yaml",
+                          BuiltinBlockRegistry());
+    ADD_FAILURE() << "NANDD loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected one of"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
