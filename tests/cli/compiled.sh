@@ -26,6 +26,23 @@ cmp "$out/interp.csv" "$out/compiled2.csv" || fail "cached log differs"
 "$cli" run "$d" "${ode4[@]}" --compiled --out "$out/compiled4.csv" --quiet || fail "compiled ode4"
 cmp "$out/interp4.csv" "$out/compiled4.csv" || fail "compiled ode4 log differs"
 
+# Four processes compiling the same diagram into one empty cache at once:
+# each runs compiled and right, and the cache holds one whole library and
+# nothing half-written.
+race=$BLOCKFLOW_CACHE_DIR/race
+pids=()
+for i in 1 2 3 4; do
+  BLOCKFLOW_CACHE_DIR=$race "$cli" run "$d" "${ode4[@]}" --compiled --out "$out/race$i.csv" > "$out/race$i.txt" 2>&1 &
+  pids+=($!)
+done
+for i in 1 2 3 4; do
+  wait "${pids[$((i - 1))]}" || fail "racing process $i: $(cat "$out/race$i.txt")"
+  grep -q "^compiled: " "$out/race$i.txt" || fail "racing process $i ran interpreted: $(cat "$out/race$i.txt")"
+  cmp "$out/interp4.csv" "$out/race$i.csv" || fail "racing process $i: the log differs"
+done
+[ "$(ls "$race" | grep -c '\.so$')" = 1 ] || fail "the race left: $(ls "$race")"
+[ "$(ls "$race" | grep -c 'tmp')" = 0 ] || fail "the race left temporary files: $(ls "$race")"
+
 # No compiler: one warning, exit 0, the interpreter's log.
 nocc=$(BLOCKFLOW_CXX=/nonexistent/c++ BLOCKFLOW_CACHE_DIR=$BLOCKFLOW_CACHE_DIR/other "$cli" run "$d" --compiled \
        --out "$out/nocc.csv" 2>&1) || fail "without a compiler: $nocc"
