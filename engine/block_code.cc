@@ -18,11 +18,7 @@ std::string BlockCode::discrete_state() const { return At("XD", diagram_.layout(
 std::string BlockCode::state() const { return At("x", diagram_.layout(block_).x_offset); }
 std::string BlockCode::derivative() const { return At("xdot", diagram_.layout(block_).x_offset); }
 
-std::string BlockCode::mode() const {
-  int offset = 0;
-  for (int b = 0; b < block_; ++b) offset += diagram_.block(b).num_modes();
-  return At("M", offset);
-}
+std::string BlockCode::mode() const { return At("M", diagram_.layout(block_).mode_offset); }
 
 std::string BlockCode::Int(long long value) {
   // The most negative value has no positive literal.

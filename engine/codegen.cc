@@ -66,8 +66,9 @@ std::string CppStringLiteral(std::string_view text) {
 namespace {
 
 // One call's statements: the block's kernel call, or a call back into the
-// interpreter; inside the block's group's condition when it has one.
-void WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, std::string& body,
+// interpreter; inside the block's group's condition when it has one. True
+// when they may call the interpreter.
+bool WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, std::string& body,
                std::vector<std::pair<std::string, std::string>>& sources, GeneratedCode& out) {
   const Block& block = diagram.block(call.block);
   const BlockLayout& l = diagram.layout(call.block);
@@ -80,12 +81,11 @@ void WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, std
   if (l.group >= 0) body += "  if (A[" + std::to_string(l.group) + "]) {\n";
   if (compiled) {
     ++out.compiled_calls;
-    if (code.interprets()) ++out.calls_that_may_interpret;
     for (const std::string& s : code.statements()) body += indent + s + ";\n";
     for (const auto& source : code.sources()) sources.push_back(source);
   } else {
     ++out.interpreted_calls;
-    body += indent + "f->interpret(f->simulator, " + std::to_string(index) + ", t, x, xdot);\n";
+    body += indent + code.Interpret() + ";\n";
   }
   if (l.group >= 0) {
     body += "  }";
@@ -94,11 +94,8 @@ void WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, std
               std::to_string(l.x_offset) + " + i] = 0.0;\n  }";
     body += "\n";
   }
+  return code.interprets();
 }
-
-}  // namespace
-
-namespace {
 
 // The frame's buffers under the short names the calls use. They are
 // distinct arrays (the context's, and the solver's x and xdot), which a
@@ -137,9 +134,7 @@ GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCa
       parts.emplace_back();
       interprets.push_back(false);
     }
-    const int before = out.interpreted_calls + out.calls_that_may_interpret;
-    WriteCall(diagram, rhs[i], static_cast<int>(i), parts.back(), sources, out);
-    if (out.interpreted_calls + out.calls_that_may_interpret != before) interprets.back() = true;
+    if (WriteCall(diagram, rhs[i], static_cast<int>(i), parts.back(), sources, out)) interprets.back() = true;
   }
 
   std::string& s = out.source;

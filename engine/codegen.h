@@ -35,7 +35,6 @@ struct GeneratedCode {
   std::string source;         // the C++ file, without the key's entry point
   int compiled_calls = 0;     // calls with a compiled form
   int interpreted_calls = 0;  // calls back into the interpreter
-  int calls_that_may_interpret = 0;  // compiled calls that call it for some inputs (BlockCode::Interpret)
 };
 
 // The file for `diagram`'s schedule `rhs`. Block ids and types appear in

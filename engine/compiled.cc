@@ -70,6 +70,20 @@ std::string KeyedSource(const std::string& source, const std::string& key) {
   return source + "\nBLOCKFLOW_EXPORT const char* blockflow_compiled_key() { return \"" + key + "\"; }\n";
 }
 
+// A diagram's generated code, its key, and the text compiled (the code with
+// its key's entry point).
+struct KeyedCode {
+  GeneratedCode code;
+  std::string key;
+  std::string text;
+};
+KeyedCode Generate(const Diagram& diagram, const CompilerSettings& settings) {
+  KeyedCode k{GenerateCode(diagram, RhsSchedule(diagram)), "", ""};
+  k.key = CompiledKey(k.code.source, settings);
+  k.text = KeyedSource(k.code.source, k.key);
+  return k;
+}
+
 // A name no other process or thread picks: pid, counter and randomness.
 std::string UniqueSuffix() {
   static std::atomic<unsigned> counter{0};
@@ -97,6 +111,22 @@ double Compile(const std::string& source, const std::string& output, const Compi
                        "): " + FirstLines(r.error));
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Compiles `text` into a file of its own beside `library` and renames it
+// over `library` when it is whole (only its owner may write it, whatever
+// the umask: Untrusted). Returns the compiler's time. Throws CompileError,
+// or WriteError when the rename fails.
+double CompileInPlace(const std::string& text, const std::string& library, const CompilerSettings& settings) {
+  const std::string temp = library + UniqueSuffix() + ".tmp";
+  const double seconds = Compile(text, temp, settings);
+  ::chmod(temp.c_str(), 0755);
+  if (::rename(temp.c_str(), library.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw WriteError(library, why);
+  }
+  return seconds;
 }
 
 // Loads `path` and checks its entry points. Throws CompileError.
@@ -169,14 +199,14 @@ std::string Untrusted(const std::string& path, const char* what) {
 }
 
 // From the cache, or compiled into it. Throws CompileError or WriteError.
-std::shared_ptr<const CompiledDiagram> FromCache(const GeneratedCode& code, const std::string& key,
-                                                 const CompilerSettings& settings) {
+std::shared_ptr<const CompiledDiagram> FromCache(const KeyedCode& k, const CompilerSettings& settings) {
+  const std::string& key = k.key;
   if (settings.cache_dir.empty()) throw CompileError("no cache directory (set BLOCKFLOW_CACHE_DIR or HOME)");
   if (!MakeDirectories(settings.cache_dir))
     throw CompileError("the cache directory '" + settings.cache_dir + "' cannot be made: " + std::strerror(errno));
   if (std::string why = Untrusted(settings.cache_dir, "cache directory"); !why.empty()) throw CompileError(why);
   const std::string library = settings.cache_dir + "/" + key + ".so";
-  auto d = Describe(code, key, library);
+  auto d = Describe(k.code, key, library);
   if (::access(library.c_str(), F_OK) == 0) {
     try {
       if (std::string why = Untrusted(library, "library"); !why.empty()) throw CompileError(why);
@@ -190,15 +220,8 @@ std::shared_ptr<const CompiledDiagram> FromCache(const GeneratedCode& code, cons
   }
   if (::access(settings.cache_dir.c_str(), W_OK) != 0)
     throw CompileError("the cache directory '" + settings.cache_dir + "' is not writable");
-  const std::string temp = library + UniqueSuffix() + ".tmp";
-  d->compile_seconds = Compile(KeyedSource(code.source, key), temp, settings);
-  ::chmod(temp.c_str(), 0755);  // whatever the umask: only its owner writes it (Untrusted)
-  WriteFileAtomically(settings.cache_dir + "/" + key + ".cc", KeyedSource(code.source, key));
-  if (::rename(temp.c_str(), library.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw CompileError("could not move the library into the cache as '" + library + "': " + why);
-  }
+  d->compile_seconds = CompileInPlace(k.text, library, settings);
+  WriteFileAtomically(settings.cache_dir + "/" + key + ".cc", k.text);
   d->rhs = Load(library, key);
   return d;
 }
@@ -234,16 +257,15 @@ std::string CompiledKey(const std::string& source, const CompilerSettings& setti
 
 std::shared_ptr<const CompiledDiagram> GetCompiledDiagram(const Diagram& diagram,
                                                           const CompilerSettings& settings) {
-  const GeneratedCode code = GenerateCode(diagram, RhsSchedule(diagram));
-  const std::string key = CompiledKey(code.source, settings);
-  const std::string memo_key = key + "\n" + settings.cache_dir;
+  const KeyedCode k = Generate(diagram, settings);
+  const std::string memo_key = k.key + "\n" + settings.cache_dir;
   Memo& memo = TheMemo();
   // One lock for the whole: threads of one sweep wait for the one compile.
   std::lock_guard lock(memo.mutex);
   if (auto it = memo.done.find(memo_key); it != memo.done.end()) return it->second;
   std::shared_ptr<const CompiledDiagram> result;
   try {
-    result = FromCache(code, key, settings);
+    result = FromCache(k, settings);
   } catch (const std::exception& e) {
     Warn(std::string("cannot compile the diagram, so it runs interpreted: ") + e.what());
   }
@@ -253,31 +275,22 @@ std::shared_ptr<const CompiledDiagram> GetCompiledDiagram(const Diagram& diagram
 
 CompiledDiagram CompileDiagramTo(const Diagram& diagram, const std::string& library,
                                  const std::string& source, const CompilerSettings& settings) {
-  const GeneratedCode code = GenerateCode(diagram, RhsSchedule(diagram));
-  const std::string key = CompiledKey(code.source, settings);
-  const std::string text = KeyedSource(code.source, key);
+  const KeyedCode k = Generate(diagram, settings);
   PrepareOutputFile(library, {});
-  const std::string temp = library + UniqueSuffix() + ".tmp";
-  CompiledDiagram d = *Describe(code, key, library);
-  d.compile_seconds = Compile(text, temp, settings);
-  if (::rename(temp.c_str(), library.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw WriteError(library, why);
-  }
-  if (!source.empty()) WriteFileAtomically(source, text);
+  CompiledDiagram d = *Describe(k.code, k.key, library);
+  d.compile_seconds = CompileInPlace(k.text, library, settings);
+  if (!source.empty()) WriteFileAtomically(source, k.text);
   return d;
 }
 
 std::shared_ptr<const CompiledDiagram> LoadCompiledDiagram(const Diagram& diagram,
                                                            const std::string& path,
                                                            const CompilerSettings& settings) {
-  const GeneratedCode code = GenerateCode(diagram, RhsSchedule(diagram));
-  const std::string key = CompiledKey(code.source, settings);
-  auto d = Describe(code, key, path);
+  const KeyedCode k = Generate(diagram, settings);
+  auto d = Describe(k.code, k.key, path);
   // dlopen looks a name without a slash up on the library path.
   const std::string where = path.find('/') == std::string::npos ? "./" + path : path;
-  d->rhs = Load(where, key);
+  d->rhs = Load(where, k.key);
   d->from_cache = true;
   return d;
 }

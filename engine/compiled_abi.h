@@ -15,7 +15,7 @@ struct BlockflowFrame {
   const double* parameters;        // every parameter value (Diagram::ParameterOffset)
   const double* constants;         // every run constant (BlockLayout::k_offset)
   const double* discrete_states;   // (BlockLayout::xd_offset)
-  const double* modes;             // (Context::mode_offset)
+  const double* modes;             // (BlockLayout::mode_offset)
   const char* group_active;        // per conditional subsystem: 1 while it runs
   void* simulator;                 // handed back to `interpret`
   // Runs call `call` of the schedule through the interpreter (a block with

@@ -13,13 +13,7 @@ Context::Context(const Diagram& diagram) : diagram_(&diagram) {
   params_.assign(diagram.num_parameter_values(), 0.0);
   constants_.assign(diagram.num_run_constants(), 0.0);
   abstract_.resize(nb);
-  mode_offsets_.assign(nb, 0);
-  int modes = 0;
-  for (int b = 0; b < nb; ++b) {
-    mode_offsets_[b] = modes;
-    modes += diagram.block(b).num_modes();
-  }
-  modes_.assign(modes, 0.0);
+  modes_.assign(diagram.num_modes(), 0.0);
 
   for (int b = 0; b < nb; ++b) {
     const Block& block = diagram.block(b);

@@ -34,7 +34,7 @@ class Context {
   // Every block's modes (Block::num_modes()), block b's at mode_offset(b).
   std::vector<double>& modes() { return modes_; }
   const std::vector<double>& modes() const { return modes_; }
-  int mode_offset(int b) const { return mode_offsets_[b]; }
+  int mode_offset(int b) const { return diagram_->layout(b).mode_offset; }
 
   // The current value of an output port (width of the port).
   const double* output(PortRef port) const {
@@ -77,7 +77,7 @@ class Context {
     return BlockContext(t, input_ptrs_.data() + l.input_begin,
                         x_base + l.x_offset, xd_.data() + l.xd_offset,
                         param_ptrs_.data() + l.param_begin,
-                        abstract_[b].get(), modes_.data() + mode_offsets_[b],
+                        abstract_[b].get(), modes_.data() + l.mode_offset,
                         constants_.data() + l.k_offset);
   }
   BlockContext ViewOf(int b) const { return ViewOf(b, time_, x_.data()); }
@@ -90,7 +90,6 @@ class Context {
   std::vector<double> x_;
   std::vector<double> xd_;
   std::vector<double> modes_;
-  std::vector<int> mode_offsets_;
   std::vector<double> outputs_;
   std::vector<double> params_;
   std::vector<double> constants_;

@@ -43,6 +43,7 @@ struct BlockLayout {
   int x_offset = 0, x_size = 0;
   int xd_offset = 0, xd_size = 0;
   int k_offset = 0, k_size = 0;  // run constants (Block::num_run_constants)
+  int mode_offset = 0;           // into the modes (Block::num_modes)
   int input_begin = 0;  // into the flattened input-source table
   int param_begin = 0;  // into the flattened parameter table
   std::vector<int> output_offsets;  // into the output buffer
@@ -101,6 +102,7 @@ class Diagram {
   int output_buffer_size() const { return output_buffer_size_; }
   int num_parameter_values() const { return num_parameter_values_; }
   int num_run_constants() const { return num_run_constants_; }
+  int num_modes() const { return num_modes_; }
 
   // Offset in the output buffer of an output port, and of what drives an
   // input port (the zero region for an unconnected optional input).
@@ -145,6 +147,7 @@ class Diagram {
   int zero_region_offset_ = 0;
   int num_parameter_values_ = 0;
   int num_run_constants_ = 0;
+  int num_modes_ = 0;
 };
 
 }  // namespace blockflow

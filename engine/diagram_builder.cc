@@ -561,7 +561,7 @@ void DiagramBuilder::CheckNoAlgebraicLoops(const Plan& plan, DiagnosticList& err
 void DiagramBuilder::LayOutStates(const Plan& plan, Diagram& d) const {
   d.rates_ = plan.rates;
   d.layouts_.resize(plan.num_blocks);
-  int x_off = 0, xd_off = 0, k_off = 0, out_off = 0, param_off = 0, param_count = 0;
+  int x_off = 0, xd_off = 0, k_off = 0, mode_off = 0, out_off = 0, param_off = 0, param_count = 0;
   for (int b = 0; b < plan.num_blocks; ++b) {
     const Block& block = *blocks_[b].block;
     BlockLayout& l = d.layouts_[b];
@@ -595,6 +595,8 @@ void DiagramBuilder::LayOutStates(const Plan& plan, Diagram& d) const {
     l.k_offset = k_off;
     l.k_size = block.num_run_constants();
     k_off += l.k_size;
+    l.mode_offset = mode_off;
+    mode_off += block.num_modes();
     l.input_begin = plan.input_begin[b];
     l.param_begin = param_count;
     for (int p = 0; p < block.num_outputs(); ++p) {
@@ -615,6 +617,7 @@ void DiagramBuilder::LayOutStates(const Plan& plan, Diagram& d) const {
   d.num_discrete_states_ = xd_off;
   d.num_parameter_values_ = param_off;
   d.num_run_constants_ = k_off;
+  d.num_modes_ = mode_off;
 }
 
 void DiagramBuilder::LayOutInputs(const Plan& plan, Diagram& d) const {

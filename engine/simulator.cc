@@ -80,11 +80,7 @@ void Simulator::Interpret(void* simulator, int k, double t, const double* x, dou
   auto& sim = *static_cast<Simulator*>(simulator);
   const RhsCall& call = sim.rhs_all_[k];
   sim.current_block_ = sim.rhs_blocks_[call.view];
-  BlockContext& view = sim.rhs_views_[call.view];
-  const int offset = sim.rhs_x_offsets_[call.view];
-  view.Rebind(t, x + offset);
-  if (call.port >= 0) call.block->CalcOutput(view, call.port, call.y);
-  else call.block->CalcDerivatives(view, xdot + offset);
+  sim.RunRhsCall(call, t, x, xdot);
   sim.current_block_ = -1;
 }
 
@@ -277,12 +273,7 @@ void Simulator::CalcRhs(double t, const double* x, double* xdot) {
       // Blocks live wherever the heap put them: in a large diagram, loading
       // each block's vtable pointer is a cache miss unless asked for ahead.
       __builtin_prefetch(rhs_calls_[std::min(k + kPrefetchAhead, n - 1)].block);
-      BlockContext& view = rhs_views_[call.view];
-      const int offset = rhs_x_offsets_[call.view];
-      view.Rebind(t, x + offset);
-      if (call.port >= 0) call.block->CalcOutput(view, call.port, call.y);
-      else if (call.port == -1) call.block->CalcDerivatives(view, xdot + offset);
-      else std::fill_n(xdot + offset, call.block->num_continuous_states(), 0.0);
+      RunRhsCall(call, t, x, xdot);
     }
   } catch (...) {
     current_block_ = rhs_blocks_[rhs_calls_[k].view];

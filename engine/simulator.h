@@ -49,6 +49,7 @@
 // One major step allocates no memory in steady state.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -203,6 +204,16 @@ class Simulator final : private OdeSystem {
     int view;  // into rhs_views_
     double* y;
   };
+  // One call of a solver evaluation (the interpreter's, or the compiled
+  // schedule's way back into it).
+  void RunRhsCall(const RhsCall& call, double t, const double* x, double* xdot) {
+    BlockContext& view = rhs_views_[call.view];
+    const int offset = rhs_x_offsets_[call.view];
+    view.Rebind(t, x + offset);
+    if (call.port >= 0) call.block->CalcOutput(view, call.port, call.y);
+    else if (call.port == -1) call.block->CalcDerivatives(view, xdot + offset);
+    else std::fill_n(xdot + offset, call.block->num_continuous_states(), 0.0);
+  }
   std::vector<RhsCall> rhs_calls_;
   std::vector<RhsCall> rhs_all_;  // every call, gated or not (rhs_calls_ is rebuilt from it)
   std::vector<BlockContext> rhs_views_;
