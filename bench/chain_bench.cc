@@ -84,13 +84,13 @@ void Chain(benchmark::State& state, int n, bool compiled) {
   options.compiled = compiled;  // compiled before the timing, from the cache after the first time
   MemorySink sink(100);
   Simulator sim(*diagram, options);
+  sim.SetLog({{diagram->FindBlock("tf_" + std::to_string(n)), 0}}, &sink);
+  HandWrittenChain hand(n);
+  sim.Run();  // warm-up (compiling or loading the chain when compiled); and the steps of one run
   if (compiled && !sim.compiled()) {
     state.SkipWithError("the chain could not be compiled");
     return;
   }
-  sim.SetLog({{diagram->FindBlock("tf_" + std::to_string(n)), 0}}, &sink);
-  HandWrittenChain hand(n);
-  sim.Run();  // warm-up; and the steps of one run
   const SolverStats stats = sim.solver_stats();
   const double hand_last = hand.Run();
   const double engine_last = sink.value(sink.num_rows() - 1, 0);

@@ -46,11 +46,12 @@ void Fig3EngineVersusHand(benchmark::State& state, bool ode4, bool compiled = fa
     stats = first.solver_stats();
   }
   Simulator sim(*d.diagram, d.options);
+  sim.SetLog(d.log_signals, &sink);
+  sim.Run();  // compiles (or loads) Figure 3 when compiled
   if (compiled && !sim.compiled()) {
     state.SkipWithError("Figure 3 could not be compiled");
     return;
   }
-  sim.SetLog(d.log_signals, &sink);
   HandWrittenFig3 hand(ho);
   const HandWrittenFig3Stats hand_stats = hand.Run().stats;
   if (hand_stats.steps != stats.steps || hand_stats.rhs_evaluations != stats.rhs_evaluations) {

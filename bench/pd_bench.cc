@@ -92,12 +92,12 @@ void Pd(benchmark::State& state, bool compiled) {
   d.options.compiled = compiled;
   MemorySink sink(6000);
   Simulator sim(*d.diagram, d.options);
+  sim.SetLog(d.log_signals, &sink);
+  sim.Run();  // compiles (or loads) the diagram when compiled
   if (compiled && !sim.compiled()) {
     state.SkipWithError("the diagram could not be compiled");
     return;
   }
-  sim.SetLog(d.log_signals, &sink);
-  sim.Run();
   const SolverStats stats = sim.solver_stats();
   const double engine_last = sink.value(sink.num_rows() - 1, 0);
   // Read through volatile (benchmark::DoNotOptimize on a double lvalue

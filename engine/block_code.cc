@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "blockflow/engine/codegen.h"
+
 namespace blockflow {
 
 namespace {
@@ -12,8 +14,16 @@ std::string At(const char* base, int offset) { return "(" + std::string(base) + 
 
 std::string BlockCode::input(int port) const { return At("Y", diagram_.InputSourceOffset(block_, port)); }
 std::string BlockCode::output(int port) const { return At("Y", diagram_.OutputOffset({block_, port})); }
-std::string BlockCode::parameter(int index) const { return At("P", diagram_.ParameterOffset(block_, index)); }
-std::string BlockCode::run_constants() const { return At("K", diagram_.layout(block_).k_offset); }
+std::string BlockCode::parameter(int index) const {
+  if (inlined_)
+    if (std::string name = inlined_->Parameter(block_, index); !name.empty()) return name;
+  return At("P", diagram_.ParameterOffset(block_, index));
+}
+std::string BlockCode::run_constants() const {
+  if (inlined_)
+    if (std::string name = inlined_->RunConstants(block_); !name.empty()) return name;
+  return At("K", diagram_.layout(block_).k_offset);
+}
 std::string BlockCode::discrete_state() const { return At("XD", diagram_.layout(block_).xd_offset); }
 std::string BlockCode::state() const { return At("x", diagram_.layout(block_).x_offset); }
 std::string BlockCode::derivative() const { return At("xdot", diagram_.layout(block_).x_offset); }

@@ -6,9 +6,12 @@
 // header (blocks/kernels/), which the block's own Calc methods call as
 // well, so that the interpreter and the compiled schedule run the same code
 // and give the same numbers. The accessors give C++ expressions for what
-// the kernel reads and writes, at the offsets the diagram fixed; parameters
-// and run constants stay values read at run time, so that a sweep or a
-// tuner changes them without compiling again.
+// the kernel reads and writes, at the offsets the diagram fixed. A
+// parameter (and a block's run constants) is an array of numbers in the
+// file when the code generator inlines it, and otherwise read at run time,
+// so that a sweep or a tuner changes it without compiling again
+// (InlineTable, engine/codegen.h); the block writes the same call either
+// way.
 //
 // Nothing from the diagram's text reaches the statements: the accessors
 // write numbers only, and Int, Real and Bool format the block's own
@@ -24,10 +27,14 @@
 
 namespace blockflow {
 
+class InlineTable;
+
 class BlockCode {
  public:
-  // `call` is the call's index in the schedule.
-  BlockCode(const Diagram& diagram, int block, int call = -1) : diagram_(diagram), block_(block), call_(call) {}
+  // `call` is the call's index in the schedule; `inlined`, what the file
+  // holds as numbers (none when nullptr).
+  BlockCode(const Diagram& diagram, int block, int call = -1, InlineTable* inlined = nullptr)
+      : diagram_(diagram), block_(block), call_(call), inlined_(inlined) {}
 
   // Pointers (const double* or double*) into the frame.
   std::string input(int port) const;      // what drives input `port` (zeros when unconnected)
@@ -73,6 +80,7 @@ class BlockCode {
   const Diagram& diagram_;
   int block_;
   int call_;
+  InlineTable* inlined_;
   bool interprets_ = false;
   std::vector<std::string> statements_;
   std::vector<std::pair<std::string, std::string>> sources_;

@@ -6,11 +6,15 @@
 // evaluation, the calls of RhsSchedule in order, each a block's kernel
 // call (Block::EmitOutput, EmitDerivatives) or, for a block without a
 // compiled form, a call back into the interpreter. Every offset and width
-// is a literal; parameters and run constants are read from the frame.
+// is a literal. A parameter is a number in the code too (inlined) unless
+// the run may change it; the others, and the run constants derived from
+// them, are read from the frame (docs/compiled.md#inlined-parameters).
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "blockflow/engine/diagram.h"
@@ -31,15 +35,67 @@ struct ScheduledCall {
 // follow it.
 std::vector<ScheduledCall> RhsSchedule(const Diagram& diagram);
 
+class Context;
+
+// The values a generated file holds as numbers: ranges of the context's
+// parameter buffer (Context::parameter_buffer) and run-constant buffer. A
+// run may use the library only while the context holds the same values,
+// bit for bit (Matches), which the simulator checks when a run starts.
+struct InlinedValues {
+  struct Range {
+    bool run_constants = false;  // of the run-constant buffer, else of the parameter buffer
+    int offset = 0;
+    std::vector<double> values;
+  };
+  std::vector<Range> ranges;
+  int parameters = 0;          // parameters inlined
+  int runtime_parameters = 0;  // parameters the code reads from the frame
+
+  bool Matches(const Context& context) const;
+};
+
 struct GeneratedCode {
   std::string source;         // the C++ file, without the key's entry point
   int compiled_calls = 0;     // calls with a compiled form
   int interpreted_calls = 0;  // calls back into the interpreter
+  InlinedValues inlined;
 };
 
 // The file for `diagram`'s schedule `rhs`. Block ids and types appear in
-// its comments only (CommentText).
-GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCall>& rhs);
+// its comments only (CommentText). With `values`, each parameter that the
+// calls read and that `values` does not hold tunable (Context::parameter_tunable:
+// a sweep's axes, a tuned gain, a --set value) is written as the number
+// `values` holds, and so are the run constants of a block all of whose
+// parameters are; without, every parameter and run constant is read from
+// the frame, and the library serves any values.
+GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCall>& rhs,
+                           const Context* values = nullptr);
+
+// What GenerateCode inlines, for the BlockCode of each call: the accessors'
+// expression for a parameter or for run constants is the name of a static
+// array of the file when their values are inlined.
+class InlineTable {
+ public:
+  InlineTable(const Diagram& diagram, const Context* values) : diagram_(diagram), values_(values) {}
+  // The array for block `block`'s parameter `param`, or its run constants;
+  // empty when they are read from the frame.
+  std::string Parameter(int block, int param);
+  std::string RunConstants(int block);
+  // The arrays' definitions, for the top of the file.
+  const std::string& definitions() const { return definitions_; }
+  const InlinedValues& inlined() const { return inlined_; }
+
+ private:
+  std::string Array(bool run_constants, int offset, const double* values, int n);
+  bool AllInlined(int block) const;
+
+  const Diagram& diagram_;
+  const Context* values_;
+  std::string definitions_;
+  InlinedValues inlined_;
+  std::vector<char> parameter_seen_;         // by the block's param_begin + param: counted
+  std::set<std::pair<bool, int>> defined_;  // the arrays written: (run constants, offset)
+};
 
 // `text` made safe to stand in a // comment of generated code: printable
 // ASCII stays, except '%' and '\' (a backslash at a line's end would

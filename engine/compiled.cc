@@ -77,8 +77,8 @@ struct KeyedCode {
   std::string key;
   std::string text;
 };
-KeyedCode Generate(const Diagram& diagram, const CompilerSettings& settings) {
-  KeyedCode k{GenerateCode(diagram, RhsSchedule(diagram)), "", ""};
+KeyedCode Generate(const Diagram& diagram, const CompilerSettings& settings, const Context* values = nullptr) {
+  KeyedCode k{GenerateCode(diagram, RhsSchedule(diagram), values), "", ""};
   k.key = CompiledKey(k.code.source, settings);
   k.text = KeyedSource(k.code.source, k.key);
   return k;
@@ -182,6 +182,7 @@ std::shared_ptr<CompiledDiagram> Describe(const GeneratedCode& code, const std::
   d->path = path;
   d->compiled_calls = code.compiled_calls;
   d->interpreted_calls = code.interpreted_calls;
+  d->inlined = code.inlined;
   return d;
 }
 
@@ -256,8 +257,8 @@ std::string CompiledKey(const std::string& source, const CompilerSettings& setti
 }
 
 std::shared_ptr<const CompiledDiagram> GetCompiledDiagram(const Diagram& diagram,
-                                                          const CompilerSettings& settings) {
-  const KeyedCode k = Generate(diagram, settings);
+                                                          const CompilerSettings& settings, const Context* values) {
+  const KeyedCode k = Generate(diagram, settings, values);
   const std::string memo_key = k.key + "\n" + settings.cache_dir;
   Memo& memo = TheMemo();
   // One lock for the whole: threads of one sweep wait for the one compile.

@@ -5,8 +5,10 @@
 // The library's key is a digest of its source (which fixes every offset,
 // width and block kernel of the schedule, and holds the kernels' text),
 // the compiler and its flags, and the engine's version and compiled ABI:
-// the same diagram structure gives the same key whatever its parameter
-// values, and anything that could change the library's code changes it.
+// anything that could change the library's code changes it. The source
+// holds the values of the parameters it inlines (GenerateCode), so the
+// same diagram structure with the same values of those gives the same key
+// whatever the values of the parameters read at run time.
 // The cache is $BLOCKFLOW_CACHE_DIR, or $XDG_CACHE_HOME/blockflow, or
 // ~/.cache/blockflow; a library is compiled to a file of its own there and
 // renamed into place, so that processes compiling the same diagram at once
@@ -39,6 +41,7 @@ struct CompiledDiagram {
   CompiledRhs rhs = nullptr;
   int compiled_calls = 0;
   int interpreted_calls = 0;
+  InlinedValues inlined;       // what it holds as numbers: usable while a context Matches them
   bool from_cache = false;     // loaded without compiling
   double compile_seconds = 0;  // when compiled now
 };
@@ -54,11 +57,14 @@ struct CompilerSettings {
 
 // The compiled form of `diagram`'s right-hand-side schedule (RhsSchedule),
 // from this process's memory, from the cache or compiled now; nullptr after
-// a warning (SetCompiledWarningHandler) when it cannot be had. Thread-safe;
-// a diagram is compiled at most once per process, and a failure is warned
-// about once.
+// a warning (SetCompiledWarningHandler) when it cannot be had. With
+// `values`, it inlines the parameters that context does not hold tunable, with
+// the values it holds (GenerateCode); without, it reads every parameter at
+// run time. Thread-safe; a source is compiled at most once per process,
+// and a failure is warned about once.
 std::shared_ptr<const CompiledDiagram> GetCompiledDiagram(const Diagram& diagram,
-                                                          const CompilerSettings& settings = CompilerSettings::Default());
+                                                          const CompilerSettings& settings = CompilerSettings::Default(),
+                                                          const Context* values = nullptr);
 
 // A library that failed to compile or load: why.
 class CompileError : public std::runtime_error {
@@ -67,7 +73,8 @@ class CompileError : public std::runtime_error {
 };
 
 // `blockflow compile`: writes the library for `diagram` to `library` (and
-// its source to `source` when not empty). Throws CompileError, or
+// its source to `source` when not empty); it reads every parameter at run
+// time, so that one library serves any values. Throws CompileError, or
 // WriteError when a file cannot be written.
 CompiledDiagram CompileDiagramTo(const Diagram& diagram, const std::string& library,
                                  const std::string& source, const CompilerSettings& settings = CompilerSettings::Default());

@@ -27,6 +27,7 @@ Context::Context(const Diagram& diagram) : diagram_(&diagram) {
     }
     abstract_[b] = block.AllocateAbstractState();
   }
+  tunable_.assign(param_ptrs_.size(), 0);
   ResetState();
 }
 
@@ -49,6 +50,7 @@ void Context::SetParameter(int block, int param, std::span<const double> value) 
       throw std::invalid_argument("parameter " + b.name() + "." + decl.name + " " + problem);
   double* dst = params_.data() + diagram_->ParameterOffset(block, param);
   for (size_t i = 0; i < n; ++i) dst[i] = value.size() == 1 ? value[0] : value[i];
+  DeclareTunable(block, param);
 }
 
 void Context::SetParameterElement(int block, int param, int index, double value) {
@@ -63,6 +65,7 @@ void Context::SetParameterElement(int block, int param, int index, double value)
     throw std::invalid_argument("parameter " + b.name() + "." + b.parameter(param).name + "[" +
                                 std::to_string(index) + "] " + problem);
   params_[diagram_->ParameterOffset(block, param) + index] = value;
+  DeclareTunable(block, param);
 }
 
 void Context::ResetParameters() {

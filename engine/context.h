@@ -61,6 +61,15 @@ class Context {
   // initial states.
   void SetParameter(int block, int param, std::span<const double> value);
   void SetParameterElement(int block, int param, int index, double value);
+  // Whether the parameter may change from run to run: this context has
+  // had it set (SetParameter, SetParameterElement; ResetParameters does
+  // not undo that), or it was declared tunable. A compiled schedule reads
+  // a tunable parameter at run time and inlines the others
+  // (docs/compiled.md#inlined-parameters).
+  bool parameter_tunable(int block, int param) const {
+    return tunable_[diagram_->layout(block).param_begin + param] != 0;
+  }
+  void DeclareTunable(int block, int param) { tunable_[diagram_->layout(block).param_begin + param] = 1; }
 
   // Sets every parameter back to the value its block was built with.
   void ResetParameters();
@@ -95,6 +104,7 @@ class Context {
   std::vector<double> constants_;
   std::vector<const double*> input_ptrs_;
   std::vector<const double*> param_ptrs_;
+  std::vector<char> tunable_;  // per parameter, as param_ptrs_: parameter_tunable()
   std::vector<std::unique_ptr<AbstractState>> abstract_;
 };
 

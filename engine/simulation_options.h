@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blockflow/engine/diagram.h"
@@ -20,6 +21,10 @@ struct SimulationOptions {
   // library compiled once per diagram structure; the interpreter when it
   // cannot be had.
   bool compiled = false;
+  // Parameters ("block" flat id, parameter name) that a compiled schedule
+  // reads at run time rather than inlines, besides those the run's context
+  // has had set (Context::parameter_tunable): what `--set` names.
+  std::vector<std::pair<std::string, std::string>> tunable_parameters;
 
   void Validate() const;  // throws std::invalid_argument
 };

@@ -46,6 +46,12 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
   BuildCalls();
   BuildZeroCrossings();
   if (diagram.num_continuous_states() > 0) solver_ = MakeSolver(options_.solver, *this);
+  for (const auto& [id, param] : options_.tunable_parameters) {
+    const int b = diagram.FindBlock(id);
+    const int p = b >= 0 ? diagram.block(b).FindParameter(param) : -1;
+    if (p < 0) throw std::invalid_argument("Simulator: no parameter " + id + "." + param + " to hold tunable");
+    context_->DeclareTunable(b, p);
+  }
   frame_.outputs = context_->mutable_output_buffer();
   frame_.parameters = context_->parameter_buffer();
   frame_.constants = context_->run_constant_buffer();
@@ -54,7 +60,6 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
   frame_.group_active = group_active_.data();
   frame_.simulator = this;
   frame_.interpret = &Simulator::Interpret;
-  if (options_.compiled && solver_) UseCompiled(GetCompiledDiagram(diagram));
   xd_scratch_.assign(diagram.num_discrete_states(), 0.0);
   int held_size = 0;
   for (const PortRef& p : diagram.sorted_outputs()) {
@@ -75,6 +80,19 @@ Simulator::Simulator(const Diagram& diagram, SimulationOptions options,
 Simulator::~Simulator() = default;
 
 void Simulator::UseCompiled(std::shared_ptr<const CompiledDiagram> compiled) { compiled_ = std::move(compiled); }
+
+void Simulator::PrepareCompiled() {
+  if (compiled_ && compiled_->inlined.Matches(*context_)) return;
+  if (!options_.compiled) {
+    if (compiled_)
+      throw std::invalid_argument("Simulator: the compiled library " + compiled_->path +
+                                  " inlines parameters that this run changes");
+    return;
+  }
+  if (!solver_ || (compile_failed_ && !compiled_)) return;
+  compiled_ = GetCompiledDiagram(diagram_, CompilerSettings::Default(), context_.get());
+  compile_failed_ = compiled_ == nullptr;
+}
 
 void Simulator::Interpret(void* simulator, int k, double t, const double* x, double* xdot) {
   auto& sim = *static_cast<Simulator*>(simulator);
@@ -168,6 +186,7 @@ void Simulator::Fail(double t, int block, const std::string& message) {
 void Simulator::Initialize() {
   Context& c = *context_;
   c.ResetState();
+  PrepareCompiled();  // with the run's parameters and run constants
   t_major_ = 0.0;
   major_steps_ = 0;
   next_log_ = 0;
@@ -221,8 +240,28 @@ void Simulator::ComputeOutputs(double t, Pass pass, const double* x) {
   current_block_ = -1;
 }
 
+namespace {
+// One pass without branches: 0 * v is NaN exactly when v is not finite.
+// Four sums, so that the additions do not wait on each other (the
+// compiler pairs them into vector operations).
+bool AllFinite(const double* v, int n) {
+  double probe[4] = {0.0, 0.0, 0.0, 0.0};
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int j = 0; j < 4; ++j) probe[j] += 0.0 * v[i + j];
+  for (; i < n; ++i) probe[0] += 0.0 * v[i];
+  const double all = (probe[0] + probe[1]) + (probe[2] + probe[3]);
+  return all == all;
+}
+}  // namespace
+
 void Simulator::CheckFinite(double t) {
   const Context& c = *context_;
+  // Every output and state finite (the usual case) in one pass; else find
+  // the first one of the sorted outputs, then of the states, that is not.
+  if (AllFinite(c.output_buffer(), diagram_.output_buffer_size()) &&
+      AllFinite(c.continuous_state().data(), diagram_.num_continuous_states()))
+    return;
   for (const PortRef& p : diagram_.sorted_outputs()) {
     const double* y = c.output(p);
     const OutputPortDecl& out = diagram_.block(p.block).output(p.port);
@@ -245,19 +284,6 @@ void Simulator::CheckFinite(double t) {
 
 namespace {
 constexpr size_t kPrefetchAhead = 8;  // calls
-
-// One pass without branches: 0 * v is NaN exactly when v is not finite.
-// Four sums, so that the additions do not wait on each other (the
-// compiler pairs them into vector operations).
-bool AllFinite(const double* v, int n) {
-  double probe[4] = {0.0, 0.0, 0.0, 0.0};
-  int i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int j = 0; j < 4; ++j) probe[j] += 0.0 * v[i + j];
-  for (; i < n; ++i) probe[0] += 0.0 * v[i];
-  const double all = (probe[0] + probe[1]) + (probe[2] + probe[3]);
-  return all == all;
-}
 }  // namespace
 
 void Simulator::CalcRhs(double t, const double* x, double* xdot) {

@@ -118,10 +118,15 @@ class Simulator final : private OdeSystem {
   std::string solver_notes() const { return solver_ ? solver_->notes() : std::string(); }
 
   // The compiled schedule in use (options().compiled, or UseCompiled), or
-  // nullptr: the interpreter.
+  // nullptr: the interpreter. With options().compiled, a run's Initialize
+  // gets it (GetCompiledDiagram), inlining the parameters the context does
+  // not hold tunable; and gets it again when a run starts with other values
+  // of those (docs/compiled.md#inlined-parameters).
   const CompiledDiagram* compiled() const { return compiled_.get(); }
   // Runs with `compiled` (a library loaded for this diagram), or the
-  // interpreter when nullptr.
+  // interpreter when nullptr. A run that starts with other values than
+  // the ones `compiled` inlines fails with std::invalid_argument, unless
+  // options().compiled lets the simulator compile the diagram again.
   void UseCompiled(std::shared_ptr<const CompiledDiagram> compiled);
 
  private:
@@ -221,6 +226,9 @@ class Simulator final : private OdeSystem {
   std::vector<int> rhs_blocks_;
   std::unique_ptr<ContinuousSolver> solver_;
   std::shared_ptr<const CompiledDiagram> compiled_;
+  bool compile_failed_ = false;  // options_.compiled, but it could not be had (warned)
+  // At a run's start: compiled_ is one that holds the context's values.
+  void PrepareCompiled();
   BlockflowFrame frame_{};
 
   // Zero crossings: the blocks that declare them, in sorted order.

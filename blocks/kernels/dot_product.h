@@ -7,8 +7,8 @@
 namespace blockflow::kernels {
 
 BLOCKFLOW_KERNEL void DotProductOutput(int width, const double* u1, const double* u2, double* y) {
-  double sum = 0.0;
-  for (int i = 0; i < width; ++i) sum += u1[i] * u2[i];
+  double sum = width > 0 ? u1[0] * u2[0] : 0.0;  // the first term, not 0 + it
+  for (int i = 1; i < width; ++i) sum += u1[i] * u2[i];
   y[0] = sum;
 }
 

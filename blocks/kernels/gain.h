@@ -14,8 +14,8 @@ BLOCKFLOW_KERNEL void GainOutput(bool matrix, int rows, int cols, const double* 
     return;
   }
   for (int r = 0; r < rows; ++r) {
-    double acc = 0.0;
-    for (int j = 0; j < cols; ++j) acc += k[r * cols + j] * u[j];
+    double acc = cols > 0 ? k[r * cols] * u[0] : 0.0;  // the first term, not 0 + it
+    for (int j = 1; j < cols; ++j) acc += k[r * cols + j] * u[j];
     y[r] = acc;
   }
 }

@@ -11,8 +11,10 @@ namespace blockflow::kernels {
 BLOCKFLOW_KERNEL void StateSpaceMultiply(const double* m, int rows, int cols, const double* v, double* out,
                                bool accumulate) {
   for (int r = 0; r < rows; ++r) {
+    // Not 0 + the first term, an addition a compiler may not drop.
     double acc = accumulate ? out[r] : 0.0;
-    for (int j = 0; j < cols; ++j) acc += m[r * cols + j] * v[j];
+    if (cols > 0) acc = accumulate ? acc + m[r * cols] * v[0] : m[r * cols] * v[0];
+    for (int j = 1; j < cols; ++j) acc += m[r * cols + j] * v[j];
     out[r] = acc;
   }
 }

@@ -12,8 +12,10 @@ BLOCKFLOW_KERNEL void TransferFunctionOutput(int order, int width, bool feedthro
                                    const double* u, const double* x, double* y) {
   for (int ch = 0; ch < width; ++ch) {
     const double* xc = x + ch * order;
-    double acc = feedthrough ? k[0] * u[ch] : 0.0;
-    for (int i = 1; i <= order; ++i) acc += k[i] * xc[order - i];
+    // The sum starts with its first term (not 0 + it, which costs an
+    // addition that a compiler may not drop: 0 + -0 is +0).
+    double acc = feedthrough ? k[0] * u[ch] : order > 0 ? k[1] * xc[order - 1] : 0.0;
+    for (int i = feedthrough ? 1 : 2; i <= order; ++i) acc += k[i] * xc[order - i];
     y[ch] = acc;
   }
 }

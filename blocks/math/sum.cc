@@ -42,17 +42,18 @@ std::unique_ptr<Block> Sum::Make(const BlockArgs& args) {
 }
 
 void Sum::CalcOutput(const BlockContext& c, int, double* y) const {
-  kernels::SumClear(width_, y);
-  for (size_t k = 0; k < signs_.size(); ++k) kernels::SumAccumulate(width_, signs_[k], c.input(static_cast<int>(k)), y);
+  if (signs_.empty()) return kernels::SumClear(width_, y);
+  kernels::SumStart(width_, signs_[0], c.input(0), y);
+  for (size_t k = 1; k < signs_.size(); ++k) kernels::SumAccumulate(width_, signs_[k], c.input(static_cast<int>(k)), y);
 }
 
 bool Sum::EmitOutput(BlockCode& code, int) const {
   code.UseKernel("blocks/kernels/sum.h");
   const std::string width = BlockCode::Int(width_);
-  code.Statement("blockflow::kernels::SumClear(" + width + ", " + code.output(0) + ")");
+  if (signs_.empty()) code.Statement("blockflow::kernels::SumClear(" + width + ", " + code.output(0) + ")");
   for (size_t k = 0; k < signs_.size(); ++k)
-    code.Statement("blockflow::kernels::SumAccumulate(" + width + ", " + BlockCode::Real(signs_[k]) + ", " +
-                   code.input(static_cast<int>(k)) + ", " + code.output(0) + ")");
+    code.Statement(std::string("blockflow::kernels::") + (k == 0 ? "SumStart(" : "SumAccumulate(") + width + ", " +
+                   BlockCode::Real(signs_[k]) + ", " + code.input(static_cast<int>(k)) + ", " + code.output(0) + ")");
   return true;
 }
 

@@ -1461,7 +1461,14 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   ThrowIfExpansionTooLarge(raw, options, census, stack, errors);
   Flat flat;
   Scope scope;
-  Elaborator(types, options, census, errors).Run(raw, "", {}, stack, flat, nullptr, &scope);
+  // The diagram parameters that --set gives values, traced to the block
+  // parameters computed from them.
+  Trace set_trace;
+  for (const std::string& set : options.sets)
+    if (const std::string path = set.substr(0, set.find('=')); !path.empty() && path.find('.') == std::string::npos)
+      set_trace.names.insert(path);
+  Elaborator(types, options, census, errors, set_trace.names.empty() ? nullptr : &set_trace)
+      .Run(raw, "", {}, stack, flat, nullptr, &scope, set_trace.names);
 
   LoadedDiagram out;
   DescribeDiagram(raw, flat, file, out);
@@ -1481,6 +1488,17 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   out.diagram = BuildDiagram(builder, /* complete = */ made.failed.empty() && errors.empty(), errors);
 
   if (out.diagram) {
+    // What --set gives a value stays a run-time value of a compiled run
+    // (docs/compiled.md#inlined-parameters): a block's own parameter
+    // ("ctrl.k") and one computed from a diagram parameter it sets ("Kp").
+    std::vector<std::pair<std::string, std::string>> named = set_trace.reached;
+    for (const std::string& set : options.sets)
+      if (const std::string path = set.substr(0, set.find('=')); path.find('.') != std::string::npos)
+        named.emplace_back(path.substr(0, path.find('.')), path.substr(path.find('.') + 1));
+    for (const auto& [id, param] : named) {
+      const int b = out.diagram->FindBlock(id);
+      if (b >= 0 && out.diagram->block(b).FindParameter(param) >= 0) out.options.tunable_parameters.emplace_back(id, param);
+    }
     std::map<std::string, PortRef> logged;
     out.log_signals = ResolveLog(log, flat, *out.diagram, errors, &logged);
     out.column_labels = ResolveLabels(log, logged, *out.diagram, errors);

@@ -51,6 +51,12 @@ void SetParameter(Context& context, const ParameterRef& ref, double value) {
   else context.SetParameter(ref.block, ref.param, std::span<const double>(&value, 1));
 }
 
+void DeclareTunable(const Diagram& diagram, const ParameterRef& ref, SimulationOptions& options) {
+  if (ref.block < 0 || ref.param < 0) return;
+  const Block& b = diagram.block(ref.block);
+  options.tunable_parameters.emplace_back(b.name(), b.parameter(ref.param).name);
+}
+
 std::uint32_t SeedForRun(std::uint64_t batch_seed, std::uint64_t index) {
   // SplitMix64 of a combination of both, folded to 32 bits.
   std::uint64_t z = batch_seed * 0x9E3779B97F4A7C15ull + index + 0x632BE59BD9B4E019ull;

@@ -53,6 +53,11 @@ const ValueRule& RuleOf(const Diagram& diagram, const ParameterRef& ref);
 // std::invalid_argument for a value its rule refuses.
 void SetParameter(Context& context, const ParameterRef& ref, double value);
 
+// Holds the parameter tunable in the runs of `options` (read at run time
+// by a compiled schedule, not inlined: SimulationOptions::tunable_parameters),
+// for a study that sets it in some of its runs only.
+void DeclareTunable(const Diagram& diagram, const ParameterRef& ref, SimulationOptions& options);
+
 // A run's seed from the batch seed and its index (SplitMix64), in [0, 2^32).
 std::uint32_t SeedForRun(std::uint64_t batch_seed, std::uint64_t index);
 

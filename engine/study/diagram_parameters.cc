@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "blockflow/engine/study/batch.h"
+
 namespace blockflow {
 
 namespace {
@@ -107,6 +109,10 @@ std::vector<std::vector<double>> DiagramParameters::Derive(const std::vector<dou
 void DiagramParameters::Apply(const std::vector<std::vector<double>>& derived, Context& context) const {
   for (size_t t = 0; t < targets_.size(); ++t)
     context.SetParameter(targets_[t].block, targets_[t].param, derived[t]);
+}
+
+void DiagramParameters::DeclareTunable(SimulationOptions& options) const {
+  for (const Target& t : targets_) blockflow::DeclareTunable(*built_, {t.name, t.block, t.param, -1}, options);
 }
 
 }  // namespace blockflow

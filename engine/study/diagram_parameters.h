@@ -55,6 +55,9 @@ class DiagramParameters {
   std::vector<std::vector<double>> Derive(const std::vector<double>& values) const;
   // Sets derived values into a run's context (thread-safe: reads only).
   void Apply(const std::vector<std::vector<double>>& derived, Context& context) const;
+  // Holds every block parameter that Apply sets tunable in `options`
+  // (DeclareTunable, engine/study/batch.h).
+  void DeclareTunable(SimulationOptions& options) const;
 
  private:
   struct Target {

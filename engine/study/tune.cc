@@ -280,6 +280,9 @@ std::vector<Evaluator> Prepare(const TuneSpec& spec, const BlockRegistry& regist
     BatchRunner::Options o;
     o.threads = threads;
     o.simulation = ev.loaded.options;
+    // The run with the diagram's own values sets none of them, the others all.
+    for (const ParameterRef& ref : ev.refs) DeclareTunable(*ev.loaded.diagram, ref, o.simulation);
+    ev.dparams->DeclareTunable(o.simulation);
     o.log = ev.measures->log();
     ev.runner = std::make_unique<BatchRunner>(*ev.loaded.diagram, o);
     out.push_back(std::move(ev));

@@ -170,7 +170,6 @@ class Diagram {
       SimulationOptions run_options = loaded->options;
       run_options.compiled = compiled;  // as --compiled (docs/compiled.md)
       Simulator sim(*loaded->diagram, run_options);
-      r.compiled = sim.compiled() != nullptr;
       // The file as `blockflow run --out` writes it, in its format
       // (engine/logs/log_formats.h), while the run goes.
       std::unique_ptr<LogSink> file;
@@ -195,6 +194,7 @@ class Diagram {
         r.failure = e.what();
       }
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      r.compiled = sim.compiled() != nullptr;  // got when the run started
       r.stats = sim.solver_stats();
       r.major_steps = sim.num_major_steps();
       r.notes = sim.solver_notes();

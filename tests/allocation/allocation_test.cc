@@ -53,9 +53,9 @@ long AllocationsPerSteps(const std::string& yaml, SolverConfig::Type type, int s
   d.options.compiled = g_compiled;
   MemorySink sink(200000);
   Simulator sim(*d.diagram, d.options);
-  if (g_compiled && d.diagram->num_continuous_states() > 0) EXPECT_NE(sim.compiled(), nullptr) << "not compiled";
   sim.SetLog(d.log_signals, &sink);
-  sim.Initialize();
+  sim.Initialize();  // compiles the diagram when compiled
+  if (g_compiled && d.diagram->num_continuous_states() > 0) EXPECT_NE(sim.compiled(), nullptr) << "not compiled";
   for (int i = 0; i < 20; ++i) sim.StepOnce();  // warm-up
   const long before = g_allocations.load();
   const long crossings_before = sim.solver_stats().zero_crossings;

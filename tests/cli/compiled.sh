@@ -84,12 +84,27 @@ objective:
 abc: {colony_size: 4, max_cycles: 2, seed: 1}
 TUNE
 "$cli" tune "$out/small.tune.yaml" --threads 2 --out-dir "$out/tune_i" --quiet > /dev/null || fail "tune"
-"$cli" tune "$out/small.tune.yaml" --threads 2 --compiled --out-dir "$out/tune_c" --quiet > /dev/null || fail "compiled tune"
+tune_cache=$BLOCKFLOW_CACHE_DIR/tune
+BLOCKFLOW_CACHE_DIR=$tune_cache "$cli" tune "$out/small.tune.yaml" --threads 2 --compiled --out-dir "$out/tune_c" \
+  --quiet > /dev/null || fail "compiled tune"
+[ "$(ls "$tune_cache"/*.so | wc -l)" = 1 ] || fail "the tune compiled more than one library: $(ls "$tune_cache")"
 for f in "$out"/tune_i/*; do
   case $f in *.png|*.svg) continue ;; esac
   # The overlay's comment names its own directory.
   sed "s|/tune_c/|/tune_i/|g" "$out/tune_c/$(basename "$f")" | cmp "$f" - || fail "compiled tune: $(basename "$f") differs"
 done
+
+# A --set value is read at run time, not inlined: two values, one library,
+# each run's log the interpreter's.
+set_cache=$BLOCKFLOW_CACHE_DIR/set
+for k in 30 60; do
+  BLOCKFLOW_CACHE_DIR=$set_cache "$cli" run "$d" "${ode4[@]}" --set observer.omega_o=$k --compiled --out "$out/set$k.csv" \
+    --quiet || fail "compiled run with observer.omega_o=$k"
+  "$cli" run "$d" "${ode4[@]}" --set observer.omega_o=$k --out "$out/set${k}_i.csv" --quiet || fail "run with observer.omega_o=$k"
+  cmp "$out/set${k}_i.csv" "$out/set$k.csv" || fail "compiled run with observer.omega_o=$k differs"
+done
+cmp -s "$out/set30.csv" "$out/set60.csv" && fail "observer.omega_o changed nothing"
+[ "$(ls "$set_cache"/*.so | wc -l)" = 1 ] || fail "two --set values compiled two libraries: $(ls "$set_cache")"
 
 # The shipped diagram tests pass compiled.
 "$cli" test --compiled "$src/diagrams/tests" > "$out/tests.txt" 2>&1 || { cat "$out/tests.txt"; fail "diagram tests compiled"; }

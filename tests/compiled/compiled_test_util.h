@@ -8,6 +8,7 @@
 #include <string>
 
 #include "blockflow/blocks/register.h"
+#include "blockflow/engine/compiled.h"
 #include "blockflow/engine/load/loader.h"
 #include "blockflow/engine/log_sink.h"
 #include "blockflow/engine/simulator.h"
@@ -21,38 +22,12 @@ struct CompiledComparison {
   std::string failure;  // the run's error, the same both ways ("" when it reached t_end)
 };
 
-// Runs `diagram` (a loaded diagram) interpreted and compiled and expects
-// equal times and values, bit for bit, and the same stop reason.
-inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const std::string& what) {
-  CompiledComparison out;
-  MemorySink interpreted, compiled;
-  std::string reason[2];
-  for (int mode = 0; mode < 2; ++mode) {
-    SimulationOptions options = d.options;
-    options.compiled = mode == 1;
-    Simulator sim(*d.diagram, options);
-    MemorySink& sink = mode == 1 ? compiled : interpreted;
-    sim.SetLog(d.log_signals, &sink);
-    try {
-      sim.Run();
-    } catch (const SimulationError& e) {
-      reason[mode] = e.what();
-    }
-    if (mode == 1 && d.diagram->num_continuous_states() > 0) {
-      EXPECT_NE(sim.compiled(), nullptr) << what << ": no compiled schedule";
-      if (sim.compiled()) {
-        out.compiled_calls = sim.compiled()->compiled_calls;
-        out.interpreted_calls = sim.compiled()->interpreted_calls;
-      }
-    }
-  }
-  EXPECT_EQ(reason[0], reason[1]) << what;
-  out.failure = reason[0];
-  out.rows = interpreted.num_rows();
+// Expects `compiled`'s log equal to `interpreted`'s, bit for bit.
+inline void ExpectSameLog(const MemorySink& interpreted, const MemorySink& compiled, const std::string& what) {
   EXPECT_EQ(interpreted.num_rows(), compiled.num_rows()) << what;
   EXPECT_EQ(interpreted.values().size(), compiled.values().size()) << what;
   if (interpreted.values().size() != compiled.values().size() || interpreted.num_rows() != compiled.num_rows())
-    return out;
+    return;
   EXPECT_EQ(0, std::memcmp(interpreted.times().data(), compiled.times().data(),
                            interpreted.num_rows() * sizeof(double)))
       << what << ": the times differ";
@@ -65,6 +40,43 @@ inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const st
       break;
     }
   }
+}
+
+// Runs `diagram` (a loaded diagram) interpreted, compiled (with the
+// parameters that nothing sets inlined) and with the library that reads
+// every parameter at run time (what `blockflow compile` writes), and
+// expects equal times and values, bit for bit, and the same stop reason.
+inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const std::string& what) {
+  CompiledComparison out;
+  MemorySink sinks[3];
+  std::string reason[3];
+  for (int mode = 0; mode < 3; ++mode) {
+    SimulationOptions options = d.options;
+    options.compiled = mode == 1;
+    Simulator sim(*d.diagram, options);
+    if (mode == 2) sim.UseCompiled(GetCompiledDiagram(*d.diagram));
+    sim.SetLog(d.log_signals, &sinks[mode]);
+    try {
+      sim.Run();
+    } catch (const SimulationError& e) {
+      reason[mode] = e.what();
+    }
+    if (mode > 0 && d.diagram->num_continuous_states() > 0) {
+      EXPECT_NE(sim.compiled(), nullptr) << what << ": no compiled schedule";
+      if (sim.compiled()) {
+        if (mode == 2) EXPECT_TRUE(sim.compiled()->inlined.ranges.empty()) << what;
+        out.compiled_calls = sim.compiled()->compiled_calls;
+        out.interpreted_calls = sim.compiled()->interpreted_calls;
+      }
+    }
+  }
+  for (int mode = 1; mode < 3; ++mode) {
+    const std::string how = what + (mode == 1 ? " (inlined)" : " (parameters at run time)");
+    EXPECT_EQ(reason[0], reason[mode]) << how;
+    ExpectSameLog(sinks[0], sinks[mode], how);
+  }
+  out.failure = reason[0];
+  out.rows = sinks[0].num_rows();
   return out;
 }
 
