@@ -164,6 +164,50 @@ std::string Locals(bool restrict) {
          "  (void)Y, (void)P, (void)K, (void)XD, (void)M, (void)A, (void)t, (void)x, (void)xdot;\n";
 }
 
+// ode4's steps with the schedule inlined (engine/compiled_abi.h): the
+// expressions of solvers/rk4_integrator.cc, in its order, so that the
+// numbers are the integrator's; a step whose new state is not all finite
+// (a derivative that was not, or an overflow) is not taken, and the
+// integrator takes it again through the simulator, which says what failed.
+// Small states live in arrays of the function, which the compiler may keep
+// in registers; large ones in `work`.
+std::string Ode4Loop(int n) {
+  const std::string N = std::to_string(std::max(n, 1));
+  const bool local = n <= 64;
+  std::string s = "\nBLOCKFLOW_EXPORT long blockflow_compiled_ode4(const BlockflowFrame* f, double t0, double h, "
+                  "long steps, double* x_, double* work) {\n";
+  s += "  constexpr int n = " + std::to_string(n) + ";\n";
+  s += "  double* const __restrict x = x_;\n";
+  if (local) {
+    s += "  (void)work;\n  double k1[" + N + "], k2[" + N + "], k3[" + N + "], k4[" + N + "], tmp[" + N + "], next[" + N +
+         "];\n";
+  } else {
+    s += "  double* const __restrict k1 = work;\n  double* const __restrict k2 = work + n;\n"
+         "  double* const __restrict k3 = work + 2 * n;\n  double* const __restrict k4 = work + 3 * n;\n"
+         "  double* const __restrict tmp = work + 4 * n;\n  double* const __restrict next = work + 5 * n;\n";
+  }
+  s += "  for (long k = 0; k < steps; ++k) {\n"
+       "    const double t = t0 + static_cast<double>(k) * h;\n"
+       "    schedule(f, t, x, k1);\n"
+       "    for (int i = 0; i < n; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];\n"
+       "    schedule(f, t + 0.5 * h, tmp, k2);\n"
+       "    for (int i = 0; i < n; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];\n"
+       "    schedule(f, t + 0.5 * h, tmp, k3);\n"
+       "    for (int i = 0; i < n; ++i) tmp[i] = x[i] + h * k3[i];\n"
+       "    schedule(f, t + h, tmp, k4);\n"
+       "    double probe = 0.0;  // 0 * v is NaN exactly when v is not finite\n"
+       "    for (int i = 0; i < n; ++i) {\n"
+       "      next[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);\n"
+       "      probe += 0.0 * next[i];\n"
+       "    }\n"
+       "    if (probe != probe) return k;\n"
+       "    for (int i = 0; i < n; ++i) x[i] = next[i];\n"
+       "  }\n"
+       "  return steps;\n"
+       "}\n";
+  return s;
+}
+
 // Calls per function: a compiler's optimiser takes time that grows faster
 // than a function's length, so a long schedule is cut into parts of this
 // many calls, each a function of its own (a call costs nanoseconds; ten
@@ -209,22 +253,25 @@ GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCa
   s += "\n#define BLOCKFLOW_EXPORT extern \"C\" __attribute__((visibility(\"default\")))\n\n";
   s += "BLOCKFLOW_EXPORT int blockflow_compiled_abi() { return BLOCKFLOW_COMPILED_ABI; }\n";
   const std::string signature = "(const BlockflowFrame* f, double t, const double* x_, double* xdot_)";
+  // The schedule, inlined where the solver's loop below calls it.
   if (parts.size() <= 1) {
-    // One part: the entry point is it, one call less per evaluation.
-    s += "\nBLOCKFLOW_EXPORT void blockflow_compiled_rhs" + signature + " {\n";
+    // One part: it is the schedule, one call less per evaluation.
+    s += "\n__attribute__((always_inline)) static inline void schedule" + signature + " {\n";
     if (!parts.empty()) s += Locals(!interprets[0]) + parts[0];
     s += "}\n";
-    return out;
+  } else {
+    for (size_t p = 0; p < parts.size(); ++p) {
+      s += "\n// Calls " + std::to_string(p * kCallsPerPart) + " to " +
+           std::to_string(std::min(rhs.size(), (p + 1) * kCallsPerPart) - 1) + " of the schedule.\n";
+      s += "__attribute__((noinline)) static void part_" + std::to_string(p) + signature + " {\n";
+      s += Locals(!interprets[p]) + parts[p] + "}\n";
+    }
+    s += "\nstatic inline void schedule" + signature + " {\n";
+    for (size_t p = 0; p < parts.size(); ++p) s += "  part_" + std::to_string(p) + "(f, t, x_, xdot_);\n";
+    s += "}\n";
   }
-  for (size_t p = 0; p < parts.size(); ++p) {
-    s += "\n// Calls " + std::to_string(p * kCallsPerPart) + " to " +
-         std::to_string(std::min(rhs.size(), (p + 1) * kCallsPerPart) - 1) + " of the schedule.\n";
-    s += "__attribute__((noinline)) static void part_" + std::to_string(p) + signature + " {\n";
-    s += Locals(!interprets[p]) + parts[p] + "}\n";
-  }
-  s += "\nBLOCKFLOW_EXPORT void blockflow_compiled_rhs" + signature + " {\n";
-  for (size_t p = 0; p < parts.size(); ++p) s += "  part_" + std::to_string(p) + "(f, t, x_, xdot_);\n";
-  s += "}\n";
+  s += "\nBLOCKFLOW_EXPORT void blockflow_compiled_rhs" + signature + " { schedule(f, t, x_, xdot_); }\n";
+  s += Ode4Loop(diagram.num_continuous_states());
   return out;
 }
 

@@ -129,8 +129,8 @@ double CompileInPlace(const std::string& text, const std::string& library, const
   return seconds;
 }
 
-// Loads `path` and checks its entry points. Throws CompileError.
-CompiledRhs Load(const std::string& path, const std::string& key) {
+// Loads `path` into `d` and checks its entry points. Throws CompileError.
+void Load(const std::string& path, const std::string& key, CompiledDiagram& d) {
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* e = ::dlerror();
@@ -143,15 +143,20 @@ CompiledRhs Load(const std::string& path, const std::string& key) {
   auto abi = reinterpret_cast<int (*)()>(::dlsym(handle, "blockflow_compiled_abi"));
   auto key_of = reinterpret_cast<const char* (*)()>(::dlsym(handle, "blockflow_compiled_key"));
   auto rhs = reinterpret_cast<CompiledRhs>(::dlsym(handle, "blockflow_compiled_rhs"));
+  auto ode4 = reinterpret_cast<CompiledOde4>(::dlsym(handle, "blockflow_compiled_ode4"));
   if (!abi || !key_of || !rhs) fail("is not a compiled diagram (it lacks blockflow_compiled_abi, _key or _rhs)");
   if (abi() != BLOCKFLOW_COMPILED_ABI)
     fail("was compiled for ABI version " + std::to_string(abi()) + ", not " +
          std::to_string(BLOCKFLOW_COMPILED_ABI));
+  if (!ode4) fail("is not a compiled diagram of ABI version " + std::to_string(BLOCKFLOW_COMPILED_ABI) +
+                  " (it lacks blockflow_compiled_ode4)");
   const char* k = key_of();
   if (!k || std::strlen(k) != key.size() || key != k)
     fail("was compiled from another diagram structure (key " + CommentText(k ? std::string(k).substr(0, 40) : "") +
          ", expected " + key + ")");
-  return rhs;  // never unloaded: simulators hold its function
+  // Never unloaded: simulators hold its functions.
+  d.rhs = rhs;
+  d.ode4 = ode4;
 }
 
 bool MakeDirectories(const std::string& dir) {
@@ -211,7 +216,7 @@ std::shared_ptr<const CompiledDiagram> FromCache(const KeyedCode& k, const Compi
   if (::access(library.c_str(), F_OK) == 0) {
     try {
       if (std::string why = Untrusted(library, "library"); !why.empty()) throw CompileError(why);
-      d->rhs = Load(library, key);
+      Load(library, key, *d);
       d->from_cache = true;
       return d;
     } catch (const CompileError& e) {
@@ -223,7 +228,7 @@ std::shared_ptr<const CompiledDiagram> FromCache(const KeyedCode& k, const Compi
     throw CompileError("the cache directory '" + settings.cache_dir + "' is not writable");
   d->compile_seconds = CompileInPlace(k.text, library, settings);
   WriteFileAtomically(settings.cache_dir + "/" + key + ".cc", k.text);
-  d->rhs = Load(library, key);
+  Load(library, key, *d);
   return d;
 }
 
@@ -291,7 +296,7 @@ std::shared_ptr<const CompiledDiagram> LoadCompiledDiagram(const Diagram& diagra
   auto d = Describe(k.code, k.key, path);
   // dlopen looks a name without a slash up on the library path.
   const std::string where = path.find('/') == std::string::npos ? "./" + path : path;
-  d->rhs = Load(where, k.key);
+  Load(where, k.key, *d);
   d->from_cache = true;
   return d;
 }

@@ -33,12 +33,14 @@
 namespace blockflow {
 
 using CompiledRhs = void (*)(const BlockflowFrame*, double, const double*, double*);
+using CompiledOde4 = long (*)(const BlockflowFrame*, double, double, long, double*, double*);
 
 // A loaded library; never unloaded (a simulator may still call into it).
 struct CompiledDiagram {
   std::string key;
   std::string path;
   CompiledRhs rhs = nullptr;
+  CompiledOde4 ode4 = nullptr;  // ode4's steps (OdeSystem::CompiledSteps)
   int compiled_calls = 0;
   int interpreted_calls = 0;
   InlinedValues inlined;       // what it holds as numbers: usable while a context Matches them

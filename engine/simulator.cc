@@ -94,8 +94,16 @@ void Simulator::PrepareCompiled() {
   compile_failed_ = compiled_ == nullptr;
 }
 
+long Simulator::CompiledSteps(const char* method, double t0, double h, long steps, double* x) {
+  if (!compiled_ || !compiled_->ode4 || std::strcmp(method, "ode4") != 0) return 0;
+  if (compiled_work_.size() < 6 * static_cast<size_t>(diagram_.num_continuous_states())) return 0;
+  current_block_ = -1;
+  return compiled_->ode4(&frame_, t0, h, steps, x, compiled_work_.data());
+}
+
 void Simulator::Interpret(void* simulator, int k, double t, const double* x, double* xdot) {
   auto& sim = *static_cast<Simulator*>(simulator);
+  sim.eval_time_ = t;  // inside a compiled solver loop, CalcRhs has not said
   const RhsCall& call = sim.rhs_all_[k];
   sim.current_block_ = sim.rhs_blocks_[call.view];
   sim.RunRhsCall(call, t, x, xdot);
@@ -187,6 +195,7 @@ void Simulator::Initialize() {
   Context& c = *context_;
   c.ResetState();
   PrepareCompiled();  // with the run's parameters and run constants
+  if (compiled_ && compiled_work_.empty()) compiled_work_.assign(6 * static_cast<size_t>(diagram_.num_continuous_states()), 0.0);
   t_major_ = 0.0;
   major_steps_ = 0;
   next_log_ = 0;

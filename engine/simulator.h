@@ -135,6 +135,7 @@ class Simulator final : private OdeSystem {
   int num_zero_crossings() const override { return static_cast<int>(located_.size()); }
   const int* zero_crossing_directions() const override { return located_directions_.data(); }
   void CalcZeroCrossings(double t, const double* x, double* g) override;
+  long CompiledSteps(const char* method, double t0, double h, long steps, double* x) override;
 
   // kCrossings: what a solver's zero-crossing evaluation needs only.
   enum class Pass { kInitial, kMajor, kEvent, kCrossings };
@@ -227,6 +228,7 @@ class Simulator final : private OdeSystem {
   std::unique_ptr<ContinuousSolver> solver_;
   std::shared_ptr<const CompiledDiagram> compiled_;
   bool compile_failed_ = false;  // options_.compiled, but it could not be had (warned)
+  std::vector<double> compiled_work_;  // the compiled ode4 loop's, 6 per state
   // At a run's start: compiled_ is one that holds the context's values.
   void PrepareCompiled();
   BlockflowFrame frame_{};

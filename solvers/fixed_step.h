@@ -25,12 +25,17 @@ struct FixedStepState {
   std::vector<double>& x;
   SolverStats& stats;
   StepCrossings& crossings;
+  // Asked to take the steps first (OdeSystem::CompiledSteps) when no
+  // crossing is looked for at step ends; nullptr: never.
+  OdeSystem* compiled = nullptr;
 };
 
 // ContinuousSolver::AdvanceTo for a fixed-step method: from s.t to t_stop
 // in CountFixedSteps' equal steps, each `step(t, h)` advancing s.x and
 // costing `evaluations` right-hand sides; stops at the end of a step where
-// s.crossings finds a zero crossing. Writes the state into x.
+// s.crossings finds a zero crossing. Writes the state into x. The steps
+// s.compiled takes (all of them, or up to one whose state would not be
+// finite) are the same steps, taken by compiled code.
 template <class Step>
 Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, double t_stop,
                           FixedStepState s, long evaluations, double* x, Step&& step) {
@@ -40,7 +45,13 @@ Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, 
   if (span > 0.0) {
     const long steps = CountFixedSteps(solver, s.t, t_stop, h_max, max_num_steps);
     const double h = span / static_cast<double>(steps);
-    for (long k = 0; k < steps; ++k) {
+    long k = 0;
+    if (s.compiled && !crossings.active()) {
+      k = s.compiled->CompiledSteps(solver, s.t, h, steps, s.x.data());
+      s.stats.rhs_evaluations += evaluations * k;
+      s.stats.steps += k;
+    }
+    for (; k < steps; ++k) {
       const double t = s.t + static_cast<double>(k) * h;
       step(t, h);
       s.stats.rhs_evaluations += evaluations;

@@ -23,6 +23,16 @@ class OdeSystem {
   virtual void CalcZeroCrossings(double t, const double* x, double* g) {
     (void)t, (void)x, (void)g;
   }
+
+  // A compiled form of fixed-step method `method`'s steps ("ode4"), when
+  // the system has one (docs/compiled.md): `steps` steps of h from t0,
+  // advancing x in place with the method's own arithmetic. Returns the
+  // steps taken: 0 when it has none, fewer when the next step's state
+  // would not be finite, a step the solver then takes itself.
+  virtual long CompiledSteps(const char* method, double t0, double h, long steps, double* x) {
+    (void)method, (void)t0, (void)h, (void)steps, (void)x;
+    return 0;
+  }
 };
 
 // Thrown by CalcRhs when the step may succeed if retried smaller (a value

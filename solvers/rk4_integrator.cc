@@ -24,7 +24,7 @@ void Rk4Integrator::Reset(double t0, const double* x0) {
 
 Advance Rk4Integrator::AdvanceTo(double t_stop, double* x) {
   const size_t n = x_.size();
-  return AdvanceFixedSteps("ode4", h_, max_num_steps_, t_stop, {t_, x_, stats_, crossings_}, 4, x,
+  return AdvanceFixedSteps("ode4", h_, max_num_steps_, t_stop, {t_, x_, stats_, crossings_, system_}, 4, x,
                            [&](double t, double h) {
     system_->CalcRhs(t, x_.data(), k1_.data());
     for (size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + 0.5 * h * k1_[i];
