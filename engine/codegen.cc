@@ -168,14 +168,17 @@ std::string Locals(bool restrict) {
 // expressions of solvers/rk4_integrator.cc, in its order, so that the
 // numbers are the integrator's; a step whose new state is not all finite
 // (a derivative that was not, or an overflow) is not taken, and the
-// integrator takes it again through the simulator, which says what failed.
+// integrator takes it again through the simulator, which says what failed;
+// after each step but the last, `after_step` (the integrator's crossing
+// check) may stop the loop there.
 // Small states live in arrays of the function, which the compiler may keep
 // in registers; large ones in `work`.
 std::string Ode4Loop(int n) {
   const std::string N = std::to_string(std::max(n, 1));
   const bool local = n <= 64;
   std::string s = "\nBLOCKFLOW_EXPORT long blockflow_compiled_ode4(const BlockflowFrame* f, double t0, double h, "
-                  "long steps, double* x_, double* work) {\n";
+                  "long steps, double* x_, double* work, bool (*after_step)(void*, double, const double*), "
+                  "void* context, int* stopped) {\n";
   s += "  constexpr int n = " + std::to_string(n) + ";\n";
   s += "  double* const __restrict x = x_;\n";
   if (local) {
@@ -202,6 +205,10 @@ std::string Ode4Loop(int n) {
        "    }\n"
        "    if (probe != probe) return k;\n"
        "    for (int i = 0; i < n; ++i) x[i] = next[i];\n"
+       "    if (after_step && k + 1 < steps && after_step(context, t + h, x)) {\n"
+       "      *stopped = 1;\n"
+       "      return k + 1;\n"
+       "    }\n"
        "  }\n"
        "  return steps;\n"
        "}\n";

@@ -33,7 +33,8 @@
 namespace blockflow {
 
 using CompiledRhs = void (*)(const BlockflowFrame*, double, const double*, double*);
-using CompiledOde4 = long (*)(const BlockflowFrame*, double, double, long, double*, double*);
+using CompiledOde4 = long (*)(const BlockflowFrame*, double, double, long, double*, double*,
+                              bool (*)(void*, double, const double*), void*, int*);
 
 // A loaded library; never unloaded (a simulator may still call into it).
 struct CompiledDiagram {

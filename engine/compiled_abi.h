@@ -7,7 +7,7 @@
 
 // Changes whenever the frame or an entry point's signature changes; a
 // library built for another version is refused.
-#define BLOCKFLOW_COMPILED_ABI 2
+#define BLOCKFLOW_COMPILED_ABI 3
 
 // One simulator's buffers, at the offsets the diagram fixed.
 struct BlockflowFrame {
@@ -31,9 +31,14 @@ struct BlockflowFrame {
 //               one right-hand-side evaluation: the schedule's outputs in
 //               order, and each block's derivatives.
 //   long        blockflow_compiled_ode4(const BlockflowFrame*, double t0, double h,
-//                                       long steps, double* x, double* work);
+//                                       long steps, double* x, double* work,
+//                                       bool (*after_step)(void*, double t, const double* x),
+//                                       void* context, int* stopped);
 //               `steps` classical Runge-Kutta steps of h from t0 (the
 //               expressions of ode4's integrator, in its order), x advanced
-//               in place, `work` 6 n doubles; returns the steps taken:
-//               fewer when the next step's new state is not all finite (that
-//               step is not taken, for the integrator to take and report).
+//               in place, `work` 6 n doubles; after each step but the last,
+//               when after_step is not null and says so, it stops there and
+//               sets *stopped. Returns the steps taken: fewer when it
+//               stopped, or when the next step's new state is not all finite
+//               (that step is not taken, for the integrator to take and
+//               report).

@@ -94,11 +94,15 @@ void Simulator::PrepareCompiled() {
   compile_failed_ = compiled_ == nullptr;
 }
 
-long Simulator::CompiledSteps(const char* method, double t0, double h, long steps, double* x) {
+long Simulator::CompiledSteps(const char* method, double t0, double h, long steps, double* x, StepHook after_step,
+                              void* context, bool* stopped) {
   if (!compiled_ || !compiled_->ode4 || std::strcmp(method, "ode4") != 0) return 0;
   if (compiled_work_.size() < 6 * static_cast<size_t>(diagram_.num_continuous_states())) return 0;
   current_block_ = -1;
-  return compiled_->ode4(&frame_, t0, h, steps, x, compiled_work_.data());
+  int stop = 0;
+  const long taken = compiled_->ode4(&frame_, t0, h, steps, x, compiled_work_.data(), after_step, context, &stop);
+  *stopped = stop != 0;
+  return taken;
 }
 
 void Simulator::Interpret(void* simulator, int k, double t, const double* x, double* xdot) {

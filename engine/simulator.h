@@ -135,7 +135,8 @@ class Simulator final : private OdeSystem {
   int num_zero_crossings() const override { return static_cast<int>(located_.size()); }
   const int* zero_crossing_directions() const override { return located_directions_.data(); }
   void CalcZeroCrossings(double t, const double* x, double* g) override;
-  long CompiledSteps(const char* method, double t0, double h, long steps, double* x) override;
+  long CompiledSteps(const char* method, double t0, double h, long steps, double* x, StepHook after_step,
+                     void* context, bool* stopped) override;
 
   // kCrossings: what a solver's zero-crossing evaluation needs only.
   enum class Pass { kInitial, kMajor, kEvent, kCrossings };

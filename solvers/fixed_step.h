@@ -25,17 +25,22 @@ struct FixedStepState {
   std::vector<double>& x;
   SolverStats& stats;
   StepCrossings& crossings;
-  // Asked to take the steps first (OdeSystem::CompiledSteps) when no
-  // crossing is looked for at step ends; nullptr: never.
+  // Asked to take the steps first (OdeSystem::CompiledSteps), checking
+  // the crossings between them; nullptr: never.
   OdeSystem* compiled = nullptr;
 };
+
+// OdeSystem::StepHook for a compiled form's steps: StepCrossings::Check.
+inline bool CheckStepCrossings(void* crossings, double t, const double* x) {
+  return static_cast<StepCrossings*>(crossings)->Check(t, x);
+}
 
 // ContinuousSolver::AdvanceTo for a fixed-step method: from s.t to t_stop
 // in CountFixedSteps' equal steps, each `step(t, h)` advancing s.x and
 // costing `evaluations` right-hand sides; stops at the end of a step where
 // s.crossings finds a zero crossing. Writes the state into x. The steps
-// s.compiled takes (all of them, or up to one whose state would not be
-// finite) are the same steps, taken by compiled code.
+// s.compiled takes (all of them, or up to a crossing, or up to one whose
+// state would not be finite) are the same steps, taken by compiled code.
 template <class Step>
 Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, double t_stop,
                           FixedStepState s, long evaluations, double* x, Step&& step) {
@@ -46,10 +51,19 @@ Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, 
     const long steps = CountFixedSteps(solver, s.t, t_stop, h_max, max_num_steps);
     const double h = span / static_cast<double>(steps);
     long k = 0;
-    if (s.compiled && !crossings.active()) {
-      k = s.compiled->CompiledSteps(solver, s.t, h, steps, s.x.data());
+    if (s.compiled) {
+      bool crossed = false;
+      k = s.compiled->CompiledSteps(solver, s.t, h, steps, s.x.data(),
+                                    crossings.active() ? &CheckStepCrossings : nullptr, &crossings, &crossed);
       s.stats.rhs_evaluations += evaluations * k;
       s.stats.steps += k;
+      if (crossed) {  // at the end of step k - 1, as below
+        const double t = s.t + static_cast<double>(k - 1) * h;
+        s.t = t + h;
+        ++s.stats.zero_crossings;
+        for (size_t i = 0; i < n; ++i) x[i] = s.x[i];
+        return {s.t, true};
+      }
     }
     for (; k < steps; ++k) {
       const double t = s.t + static_cast<double>(k) * h;

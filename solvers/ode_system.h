@@ -26,11 +26,16 @@ class OdeSystem {
 
   // A compiled form of fixed-step method `method`'s steps ("ode4"), when
   // the system has one (docs/compiled.md): `steps` steps of h from t0,
-  // advancing x in place with the method's own arithmetic. Returns the
-  // steps taken: 0 when it has none, fewer when the next step's state
-  // would not be finite, a step the solver then takes itself.
-  virtual long CompiledSteps(const char* method, double t0, double h, long steps, double* x) {
-    (void)method, (void)t0, (void)h, (void)steps, (void)x;
+  // advancing x in place with the method's own arithmetic. After each step
+  // but the last, `after_step(context, t, x)` (when not null) is asked
+  // whether to stop there; if it says so, *stopped is set. Returns the
+  // steps taken: 0 when the system has no compiled form, fewer when it
+  // stopped or when the next step's state would not be finite, a step the
+  // solver then takes itself.
+  using StepHook = bool (*)(void* context, double t, const double* x);
+  virtual long CompiledSteps(const char* method, double t0, double h, long steps, double* x, StepHook after_step,
+                             void* context, bool* stopped) {
+    (void)method, (void)t0, (void)h, (void)steps, (void)x, (void)after_step, (void)context, (void)stopped;
     return 0;
   }
 };

@@ -44,5 +44,44 @@ TEST(CompiledOde4, LongAndShortIntervalsMatch) {
   EXPECT_EQ(c.failure, "");
 }
 
+TEST(CompiledOde4, CrossingsStopTheStepsWhereTheIntegratorStops) {
+  // A relay with hysteresis drives an integrator, and a step source starts
+  // it: crossings are checked after every step, and the relay's stop the
+  // interval inside it, at a step end, with ode4's h not dividing the
+  // intervals. The same steps, evaluations and crossings both ways, and
+  // the same log.
+  const char* yaml = R"(
+file_format: 1
+name: relay
+t_end: 3
+log_dt: 0.1
+solver: {type: ode4, h: 0.0013}
+blocks:
+  go: {type: step, time: 0.05, initial: 0, final: 1}
+  r: {type: relay, on_point: 0.3, off_point: -0.3, on_value: -1, off_value: 1}
+  p: {type: product, ops: "**"}
+  x: {type: integrator}
+connections: [x.y -> r.u, r.y -> p.u0, go.y -> p.u1, p.y -> x.u]
+log: [x.y, r.y]
+)";
+  LoadedDiagram d = LoadDiagramFromString(yaml, "relay.yaml", BuiltinBlockRegistry());
+  SolverStats stats[2];
+  for (int mode = 0; mode < 2; ++mode) {
+    SimulationOptions options = d.options;
+    options.compiled = mode == 1;
+    Simulator sim(*d.diagram, options);
+    MemorySink sink;
+    sim.SetLog(d.log_signals, &sink);
+    sim.Run();
+    stats[mode] = sim.solver_stats();
+    if (mode == 1) EXPECT_NE(sim.compiled(), nullptr);
+  }
+  EXPECT_EQ(stats[0].steps, stats[1].steps);
+  EXPECT_EQ(stats[0].rhs_evaluations, stats[1].rhs_evaluations);
+  EXPECT_EQ(stats[0].zero_crossings, stats[1].zero_crossings);
+  EXPECT_GE(stats[0].zero_crossings, 5);  // the step, and the relay's four switches
+  ExpectCompiledMatches(d, "relay");
+}
+
 }  // namespace
 }  // namespace blockflow::testing
