@@ -176,9 +176,12 @@ std::string Locals(bool restrict) {
 std::string Ode4Loop(int n) {
   const std::string N = std::to_string(std::max(n, 1));
   const bool local = n <= 64;
-  std::string s = "\nBLOCKFLOW_EXPORT long blockflow_compiled_ode4(const BlockflowFrame* f, double t0, double h, "
-                  "long steps, double* x_, double* work, bool (*after_step)(void*, double, const double*), "
-                  "void* context, int* stopped) {\n";
+  // Twice: without a check between steps the compiler may keep the state
+  // in registers from one step to the next, which a call between them
+  // (that may read it) forbids.
+  std::string s = "\ntemplate <bool kCheck>\n"
+                  "static inline long Ode4Steps(const BlockflowFrame* f, double t0, double h, long steps, double* x_, "
+                  "double* work, bool (*after_step)(void*, double, const double*), void* context, int* stopped) {\n";
   s += "  constexpr int n = " + std::to_string(n) + ";\n";
   s += "  double* const __restrict x = x_;\n";
   if (local) {
@@ -205,12 +208,17 @@ std::string Ode4Loop(int n) {
        "    }\n"
        "    if (probe != probe) return k;\n"
        "    for (int i = 0; i < n; ++i) x[i] = next[i];\n"
-       "    if (after_step && k + 1 < steps && after_step(context, t + h, x)) {\n"
+       "    if (kCheck && k + 1 < steps && after_step(context, t + h, x)) {\n"
        "      *stopped = 1;\n"
        "      return k + 1;\n"
        "    }\n"
        "  }\n"
        "  return steps;\n"
+       "}\n";
+  s += "\nBLOCKFLOW_EXPORT long blockflow_compiled_ode4(const BlockflowFrame* f, double t0, double h, long steps, "
+       "double* x, double* work, bool (*after_step)(void*, double, const double*), void* context, int* stopped) {\n"
+       "  return after_step ? Ode4Steps<true>(f, t0, h, steps, x, work, after_step, context, stopped)\n"
+       "                    : Ode4Steps<false>(f, t0, h, steps, x, work, after_step, context, stopped);\n"
        "}\n";
   return s;
 }
