@@ -12,8 +12,18 @@ namespace {
 std::string At(const char* base, int offset) { return "(" + std::string(base) + " + " + std::to_string(offset) + ")"; }
 }  // namespace
 
-std::string BlockCode::input(int port) const { return At("Y", diagram_.InputSourceOffset(block_, port)); }
-std::string BlockCode::output(int port) const { return At("Y", diagram_.OutputOffset({block_, port})); }
+std::string BlockCode::input(int port) const {
+  const int offset = diagram_.InputSourceOffset(block_, port);
+  if (inlined_)
+    if (std::string name = inlined_->Local(offset); !name.empty()) return name;
+  return At("Y", offset);
+}
+std::string BlockCode::output(int port) const {
+  const int offset = diagram_.OutputOffset({block_, port});
+  if (inlined_)
+    if (std::string name = inlined_->Local(offset); !name.empty()) return name;
+  return At("Y", offset);
+}
 std::string BlockCode::parameter(int index) const {
   if (inlined_)
     if (std::string name = inlined_->Parameter(block_, index); !name.empty()) return name;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <set>
 
 #include "blockflow/engine/block_code.h"
@@ -229,11 +230,54 @@ std::string Ode4Loop(int n) {
 // thousand calls in one function cost a minute of compiling).
 constexpr size_t kCallsPerPart = 128;
 
+// The outputs that live in local arrays of their part's function
+// (InlineTable::KeepLocal), per part: written by a compiled call that
+// never calls the interpreter, of a block in no conditional subsystem, and
+// read (as an input of the reader's block, whatever the call) only by such
+// calls after it in the same part. Nothing else reads them from the frame
+// before it is written again: a major step computes every output itself,
+// and so does a zero-crossing evaluation for the outputs it reads. A dry
+// run of every call's Emit says which calls are compiled.
+// Each part's (offset, width).
+std::vector<std::vector<std::pair<int, int>>> KeepLocal(const Diagram& diagram, const std::vector<ScheduledCall>& rhs,
+                                                        InlineTable& inlined) {
+  const size_t n = rhs.size();
+  std::vector<char> clean(n, 0);  // compiled, and never calls the interpreter
+  {
+    InlineTable dry(diagram, nullptr);
+    for (size_t i = 0; i < n; ++i) {
+      const Block& block = diagram.block(rhs[i].block);
+      BlockCode code(diagram, rhs[i].block, static_cast<int>(i), &dry);
+      const bool compiled = rhs[i].port >= 0 ? block.EmitOutput(code, rhs[i].port) : block.EmitDerivatives(code);
+      clean[i] = compiled && !code.interprets();
+    }
+  }
+  std::map<int, size_t> writer;  // output offset -> the call that writes it
+  for (size_t i = 0; i < n; ++i)
+    if (rhs[i].port >= 0 && clean[i] && diagram.layout(rhs[i].block).group < 0)
+      writer[diagram.OutputOffset({rhs[i].block, rhs[i].port})] = i;
+  for (size_t j = 0; j < n; ++j) {
+    const int b = rhs[j].block;
+    for (int in = 0; in < diagram.block(b).num_inputs(); ++in) {
+      auto w = writer.find(diagram.InputSourceOffset(b, in));
+      if (w == writer.end()) continue;
+      if (!clean[j] || j <= w->second || j / kCallsPerPart != w->second / kCallsPerPart) writer.erase(w);
+    }
+  }
+  std::vector<std::vector<std::pair<int, int>>> locals((n + kCallsPerPart - 1) / kCallsPerPart);
+  for (const auto& [offset, i] : writer) {
+    inlined.KeepLocal(offset);
+    locals[i / kCallsPerPart].emplace_back(offset, diagram.block(rhs[i].block).output(rhs[i].port).width);
+  }
+  return locals;
+}
+
 }  // namespace
 
 GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCall>& rhs, const Context* values) {
   GeneratedCode out;
   InlineTable inlined(diagram, values);
+  const std::vector<std::vector<std::pair<int, int>>> locals = KeepLocal(diagram, rhs, inlined);
   std::vector<std::string> parts;
   std::vector<bool> interprets;  // per part: it calls back into the interpreter
   std::vector<std::pair<std::string, std::string>> sources;
@@ -241,6 +285,8 @@ GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCa
     if (i % kCallsPerPart == 0) {
       parts.emplace_back();
       interprets.push_back(false);
+      for (const auto& [offset, width] : locals[i / kCallsPerPart])
+        parts.back() += "  double L" + std::to_string(offset) + "[" + std::to_string(width) + "];\n";
     }
     if (WriteCall(diagram, rhs[i], static_cast<int>(i), inlined, parts.back(), sources, out)) interprets.back() = true;
   }

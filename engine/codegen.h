@@ -73,7 +73,9 @@ GeneratedCode GenerateCode(const Diagram& diagram, const std::vector<ScheduledCa
 
 // What GenerateCode inlines, for the BlockCode of each call: the accessors'
 // expression for a parameter or for run constants is the name of a static
-// array of the file when their values are inlined.
+// array of the file when their values are inlined, and an output's is a
+// local array of its part's function when only compiled calls of that
+// part read it (KeepLocal).
 class InlineTable {
  public:
   InlineTable(const Diagram& diagram, const Context* values) : diagram_(diagram), values_(values) {}
@@ -81,6 +83,12 @@ class InlineTable {
   // empty when they are read from the frame.
   std::string Parameter(int block, int param);
   std::string RunConstants(int block);
+  // The output at `offset` of the output buffer lives in "L<offset>", a
+  // local array of the part's function, and is not written to the frame.
+  void KeepLocal(int offset) { local_.insert(offset); }
+  std::string Local(int offset) const {
+    return local_.count(offset) ? "L" + std::to_string(offset) : std::string();
+  }
   // The arrays' definitions, for the top of the file.
   const std::string& definitions() const { return definitions_; }
   const InlinedValues& inlined() const { return inlined_; }
@@ -95,6 +103,7 @@ class InlineTable {
   InlinedValues inlined_;
   std::vector<char> parameter_seen_;         // by the block's param_begin + param: counted
   std::set<std::pair<bool, int>> defined_;  // the arrays written: (run constants, offset)
+  std::set<int> local_;                     // KeepLocal's offsets
 };
 
 // `text` made safe to stand in a // comment of generated code: printable

@@ -268,14 +268,15 @@ bool AllFinite(const double* v, int n) {
 }
 }  // namespace
 
-void Simulator::CheckFinite(double t) {
+void Simulator::CheckFinite(double t, bool outputs) {
   const Context& c = *context_;
   // Every output and state finite (the usual case) in one pass; else find
   // the first one of the sorted outputs, then of the states, that is not.
-  if (AllFinite(c.output_buffer(), diagram_.output_buffer_size()) &&
+  if ((!outputs || AllFinite(c.output_buffer(), diagram_.output_buffer_size())) &&
       AllFinite(c.continuous_state().data(), diagram_.num_continuous_states()))
     return;
   for (const PortRef& p : diagram_.sorted_outputs()) {
+    if (!outputs) break;
     const double* y = c.output(p);
     const OutputPortDecl& out = diagram_.block(p.block).output(p.port);
     for (int i = 0; i < out.width; ++i) {
@@ -450,7 +451,11 @@ bool Simulator::StepOnce() {
         solver_started_ = true;
       }
       Integrate(t_next, x);
-      CheckFinite(t_next);
+      // The states; the outputs in the buffer are the solver's last
+      // evaluation's, at some stage's state (a compiled schedule keeps some
+      // in registers): the next major step computes them at t_next and
+      // checks them.
+      CheckFinite(t_next, /* outputs = */ false);
     }
     t_major_ = t_next;
   } catch (const SimulationError&) {

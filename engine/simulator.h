@@ -154,7 +154,9 @@ class Simulator final : private OdeSystem {
   // changed from `before` to `after`; true when one did.
   bool Compare(const double* before, const double* after, bool located_too);
   Advance Integrate(double t_next, double* x);
-  void CheckFinite(double t);
+  // Fails the run at t when an output (with `outputs`) or a continuous
+  // state is not finite.
+  void CheckFinite(double t, bool outputs = true);
   double NextMajorTime() const;
   // Compares the held (discrete, inherited) outputs with their values at the
   // last restart; true when one changed.
