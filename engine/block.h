@@ -218,6 +218,14 @@ class Block {
 
   // The functions' values into g (num_zero_crossings()).
   virtual void CalcZeroCrossings(const BlockContext& c, double* g) const;
+  // True when no function of the block can cross zero again in this run,
+  // whatever follows c's time (a step source whose times have passed): a
+  // fixed-step solver's compiled steps then need not evaluate them between
+  // steps (docs/compiled.md). False unless a block knows better.
+  virtual bool ZeroCrossingsSpent(const BlockContext& c) const {
+    (void)c;
+    return false;
+  }
   // Sets the modes (and may change the block's continuous state x, a reset).
   // `crossed` has one entry per function: +1 it rose through zero, -1 it
   // fell, 0 it did not cross; it is nullptr once at t = 0, after the first

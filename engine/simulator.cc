@@ -100,6 +100,8 @@ long Simulator::CompiledSteps(const char* method, double t0, double h, long step
   if (compiled_work_.size() < 6 * static_cast<size_t>(diagram_.num_continuous_states())) return 0;
   current_block_ = -1;
   int stop = 0;
+  // A spent function cannot cross: its check between steps would find nothing.
+  if (crossings_spent_) after_step = nullptr;
   const long taken = compiled_->ode4(&frame_, t0, h, steps, x, compiled_work_.data(), after_step, context, &stop);
   *stopped = stop != 0;
   return taken;
@@ -449,6 +451,11 @@ bool Simulator::StepOnce() {
           options_.solver.restart == SolverConfig::Restart::kAlways) {
         solver_->Reset(t, x);
         solver_started_ = true;
+      }
+      if (compiled_) {
+        crossings_spent_ = true;
+        for (const ZcBlock& z : zc_blocks_)
+          if (z.located && !diagram_.block(z.block).ZeroCrossingsSpent(c.ViewOf(z.block, t, x))) crossings_spent_ = false;
       }
       Integrate(t_next, x);
       // The states; the outputs in the buffer are the solver's last

@@ -232,6 +232,10 @@ class Simulator final : private OdeSystem {
   std::shared_ptr<const CompiledDiagram> compiled_;
   bool compile_failed_ = false;  // options_.compiled, but it could not be had (warned)
   std::vector<double> compiled_work_;  // the compiled ode4 loop's, 6 per state
+  // Every located crossing function's block says it is spent
+  // (Block::ZeroCrossingsSpent), as of the interval's start: the compiled
+  // steps check none between steps.
+  bool crossings_spent_ = false;
   // At a run's start: compiled_ is one that holds the context's values.
   void PrepareCompiled();
   BlockflowFrame frame_{};

@@ -86,6 +86,14 @@ void Step::CalcZeroCrossings(const BlockContext& c, double* g) const {
   for (int i = 0; i < width_; ++i) g[i] = SameHit(t, time[i]) ? 0.0 : t - time[i];
 }
 
+bool Step::ZeroCrossingsSpent(const BlockContext& c) const {
+  const double t = c.time();
+  const double* time = c.parameter(time_);
+  for (int i = 0; i < width_; ++i)
+    if (!(t > time[i]) || SameHit(t, time[i])) return false;
+  return true;
+}
+
 void Step::UpdateModes(const BlockContext& c, const int* crossed, double* mode, double*) const {
   const double t = c.time();
   const double* time = c.parameter(time_);

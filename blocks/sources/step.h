@@ -32,6 +32,8 @@ class Step final : public Block {
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
+  // Every step time is behind c's time: g = t - time stays positive.
+  bool ZeroCrossingsSpent(const BlockContext& c) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 
  private:

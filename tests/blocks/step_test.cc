@@ -26,6 +26,19 @@ TEST(StepTest, StepAtTimeZeroHasItsFinalValueAtTimeZero) {
   EXPECT_EQ(h.Output("y")[0], 3.0);
 }
 
+TEST(StepTest, ItsCrossingsAreSpentOnceEveryStepTimeIsBehind) {
+  BlockHarness h(MakeStep({0.5, 1.0}, {0.0, 0.0}, {1.0, 1.0}));
+  const auto spent = [&](double t) {
+    h.SetTime(t);
+    return h.block().ZeroCrossingsSpent(h.context().ViewOf(0));
+  };
+  EXPECT_FALSE(spent(0.0));
+  EXPECT_FALSE(spent(0.7));          // the second step is ahead
+  EXPECT_FALSE(spent(1.0));          // at it
+  EXPECT_FALSE(spent(1.0 + 1e-14));  // the same hit
+  EXPECT_TRUE(spent(1.001));
+}
+
 TEST(StepTest, StepAtTimeZeroIsLoggedWithItsFinalValueInTheFirstRow) {
   auto log = Simulate(R"(
 file_format: 1

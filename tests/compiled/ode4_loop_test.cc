@@ -83,5 +83,38 @@ log: [x.y, r.y]
   ExpectCompiledMatches(d, "relay");
 }
 
+TEST(CompiledOde4, AfterAStepFiresItsCrossingIsNotCheckedAndNothingChanges) {
+  // The step's crossing is checked at every step end until it fires, then
+  // no more in the compiled steps (Block::ZeroCrossingsSpent): the same
+  // steps, crossings and log both ways.
+  const char* yaml = R"(
+file_format: 1
+name: spent
+t_end: 1
+log_dt: 0.05
+solver: {type: ode4, h: 0.0007}
+blocks:
+  go: {type: step, width: 2, time: [0.1, 0.33], initial: 0, final: [1, -2]}
+  a: {type: transfer_function, width: 2, num: [1], den: [0.1, 1]}
+connections: [go.y -> a.u]
+log: [a.y]
+)";
+  LoadedDiagram d = LoadDiagramFromString(yaml, "spent.yaml", BuiltinBlockRegistry());
+  SolverStats stats[2];
+  for (int mode = 0; mode < 2; ++mode) {
+    SimulationOptions options = d.options;
+    options.compiled = mode == 1;
+    Simulator sim(*d.diagram, options);
+    MemorySink sink;
+    sim.SetLog(d.log_signals, &sink);
+    sim.Run();
+    stats[mode] = sim.solver_stats();
+  }
+  EXPECT_EQ(stats[0].steps, stats[1].steps);
+  EXPECT_EQ(stats[0].zero_crossings, stats[1].zero_crossings);
+  EXPECT_EQ(stats[0].zero_crossings, 2);
+  ExpectCompiledMatches(d, "spent");
+}
+
 }  // namespace
 }  // namespace blockflow::testing
