@@ -80,6 +80,32 @@ inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const st
   return out;
 }
 
+// A diagram of `n` lags tf_0 ... tf_{n-1} in a chain after a sine,
+// tf_i = 1 / (tau_step (i + 1) s + 1); `header` holds the file's settings
+// (name, t_end, solver, log_dt) and `log` its log list.
+inline std::string LagChainYaml(const std::string& header, int n, double tau_step, const std::string& log) {
+  std::string yaml = "file_format: 1\n" + header + "blocks:\n  src: {type: sine, frequency: 2}\n";
+  std::string wires = "connections:\n  - src.y -> tf_0.u\n";
+  for (int i = 0; i < n; ++i) {
+    yaml += "  tf_" + std::to_string(i) + ": {type: transfer_function, num: [1], den: [" +
+            std::to_string(tau_step * (i + 1)) + ", 1]}\n";
+    if (i > 0) wires += "  - tf_" + std::to_string(i - 1) + ".y -> tf_" + std::to_string(i) + ".u\n";
+  }
+  return yaml + wires + "log: " + log + "\n";
+}
+
+// The solver's statistics of a run of `d`, compiled or not.
+inline SolverStats RunStats(const LoadedDiagram& d, bool compiled) {
+  SimulationOptions options = d.options;
+  options.compiled = compiled;
+  Simulator sim(*d.diagram, options);
+  MemorySink sink;
+  sim.SetLog(d.log_signals, &sink);
+  sim.Run();
+  if (compiled) EXPECT_NE(sim.compiled(), nullptr);
+  return sim.solver_stats();
+}
+
 inline CompiledComparison ExpectCompiledMatchesYaml(const std::string& yaml, const std::string& what) {
   LoadedDiagram d = LoadDiagramFromString(yaml, what, BuiltinBlockRegistry());
   return ExpectCompiledMatches(d, what);

@@ -43,16 +43,8 @@ log: [a.y, b.y]
 TEST(CompiledLocals, OutputsAcrossPartsAreWrittenToTheFrame) {
   // 300 lags: the schedule is cut into parts of 128 calls, and an output
   // whose reader is in the next part goes through the frame.
-  std::string yaml =
-      "file_format: 1\nname: parts\nt_end: 0.5\nsolver: {type: ode4, h: 1e-3}\nlog_dt: 0.01\n"
-      "blocks:\n  src: {type: sine, frequency: 3}\n";
-  std::string wires = "connections:\n  - src.y -> tf_0.u\n";
-  for (int i = 0; i < 300; ++i) {
-    yaml += "  tf_" + std::to_string(i) + ": {type: transfer_function, num: [1], den: [" +
-            std::to_string(0.001 * (i + 1)) + ", 1]}\n";
-    if (i > 0) wires += "  - tf_" + std::to_string(i - 1) + ".y -> tf_" + std::to_string(i) + ".u\n";
-  }
-  yaml += wires + "log: [tf_299.y, tf_63.y, tf_64.y, tf_127.y]\n";
+  const std::string yaml = LagChainYaml("name: parts\nt_end: 0.5\nsolver: {type: ode4, h: 1e-3}\nlog_dt: 0.01\n",
+                                        300, 0.001, "[tf_299.y, tf_63.y, tf_64.y, tf_127.y]");
   LoadedDiagram d = LoadDiagramFromString(yaml, "parts.yaml", BuiltinBlockRegistry());
   const std::string source = GenerateCode(*d.diagram, RhsSchedule(*d.diagram)).source;
   EXPECT_NE(source.find("part_2("), std::string::npos);

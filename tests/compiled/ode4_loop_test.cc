@@ -30,16 +30,8 @@ log: [x.y]
 TEST(CompiledOde4, LongAndShortIntervalsMatch) {
   // Steps of an interval that h does not divide, intervals of one step,
   // and more states than fit the loop's own arrays (65).
-  std::string yaml =
-      "file_format: 1\nname: many\nt_end: 1\nsolver: {type: ode4, h: 0.0007}\nlog_dt: 0.0003\n"
-      "blocks:\n  src: {type: sine, frequency: 2}\n";
-  std::string wires = "connections:\n  - src.y -> tf_0.u\n";
-  for (int i = 0; i < 65; ++i) {
-    yaml += "  tf_" + std::to_string(i) + ": {type: transfer_function, num: [1], den: [" +
-            std::to_string(0.01 * (i + 1)) + ", 1]}\n";
-    if (i > 0) wires += "  - tf_" + std::to_string(i - 1) + ".y -> tf_" + std::to_string(i) + ".u\n";
-  }
-  yaml += wires + "log: [tf_64.y, tf_3.y]\n";
+  const std::string yaml = LagChainYaml("name: many\nt_end: 1\nsolver: {type: ode4, h: 0.0007}\nlog_dt: 0.0003\n",
+                                        65, 0.01, "[tf_64.y, tf_3.y]");
   const CompiledComparison c = ExpectCompiledMatchesYaml(yaml, "many");
   EXPECT_EQ(c.failure, "");
 }
@@ -65,17 +57,7 @@ connections: [x.y -> r.u, r.y -> p.u0, go.y -> p.u1, p.y -> x.u]
 log: [x.y, r.y]
 )";
   LoadedDiagram d = LoadDiagramFromString(yaml, "relay.yaml", BuiltinBlockRegistry());
-  SolverStats stats[2];
-  for (int mode = 0; mode < 2; ++mode) {
-    SimulationOptions options = d.options;
-    options.compiled = mode == 1;
-    Simulator sim(*d.diagram, options);
-    MemorySink sink;
-    sim.SetLog(d.log_signals, &sink);
-    sim.Run();
-    stats[mode] = sim.solver_stats();
-    if (mode == 1) EXPECT_NE(sim.compiled(), nullptr);
-  }
+  const SolverStats stats[2] = {RunStats(d, false), RunStats(d, true)};
   EXPECT_EQ(stats[0].steps, stats[1].steps);
   EXPECT_EQ(stats[0].rhs_evaluations, stats[1].rhs_evaluations);
   EXPECT_EQ(stats[0].zero_crossings, stats[1].zero_crossings);
@@ -100,16 +82,7 @@ connections: [go.y -> a.u]
 log: [a.y]
 )";
   LoadedDiagram d = LoadDiagramFromString(yaml, "spent.yaml", BuiltinBlockRegistry());
-  SolverStats stats[2];
-  for (int mode = 0; mode < 2; ++mode) {
-    SimulationOptions options = d.options;
-    options.compiled = mode == 1;
-    Simulator sim(*d.diagram, options);
-    MemorySink sink;
-    sim.SetLog(d.log_signals, &sink);
-    sim.Run();
-    stats[mode] = sim.solver_stats();
-  }
+  const SolverStats stats[2] = {RunStats(d, false), RunStats(d, true)};
   EXPECT_EQ(stats[0].steps, stats[1].steps);
   EXPECT_EQ(stats[0].zero_crossings, stats[1].zero_crossings);
   EXPECT_EQ(stats[0].zero_crossings, 2);
