@@ -170,6 +170,15 @@ class Block {
   // Continuous blocks: xdot (num_continuous_states()).
   virtual void CalcDerivatives(const BlockContext& c, double* xdot) const;
 
+  // One solver evaluation's calls of the block that come one after another
+  // in its schedule, in one call: outputs ports[0..n) into ys[0..n), then,
+  // when xdot is not null, the derivatives. A block that returns true from
+  // fuses_rhs_calls() gets them so (saving the interpreter a call per
+  // output) and overrides this to compute them as CalcOutput and
+  // CalcDerivatives would, in that order; by default it calls them.
+  virtual bool fuses_rhs_calls() const { return false; }
+  virtual void CalcRhsCalls(const BlockContext& c, const int* ports, double* const* ys, int n, double* xdot) const;
+
   // Discrete blocks at a hit: the next discrete state into xd_next
   // (num_discrete_states()); the current one is c.discrete_state(). A block
   // with abstract state may advance it here.

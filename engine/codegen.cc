@@ -28,9 +28,19 @@ std::vector<ScheduledCall> RhsSchedule(const Diagram& diagram) {
   }
   std::vector<ScheduledCall> calls;
   for (int b : after[0]) calls.push_back({b, -1});
+  // Derivatives wait until the end of a block's run of outputs, so that
+  // its calls stay together (the interpreter fuses them: Block::
+  // fuses_rhs_calls); a derivative writes only its own xdot, so when it
+  // comes after what it reads does not change a number.
+  std::vector<int> pending;
   for (size_t i = 0; i < rhs.size(); ++i) {
     calls.push_back({rhs[i].block, rhs[i].port});
-    for (int b : after[i + 1]) calls.push_back({b, -1});
+    pending.insert(pending.end(), after[i + 1].begin(), after[i + 1].end());
+    if (i + 1 < rhs.size() && rhs[i + 1].block == rhs[i].block) continue;
+    // The block's own derivatives first, right after its outputs.
+    std::stable_partition(pending.begin(), pending.end(), [&](int b) { return b == rhs[i].block; });
+    for (int b : pending) calls.push_back({b, -1});
+    pending.clear();
   }
   return calls;
 }

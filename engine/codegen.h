@@ -29,10 +29,11 @@ struct ScheduledCall {
 };
 
 // What one solver evaluation computes, in order: Diagram::rhs_outputs(),
-// each continuous-state block's derivatives right after the last of those
-// outputs that it reads or owns (so that one pass computes a block's
-// outputs and derivatives together). The simulator and the generator both
-// follow it.
+// each continuous-state block's derivatives after the last of those
+// outputs that it reads or owns, at the end of that output's block's run
+// of outputs (the block's own first), so that a block's outputs and
+// derivatives come together, for one call of the interpreter. The
+// simulator and the generator both follow it.
 std::vector<ScheduledCall> RhsSchedule(const Diagram& diagram);
 
 class Context;

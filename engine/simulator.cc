@@ -150,15 +150,45 @@ void Simulator::BuildCalls() {
     double* y = k.port >= 0 ? c.mutable_output({b, k.port}) : nullptr;
     rhs_all_.push_back({&diagram_.block(b), k.port, view_of[b], y});
   }
+  // Runs of calls of one block that fuses them (its outputs, its
+  // derivatives), one call each.
+  fused_at_.assign(rhs_all_.size(), -1);
+  for (size_t i = 0; i < rhs_all_.size();) {
+    size_t j = i + 1;
+    while (j < rhs_all_.size() && rhs_all_[j].view == rhs_all_[i].view) ++j;
+    if (j - i >= 2 && rhs_all_[i].block->fuses_rhs_calls()) {
+      FusedCalls f;
+      for (size_t k = i; k < j; ++k) {
+        if (rhs_all_[k].port >= 0) {
+          f.ports.push_back(rhs_all_[k].port);
+          f.ys.push_back(rhs_all_[k].y);
+        } else {
+          f.derivatives = true;
+        }
+      }
+      f.count = j - i;
+      fused_at_[i] = static_cast<int>(fused_.size());
+      fused_.push_back(std::move(f));
+    }
+    i = j;
+  }
   rhs_calls_.reserve(rhs_all_.size());
-  rhs_calls_ = rhs_all_;
+  RebuildRhsCalls();
 }
 
 void Simulator::RebuildRhsCalls() {
   rhs_calls_.clear();  // keeps its capacity: no allocation
-  for (const RhsCall& call : rhs_all_) {
-    if (!Gated(rhs_blocks_[call.view])) rhs_calls_.push_back(call);
-    else if (call.port == -1) rhs_calls_.push_back({call.block, -2, call.view, nullptr});
+  for (size_t i = 0; i < rhs_all_.size(); ++i) {
+    const RhsCall& call = rhs_all_[i];
+    const bool gated = Gated(rhs_blocks_[call.view]);
+    if (!gated && fused_at_[i] >= 0) {
+      rhs_calls_.push_back({call.block, -3, call.view, nullptr, fused_at_[i]});
+      i += fused_[fused_at_[i]].count - 1;
+    } else if (!gated) {
+      rhs_calls_.push_back(call);
+    } else if (call.port == -1) {
+      rhs_calls_.push_back({call.block, -2, call.view, nullptr});
+    }
   }
 }
 

@@ -209,9 +209,18 @@ class Simulator final : private OdeSystem {
   // block, shared by its output and derivative calls) apart.
   struct RhsCall {
     const Block* block;
-    int port;  // -1: derivatives; -2: zero derivatives (a gated block's)
+    int port;  // -1: derivatives; -2: zero derivatives (a gated block's); -3: fused_[fused]
     int view;  // into rhs_views_
     double* y;
+    int fused = -1;
+  };
+  // Calls of one block that follow one another in the schedule, made as
+  // one (Block::fuses_rhs_calls, CalcRhsCalls).
+  struct FusedCalls {
+    std::vector<int> ports;
+    std::vector<double*> ys;
+    bool derivatives = false;
+    size_t count = 0;  // calls of rhs_all_ it stands for
   };
   // One call of a solver evaluation (the interpreter's, or the compiled
   // schedule's way back into it).
@@ -219,12 +228,22 @@ class Simulator final : private OdeSystem {
     BlockContext& view = rhs_views_[call.view];
     const int offset = rhs_x_offsets_[call.view];
     view.Rebind(t, x + offset);
-    if (call.port >= 0) call.block->CalcOutput(view, call.port, call.y);
-    else if (call.port == -1) call.block->CalcDerivatives(view, xdot + offset);
-    else std::fill_n(xdot + offset, call.block->num_continuous_states(), 0.0);
+    if (call.port >= 0) {
+      call.block->CalcOutput(view, call.port, call.y);
+    } else if (call.port == -1) {
+      call.block->CalcDerivatives(view, xdot + offset);
+    } else if (call.port == -3) {
+      const FusedCalls& f = fused_[call.fused];
+      call.block->CalcRhsCalls(view, f.ports.data(), f.ys.data(), static_cast<int>(f.ports.size()),
+                               f.derivatives ? xdot + offset : nullptr);
+    } else {
+      std::fill_n(xdot + offset, call.block->num_continuous_states(), 0.0);
+    }
   }
   std::vector<RhsCall> rhs_calls_;
   std::vector<RhsCall> rhs_all_;  // every call, gated or not (rhs_calls_ is rebuilt from it)
+  std::vector<FusedCalls> fused_;
+  std::vector<int> fused_at_;  // per call of rhs_all_: the fused_ that starts there, or -1
   std::vector<BlockContext> rhs_views_;
   std::vector<int> rhs_x_offsets_;
   std::vector<int> rhs_blocks_;

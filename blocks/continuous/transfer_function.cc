@@ -93,6 +93,17 @@ void TransferFunction::CalcDerivatives(const BlockContext& c, double* xdot) cons
   kernels::TransferFunctionDerivatives(order_, width_, c.run_constants(), c.input(0), c.continuous_state(), xdot);
 }
 
+void TransferFunction::CalcRhsCalls(const BlockContext& c, const int* ports, double* const* ys, int n,
+                                    double* xdot) const {
+  // Its one output, then its derivatives, from one reading of the view.
+  const double* k = c.run_constants();
+  const double* u = c.input(0);
+  const double* x = c.continuous_state();
+  if (n > 0) kernels::TransferFunctionOutput(order_, width_, num_offset_ == 0, k, u, x, ys[0]);
+  (void)ports;
+  if (xdot && order_ > 0) kernels::TransferFunctionDerivatives(order_, width_, k, u, x, xdot);
+}
+
 bool TransferFunction::EmitOutput(BlockCode& code, int) const {
   code.UseKernel("blocks/kernels/transfer_function.h");
   code.Statement("blockflow::kernels::TransferFunctionOutput(" + BlockCode::Int(order_) + ", " +
