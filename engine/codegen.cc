@@ -38,8 +38,10 @@ std::vector<ScheduledCall> RhsSchedule(const Diagram& diagram) {
     pending.insert(pending.end(), after[i + 1].begin(), after[i + 1].end());
     if (i + 1 < rhs.size() && rhs[i + 1].block == rhs[i].block) continue;
     // The block's own derivatives first, right after its outputs.
-    std::stable_partition(pending.begin(), pending.end(), [&](int b) { return b == rhs[i].block; });
-    for (int b : pending) calls.push_back({b, -1});
+    for (int b : pending)
+      if (b == rhs[i].block) calls.push_back({b, -1});
+    for (int b : pending)
+      if (b != rhs[i].block) calls.push_back({b, -1});
     pending.clear();
   }
   return calls;
