@@ -126,6 +126,12 @@ std::string InlineTable::RunConstants(int block) {
 
 namespace {
 
+// The block's compiled form of `call` into `code` (Block::EmitOutput,
+// EmitDerivatives); false when it has none.
+bool Emit(const Block& block, const ScheduledCall& call, BlockCode& code) {
+  return call.port >= 0 ? block.EmitOutput(code, call.port) : block.EmitDerivatives(code);
+}
+
 // One call's statements: the block's kernel call, or a call back into the
 // interpreter; inside the block's group's condition when it has one. True
 // when they may call the interpreter.
@@ -134,7 +140,7 @@ bool WriteCall(const Diagram& diagram, const ScheduledCall& call, int index, Inl
   const Block& block = diagram.block(call.block);
   const BlockLayout& l = diagram.layout(call.block);
   BlockCode code(diagram, call.block, index, &inlined);
-  const bool compiled = call.port >= 0 ? block.EmitOutput(code, call.port) : block.EmitDerivatives(code);
+  const bool compiled = Emit(block, call, code);
   body += "  // " + CommentText(block.name()) + " (" + CommentText(block.type_name()) + "): " +
           (call.port >= 0 ? CommentText(block.output(call.port).name) : std::string("derivatives")) +
           (compiled ? "" : ", interpreted") + "\n";
@@ -258,10 +264,8 @@ std::vector<std::vector<std::pair<int, int>>> KeepLocal(const Diagram& diagram, 
   {
     InlineTable dry(diagram, nullptr);
     for (size_t i = 0; i < n; ++i) {
-      const Block& block = diagram.block(rhs[i].block);
       BlockCode code(diagram, rhs[i].block, static_cast<int>(i), &dry);
-      const bool compiled = rhs[i].port >= 0 ? block.EmitOutput(code, rhs[i].port) : block.EmitDerivatives(code);
-      clean[i] = compiled && !code.interprets();
+      clean[i] = Emit(diagram.block(rhs[i].block), rhs[i], code) && !code.interprets();
     }
   }
   std::map<int, size_t> writer;  // output offset -> the call that writes it

@@ -166,7 +166,6 @@ void Simulator::BuildCalls() {
           f.derivatives = true;
         }
       }
-      f.count = j - i;
       fused_at_[i] = static_cast<int>(fused_.size());
       fused_.push_back(std::move(f));
     }
@@ -183,7 +182,7 @@ void Simulator::RebuildRhsCalls() {
     const bool gated = Gated(rhs_blocks_[call.view]);
     if (!gated && fused_at_[i] >= 0) {
       rhs_calls_.push_back({call.block, -3, call.view, nullptr, fused_at_[i]});
-      i += fused_[fused_at_[i]].count - 1;
+      i += fused_[fused_at_[i]].count() - 1;
     } else if (!gated) {
       rhs_calls_.push_back(call);
     } else if (call.port == -1) {
@@ -307,14 +306,15 @@ void Simulator::CheckFinite(double t, bool outputs) {
   if ((!outputs || AllFinite(c.output_buffer(), diagram_.output_buffer_size())) &&
       AllFinite(c.continuous_state().data(), diagram_.num_continuous_states()))
     return;
-  for (const PortRef& p : diagram_.sorted_outputs()) {
-    if (!outputs) break;
-    const double* y = c.output(p);
-    const OutputPortDecl& out = diagram_.block(p.block).output(p.port);
-    for (int i = 0; i < out.width; ++i) {
-      if (!std::isfinite(y[i])) {
-        Fail(t, p.block, "output '" + out.name + "[" + std::to_string(i) + "]' is " +
-                             (std::isnan(y[i]) ? "NaN" : "infinite"));
+  if (outputs) {
+    for (const PortRef& p : diagram_.sorted_outputs()) {
+      const double* y = c.output(p);
+      const OutputPortDecl& out = diagram_.block(p.block).output(p.port);
+      for (int i = 0; i < out.width; ++i) {
+        if (!std::isfinite(y[i])) {
+          Fail(t, p.block, "output '" + out.name + "[" + std::to_string(i) + "]' is " +
+                               (std::isnan(y[i]) ? "NaN" : "infinite"));
+        }
       }
     }
   }

@@ -220,7 +220,8 @@ class Simulator final : private OdeSystem {
     std::vector<int> ports;
     std::vector<double*> ys;
     bool derivatives = false;
-    size_t count = 0;  // calls of rhs_all_ it stands for
+    // The calls of rhs_all_ it stands for.
+    size_t count() const { return ports.size() + (derivatives ? 1 : 0); }
   };
   // One call of a solver evaluation (the interpreter's, or the compiled
   // schedule's way back into it).

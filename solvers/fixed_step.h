@@ -50,6 +50,14 @@ Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, 
   if (span > 0.0) {
     const long steps = CountFixedSteps(solver, s.t, t_stop, h_max, max_num_steps);
     const double h = span / static_cast<double>(steps);
+    // Stops the interval at the end of step k, where a function crossed.
+    auto stop_after = [&](long k) -> Advance {
+      const double t = s.t + static_cast<double>(k) * h;
+      s.t = t + h;
+      ++s.stats.zero_crossings;
+      for (size_t i = 0; i < n; ++i) x[i] = s.x[i];
+      return {s.t, true};
+    };
     long k = 0;
     if (s.compiled) {
       bool crossed = false;
@@ -57,25 +65,14 @@ Advance AdvanceFixedSteps(const char* solver, double h_max, long max_num_steps, 
                                     crossings.active() ? &CheckStepCrossings : nullptr, &crossings, &crossed);
       s.stats.rhs_evaluations += evaluations * k;
       s.stats.steps += k;
-      if (crossed) {  // at the end of step k - 1, as below
-        const double t = s.t + static_cast<double>(k - 1) * h;
-        s.t = t + h;
-        ++s.stats.zero_crossings;
-        for (size_t i = 0; i < n; ++i) x[i] = s.x[i];
-        return {s.t, true};
-      }
+      if (crossed) return stop_after(k - 1);
     }
     for (; k < steps; ++k) {
       const double t = s.t + static_cast<double>(k) * h;
       step(t, h);
       s.stats.rhs_evaluations += evaluations;
       ++s.stats.steps;
-      if (k + 1 < steps && crossings.Check(t + h, s.x.data())) {
-        s.t = t + h;
-        ++s.stats.zero_crossings;
-        for (size_t i = 0; i < n; ++i) x[i] = s.x[i];
-        return {s.t, true};
-      }
+      if (k + 1 < steps && crossings.Check(t + h, s.x.data())) return stop_after(k);
     }
   }
   s.t = t_stop;

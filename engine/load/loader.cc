@@ -1461,12 +1461,18 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   ThrowIfExpansionTooLarge(raw, options, census, stack, errors);
   Flat flat;
   Scope scope;
-  // The diagram parameters that --set gives values, traced to the block
-  // parameters computed from them.
+  // What --set gives a value stays a run-time value of a compiled run
+  // (docs/compiled.md#inlined-parameters): a block's own parameter
+  // ("ctrl.k"), and those computed from a diagram parameter it sets
+  // ("Kp"), traced through the elaboration.
   Trace set_trace;
-  for (const std::string& set : options.sets)
-    if (const std::string path = set.substr(0, set.find('=')); !path.empty() && path.find('.') == std::string::npos)
-      set_trace.names.insert(path);
+  std::vector<std::pair<std::string, std::string>> set_params;
+  for (const std::string& set : options.sets) {
+    const std::string path = set.substr(0, set.find('='));
+    const size_t dot = path.find('.');
+    if (dot != std::string::npos) set_params.emplace_back(path.substr(0, dot), path.substr(dot + 1));
+    else if (!path.empty()) set_trace.names.insert(path);
+  }
   Elaborator(types, options, census, errors, set_trace.names.empty() ? nullptr : &set_trace)
       .Run(raw, "", {}, stack, flat, nullptr, &scope, set_trace.names);
 
@@ -1488,14 +1494,9 @@ LoadedDiagram LoadFromRaw(RawDiagram raw, const BlockRegistry& registry, const L
   out.diagram = BuildDiagram(builder, /* complete = */ made.failed.empty() && errors.empty(), errors);
 
   if (out.diagram) {
-    // What --set gives a value stays a run-time value of a compiled run
-    // (docs/compiled.md#inlined-parameters): a block's own parameter
-    // ("ctrl.k") and one computed from a diagram parameter it sets ("Kp").
-    std::vector<std::pair<std::string, std::string>> named = set_trace.reached;
-    for (const std::string& set : options.sets)
-      if (const std::string path = set.substr(0, set.find('=')); path.find('.') != std::string::npos)
-        named.emplace_back(path.substr(0, path.find('.')), path.substr(path.find('.') + 1));
-    for (const auto& [id, param] : named) {
+    // Those of a block the diagram has (not a subsystem's, not solver.*).
+    set_params.insert(set_params.begin(), set_trace.reached.begin(), set_trace.reached.end());
+    for (const auto& [id, param] : set_params) {
       const int b = out.diagram->FindBlock(id);
       if (b >= 0 && out.diagram->block(b).FindParameter(param) >= 0) out.options.tunable_parameters.emplace_back(id, param);
     }

@@ -47,6 +47,7 @@ class TwoOutputLag final : public Block {
 };
 
 struct LagRun {
+  std::unique_ptr<Diagram> diagram;  // holds the lag, for its counts
   std::vector<double> log;
   long rhs = 0;
   const TwoOutputLag* lag = nullptr;
@@ -75,9 +76,8 @@ LagRun RunLag(bool fuses) {
   MemorySink sink;
   sim.SetLog({{d->FindBlock("i0"), 0}, {d->FindBlock("i1"), 0}}, &sink);
   sim.Run();
-  static std::vector<std::unique_ptr<Diagram>> keep;  // the block outlives the run for its counts
-  keep.push_back(std::move(d));
-  return {sink.values(), sim.solver_stats().rhs_evaluations, raw};
+  const long rhs = sim.solver_stats().rhs_evaluations;
+  return {std::move(d), sink.values(), rhs, raw};
 }
 
 TEST(FusedCallsTest, ABlockThatFusesIsCalledOncePerEvaluationAndRunsTheSame) {
