@@ -47,11 +47,6 @@ int Block::FindParameter(const std::string& name) const {
   return -1;
 }
 
-void Block::CalcRhsCalls(const BlockContext& c, const int* ports, double* const* ys, int n, double* xdot) const {
-  for (int k = 0; k < n; ++k) CalcOutput(c, ports[k], ys[k]);
-  if (xdot) CalcDerivatives(c, xdot);
-}
-
 void Block::CalcDerivatives(const BlockContext&, double* xdot) const {
   std::fill(xdot, xdot + decl_->num_continuous_states, 0.0);
 }

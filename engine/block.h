@@ -27,6 +27,7 @@
 #include "blockflow/engine/constraint.h"
 #include "blockflow/engine/diagnostics.h"
 #include "blockflow/engine/param_spec.h"
+#include "blockflow/engine/rhs_batch.h"
 #include "blockflow/engine/sample_time.h"
 
 namespace blockflow {
@@ -100,6 +101,8 @@ class BlockContext {
   // Input port `port`; its width is the port's declared width. An
   // unconnected optional input reads zeros.
   const double* input(int port) const { return inputs_[port]; }
+  // Every input, by port: input(port) is inputs()[port].
+  const double* const* inputs() const { return inputs_; }
   const double* continuous_state() const { return x_; }
   const double* discrete_state() const { return xd_; }
   // Numeric parameter `index` (in declaration order).
@@ -170,14 +173,17 @@ class Block {
   // Continuous blocks: xdot (num_continuous_states()).
   virtual void CalcDerivatives(const BlockContext& c, double* xdot) const;
 
-  // One solver evaluation's calls of the block that come one after another
-  // in its schedule, in one call: outputs ports[0..n) into ys[0..n), then,
-  // when xdot is not null, the derivatives. A block that returns true from
-  // fuses_rhs_calls() gets them so (saving the interpreter a call per
-  // output) and overrides this to compute them as CalcOutput and
-  // CalcDerivatives would, in that order; by default it calls them.
-  virtual bool fuses_rhs_calls() const { return false; }
-  virtual void CalcRhsCalls(const BlockContext& c, const int* ports, double* const* ys, int n, double* xdot) const;
+  // The interpreter's batched form (engine/rhs_batch.h) of one solver
+  // evaluation's calls of the block that come one after another in its
+  // schedule: output `port` (none when -1), then, with `derivatives`, the
+  // derivatives. A block returns the function that makes those calls as
+  // CalcOutput and CalcDerivatives would, with what its item needs (from
+  // c's pointers, which hold for the context's life); by default it has
+  // none, and the interpreter calls the Calc methods.
+  virtual RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const {
+    (void)c, (void)port, (void)derivatives;
+    return {};
+  }
 
   // Discrete blocks at a hit: the next discrete state into xd_next
   // (num_discrete_states()); the current one is c.discrete_state(). A block

@@ -38,7 +38,7 @@
 // The version of what a plugin and the engine share: the layout of Block,
 // BlockContext, BlockDescriptor, BlockArgs and BlockRegistry, and the entry
 // point's signature. It changes whenever one of them changes.
-#define BLOCKFLOW_PLUGIN_ABI_VERSION 4
+#define BLOCKFLOW_PLUGIN_ABI_VERSION 5
 
 #define BLOCKFLOW_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

@@ -21,6 +21,9 @@ struct SimulationOptions {
   // library compiled once per diagram structure; the interpreter when it
   // cannot be had.
   bool compiled = false;
+  // The interpreter's batched calls (engine/rhs_batch.h); false calls every
+  // block's Calc methods instead, with the same results (for comparing).
+  bool batched_calls = true;
   // Parameters ("block" flat id, parameter name) that a compiled schedule
   // reads at run time rather than inlines, besides those the run's context
   // has had set (Context::parameter_tunable): what `--set` names.

@@ -150,43 +150,66 @@ void Simulator::BuildCalls() {
     double* y = k.port >= 0 ? c.mutable_output({b, k.port}) : nullptr;
     rhs_all_.push_back({&diagram_.block(b), k.port, view_of[b], y});
   }
-  // Runs of calls of one block that fuses them (its outputs, its
-  // derivatives), one call each.
-  fused_at_.assign(rhs_all_.size(), -1);
-  for (size_t i = 0; i < rhs_all_.size();) {
-    size_t j = i + 1;
-    while (j < rhs_all_.size() && rhs_all_[j].view == rhs_all_[i].view) ++j;
-    if (j - i >= 2 && rhs_all_[i].block->fuses_rhs_calls()) {
-      FusedCalls f;
-      for (size_t k = i; k < j; ++k) {
-        if (rhs_all_[k].port >= 0) {
-          f.ports.push_back(rhs_all_[k].port);
-          f.ys.push_back(rhs_all_[k].y);
-        } else {
-          f.derivatives = true;
-        }
-      }
-      fused_at_[i] = static_cast<int>(fused_.size());
-      fused_.push_back(std::move(f));
+  // The units: a block's output followed by its derivatives, or one call,
+  // batched where the block has a batched form of it.
+  auto unit = [&](int first, int count) {
+    const RhsCall& call = rhs_all_[first];
+    const Block& block = *call.block;
+    const bool derivatives = rhs_all_[first + count - 1].port == -1;
+    const int port = call.port;  // -1 when the unit is the derivatives alone
+    const BlockContext& view = rhs_views_[call.view];
+    const RhsBatch batch = options_.batched_calls ? block.RhsBatchFor(view, port, derivatives) : RhsBatch{};
+    RhsItem item{};
+    if (batch.fn) {
+      const BlockLayout& l = diagram_.layout(rhs_blocks_[call.view]);
+      item = RhsItem{block.num_inputs() > 0 ? view.input(0) : nullptr,
+                     view.inputs(),
+                     port >= 0 ? call.y : nullptr,
+                     batch.k,
+                     l.x_offset,
+                     batch.a,
+                     batch.b};
     }
-    i = j;
+    rhs_units_.push_back({first, count, batch.fn, item});
+  };
+  for (size_t i = 0; i < rhs_all_.size(); ++i) {
+    const bool pair = i + 1 < rhs_all_.size() && rhs_all_[i].port >= 0 && rhs_all_[i + 1].port == -1 &&
+                      rhs_all_[i + 1].view == rhs_all_[i].view;
+    unit(static_cast<int>(i), pair ? 2 : 1);
+    if (pair) ++i;
   }
+  rhs_program_.reserve(rhs_all_.size());
+  rhs_items_.reserve(rhs_units_.size());
   rhs_calls_.reserve(rhs_all_.size());
   RebuildRhsCalls();
 }
 
 void Simulator::RebuildRhsCalls() {
-  rhs_calls_.clear();  // keeps its capacity: no allocation
-  for (size_t i = 0; i < rhs_all_.size(); ++i) {
-    const RhsCall& call = rhs_all_[i];
-    const bool gated = Gated(rhs_blocks_[call.view]);
-    if (!gated && fused_at_[i] >= 0) {
-      rhs_calls_.push_back({call.block, -3, call.view, nullptr, fused_at_[i]});
-      i += fused_[fused_at_[i]].count() - 1;
-    } else if (!gated) {
+  // clear() keeps the capacities: no allocation.
+  rhs_program_.clear();
+  rhs_items_.clear();
+  rhs_calls_.clear();
+  // Appends to the last op when it is of the same kind.
+  auto append = [this](RhsBatchFn fn, int index) {
+    if (!rhs_program_.empty() && rhs_program_.back().fn == fn) {
+      ++rhs_program_.back().count;
+    } else {
+      rhs_program_.push_back({fn, index, 1});
+    }
+  };
+  for (const RhsUnit& u : rhs_units_) {
+    const bool gated = Gated(rhs_blocks_[rhs_all_[u.first].view]);
+    if (!gated && u.fn) {
+      rhs_items_.push_back(u.item);
+      append(u.fn, static_cast<int>(rhs_items_.size()) - 1);
+      continue;
+    }
+    for (int k = u.first; k < u.first + u.count; ++k) {
+      RhsCall call = rhs_all_[k];
+      if (gated && call.port != -1) continue;
+      if (gated) call.port = -2;
       rhs_calls_.push_back(call);
-    } else if (call.port == -1) {
-      rhs_calls_.push_back({call.block, -2, call.view, nullptr});
+      append(nullptr, static_cast<int>(rhs_calls_.size()) - 1);
     }
   }
 }
@@ -335,17 +358,25 @@ constexpr size_t kPrefetchAhead = 8;  // calls
 void Simulator::CalcRhs(double t, const double* x, double* xdot) {
   eval_time_ = t;
   current_block_ = -1;
-  // Which call is running, for blaming a block if one throws.
+  // Which call is running, for blaming a block if one throws (a batched
+  // function does not).
   size_t k = 0;
   if (compiled_) {
     compiled_->rhs(&frame_, t, x, xdot);  // Interpret() blames the block that throws
   } else try {
-    for (const size_t n = rhs_calls_.size(); k < n; ++k) {
-      const RhsCall& call = rhs_calls_[k];
-      // Blocks live wherever the heap put them: in a large diagram, loading
-      // each block's vtable pointer is a cache miss unless asked for ahead.
-      __builtin_prefetch(rhs_calls_[std::min(k + kPrefetchAhead, n - 1)].block);
-      RunRhsCall(call, t, x, xdot);
+    const size_t calls = rhs_calls_.size();
+    for (const RhsOp& op : rhs_program_) {
+      if (op.fn) {
+        op.fn(rhs_items_.data() + op.first, op.count, t, x, xdot);
+        continue;
+      }
+      for (k = op.first; k < static_cast<size_t>(op.first + op.count); ++k) {
+        // Blocks live wherever the heap put them: in a large diagram,
+        // loading each block's vtable pointer is a cache miss unless asked
+        // for ahead.
+        __builtin_prefetch(rhs_calls_[std::min(k + kPrefetchAhead, calls - 1)].block);
+        RunRhsCall(rhs_calls_[k], t, x, xdot);
+      }
     }
   } catch (...) {
     current_block_ = rhs_blocks_[rhs_calls_[k].view];

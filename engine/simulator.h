@@ -205,26 +205,16 @@ class Simulator final : private OdeSystem {
   // derivatives right after the last of those outputs it reads (or its
   // own), so that one pass computes a block's outputs and derivatives
   // together.
-  // Lean records for that hot loop: 24 bytes a call, the views (one per
-  // block, shared by its output and derivative calls) apart.
+  // Lean records for that hot loop, the views (one per block, shared by its
+  // output and derivative calls) apart.
   struct RhsCall {
     const Block* block;
-    int port;  // -1: derivatives; -2: zero derivatives (a gated block's); -3: fused_[fused]
+    int port;  // -1: derivatives; -2: zero derivatives (a gated block's)
     int view;  // into rhs_views_
     double* y;
-    int fused = -1;
   };
-  // Calls of one block that follow one another in the schedule, made as
-  // one (Block::fuses_rhs_calls, CalcRhsCalls).
-  struct FusedCalls {
-    std::vector<int> ports;
-    std::vector<double*> ys;
-    bool derivatives = false;
-    // The calls of rhs_all_ it stands for.
-    size_t count() const { return ports.size() + (derivatives ? 1 : 0); }
-  };
-  // One call of a solver evaluation (the interpreter's, or the compiled
-  // schedule's way back into it).
+  // One call of a solver evaluation through the block's Calc methods (the
+  // interpreter's, or the compiled schedule's way back into it).
   void RunRhsCall(const RhsCall& call, double t, const double* x, double* xdot) {
     BlockContext& view = rhs_views_[call.view];
     const int offset = rhs_x_offsets_[call.view];
@@ -233,18 +223,31 @@ class Simulator final : private OdeSystem {
       call.block->CalcOutput(view, call.port, call.y);
     } else if (call.port == -1) {
       call.block->CalcDerivatives(view, xdot + offset);
-    } else if (call.port == -3) {
-      const FusedCalls& f = fused_[call.fused];
-      call.block->CalcRhsCalls(view, f.ports.data(), f.ys.data(), static_cast<int>(f.ports.size()),
-                               f.derivatives ? xdot + offset : nullptr);
     } else {
       std::fill_n(xdot + offset, call.block->num_continuous_states(), 0.0);
     }
   }
+  std::vector<RhsCall> rhs_all_;  // every call, gated or not, in the schedule's order
+  // The interpreter's program (engine/rhs_batch.h), built from units: a
+  // unit is calls [first, first + count) of rhs_all_, all of one block;
+  // with fn, they are made by one batched call of its item.
+  struct RhsUnit {
+    int first, count;
+    RhsBatchFn fn;
+    RhsItem item;
+  };
+  std::vector<RhsUnit> rhs_units_;
+  // What an evaluation runs, rebuilt without the gated blocks (whose
+  // states are frozen: zero derivatives) when a group changes: ops in
+  // order, each fn over items [first, first + count) of rhs_items_, or,
+  // without fn, calls [first, first + count) of rhs_calls_.
+  struct RhsOp {
+    RhsBatchFn fn;
+    int first, count;
+  };
+  std::vector<RhsOp> rhs_program_;
+  std::vector<RhsItem> rhs_items_;
   std::vector<RhsCall> rhs_calls_;
-  std::vector<RhsCall> rhs_all_;  // every call, gated or not (rhs_calls_ is rebuilt from it)
-  std::vector<FusedCalls> fused_;
-  std::vector<int> fused_at_;  // per call of rhs_all_: the fused_ that starts there, or -1
   std::vector<BlockContext> rhs_views_;
   std::vector<int> rhs_x_offsets_;
   std::vector<int> rhs_blocks_;

@@ -93,15 +93,39 @@ void TransferFunction::CalcDerivatives(const BlockContext& c, double* xdot) cons
   kernels::TransferFunctionDerivatives(order_, width_, c.run_constants(), c.input(0), c.continuous_state(), xdot);
 }
 
-void TransferFunction::CalcRhsCalls(const BlockContext& c, const int* ports, double* const* ys, int n,
-                                    double* xdot) const {
-  // Its one output, then its derivatives, from one reading of the view.
-  const double* k = c.run_constants();
-  const double* u = c.input(0);
-  const double* x = c.continuous_state();
-  if (n > 0) kernels::TransferFunctionOutput(order_, width_, num_offset_ == 0, k, u, x, ys[0]);
-  (void)ports;
-  if (xdot && order_ > 0) kernels::TransferFunctionDerivatives(order_, width_, k, u, x, xdot);
+namespace {
+
+// The batched calls (engine/rhs_batch.h): item.k the run constants, a the
+// order, b the width; kOrder and kWidth > 0 fix them at compile time.
+template <bool kOut, bool kDer, bool kFeed, int kOrder, int kWidth>
+void Batch(const RhsItem* items, int n, double, const double* x, double* xdot) noexcept {
+  for (int i = 0; i < n; ++i) {
+    const RhsItem& it = items[i];
+    const int order = kOrder > 0 ? kOrder : it.a;
+    const int width = kWidth > 0 ? kWidth : it.b;
+    if constexpr (kOut) kernels::TransferFunctionOutput(order, width, kFeed, it.k, it.u, x + it.x, it.y);
+    if constexpr (kDer) kernels::TransferFunctionDerivatives(order, width, it.k, it.u, x + it.x, xdot + it.x);
+  }
+}
+
+template <bool kOut, bool kDer, bool kFeed>
+RhsBatchFn Pick(bool lag) {
+  return lag ? &Batch<kOut, kDer, kFeed, 1, 1> : &Batch<kOut, kDer, kFeed, 0, 0>;
+}
+
+}  // namespace
+
+RhsBatch TransferFunction::RhsBatchFor(const BlockContext& c, int port, bool derivatives) const {
+  const bool out = port >= 0, der = derivatives && order_ > 0, feed = num_offset_ == 0;
+  // A first-order lag per channel of one channel (the most common use)
+  // has its own function, with the loops gone.
+  const bool lag = order_ == 1 && width_ == 1;
+  RhsBatchFn fn = nullptr;
+  if (out && der) fn = feed ? Pick<true, true, true>(lag) : Pick<true, true, false>(lag);
+  else if (out) fn = feed ? Pick<true, false, true>(lag) : Pick<true, false, false>(lag);
+  else if (der) fn = Pick<false, true, false>(lag);
+  else return {};
+  return {fn, c.run_constants(), order_, width_};
 }
 
 bool TransferFunction::EmitOutput(BlockCode& code, int) const {

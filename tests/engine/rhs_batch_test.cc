@@ -1,0 +1,188 @@
+// The interpreter's batched calls (engine/rhs_batch.h): the blocks of a
+// run that share a batched function are made by one call of it per solver
+// evaluation, and every run is the same, bit for bit, as with each block's
+// Calc methods (SimulationOptions::batched_calls = false).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "blockflow/blocks/register.h"
+#include "blockflow/blocks/sources/sine.h"
+#include "blockflow/engine/diagram_builder.h"
+#include "blockflow/engine/load/loader.h"
+#include "blockflow/engine/log_sink.h"
+#include "blockflow/engine/simulator.h"
+
+namespace blockflow {
+namespace {
+
+// What the batched function of CountingLag saw.
+long batch_calls = 0, batch_items = 0;
+int widest_batch = 0;
+
+// x' = u - 2 x, y = 3 x, with a batched form of its derivatives, after its
+// output or alone; counts its calls.
+class CountingLag final : public Block {
+ public:
+  explicit CountingLag(std::string name) : Block(std::move(name), "counting_lag") {
+    DeclareInputPort("u", 1);
+    DeclareOutputPort("y", 1, {});
+    DeclareContinuousState(1);
+    DeclareSampleTime(SampleTime::Continuous());
+  }
+  void CalcOutput(const BlockContext& c, int, double* y) const override {
+    ++outputs;
+    y[0] = 3.0 * c.continuous_state()[0];
+  }
+  void CalcDerivatives(const BlockContext& c, double* xdot) const override {
+    ++derivatives;
+    xdot[0] = c.input(0)[0] - 2.0 * c.continuous_state()[0];
+  }
+  RhsBatch RhsBatchFor(const BlockContext&, int port, bool derivatives) const override {
+    if (!derivatives) return {};
+    return {&Batch};
+  }
+  mutable long outputs = 0, derivatives = 0;
+
+ private:
+  static void Batch(const RhsItem* items, int n, double, const double* x, double* xdot) noexcept {
+    ++batch_calls;
+    batch_items += n;
+    widest_batch = std::max(widest_batch, n);
+    for (int i = 0; i < n; ++i) {
+      if (items[i].y) items[i].y[0] = 3.0 * x[items[i].x];
+      xdot[items[i].x] = items[i].u[0] - 2.0 * x[items[i].x];
+    }
+  }
+};
+
+struct LagRun {
+  std::unique_ptr<Diagram> diagram;  // holds the lags, for their counts
+  std::vector<double> log;
+  long rhs = 0;
+  std::vector<const CountingLag*> lags;
+};
+
+// sine -> lag_1 -> lag_2 -> lag_3, the last logged.
+LagRun RunLags(bool batched) {
+  DiagramBuilder b;
+  b.AddBlock(std::make_unique<Sine>("src", std::vector<double>{1.0}, std::vector<double>{2.0},
+                                    std::vector<double>{0.0}, std::vector<double>{0.0}));
+  LagRun run;
+  std::string previous = "src";
+  for (int i = 1; i <= 3; ++i) {
+    const std::string name = "lag_" + std::to_string(i);
+    auto lag = std::make_unique<CountingLag>(name);
+    run.lags.push_back(lag.get());
+    b.AddBlock(std::move(lag));
+    b.Connect(previous, "y", name, "u");
+    previous = name;
+  }
+  run.diagram = b.Build();
+  SimulationOptions options;
+  options.t_end = 1.0;
+  options.log_dt = 0.1;
+  options.solver.type = SolverConfig::Type::kOde4;
+  options.solver.h = 1e-3;
+  options.batched_calls = batched;
+  batch_calls = batch_items = widest_batch = 0;
+  Simulator sim(*run.diagram, options);
+  MemorySink sink;
+  sim.SetLog({{run.diagram->FindBlock("lag_3"), 0}}, &sink);
+  sim.Run();
+  run.rhs = sim.solver_stats().rhs_evaluations;
+  run.log = sink.values();
+  return run;
+}
+
+TEST(RhsBatchTest, ARunOfBlocksIsOneCallPerEvaluationAndRunsTheSame) {
+  const LagRun calls = RunLags(false);
+  EXPECT_EQ(batch_calls, 0);
+  const LagRun batched = RunLags(true);
+  ASSERT_GT(batched.rhs, 0);
+  EXPECT_EQ(calls.log, batched.log);
+  // The three lags follow one another in the schedule (the last one's
+  // derivatives alone: no derivative reads its output): one call of three
+  // items per evaluation.
+  EXPECT_EQ(batch_calls, batched.rhs);
+  EXPECT_EQ(batch_items, 3 * batched.rhs);
+  EXPECT_EQ(widest_batch, 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(calls.lags[i]->derivatives, calls.rhs);
+    if (i < 2) EXPECT_GE(calls.lags[i]->outputs, calls.rhs);
+    // Batched, none at the evaluations (the outputs still at major steps).
+    EXPECT_EQ(batched.lags[i]->derivatives, 0);
+    EXPECT_LT(batched.lags[i]->outputs, batched.rhs);
+  }
+}
+
+std::vector<double> RunYaml(const std::string& yaml, bool batched, long* rhs = nullptr) {
+  static const BlockRegistry registry = BuiltinBlockRegistry();
+  LoadedDiagram d =
+      LoadDiagramFromString(yaml, std::string(BLOCKFLOW_TEST_DATA) + "/rhs_batch/parent.yaml", registry);
+  d.options.batched_calls = batched;
+  Simulator sim(*d.diagram, d.options);
+  MemorySink sink;
+  sim.SetLog(d.log_signals, &sink);
+  sim.Run();
+  if (rhs) *rhs = sim.solver_stats().rhs_evaluations;
+  return sink.values();
+}
+
+void ExpectBatchedIsCalls(const std::string& yaml) {
+  long rhs_calls = 0, rhs_batched = 0;
+  const std::vector<double> calls = RunYaml(yaml, false, &rhs_calls);
+  const std::vector<double> batched = RunYaml(yaml, true, &rhs_batched);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls, batched);  // bit for bit
+  EXPECT_EQ(rhs_calls, rhs_batched);
+}
+
+// Every shape of transfer function the interpreter batches: a lag, a
+// lead-lag that feeds through, higher orders, two channels; in a feedback
+// loop, where a lag's output comes first and its derivatives after the
+// rest of the loop, and in a row, where they come together; one channel
+// (first-order ones have their own functions) and two.
+TEST(RhsBatchTest, TransferFunctionsRunAsTheirCalcMethodsDo) {
+  for (const char* solver : {"{type: ode4, h: 1e-3}", "{type: cvode}"})
+  for (const char* amplitude : {"1", "[1, 2]"}) {
+    SCOPED_TRACE(std::string(solver) + ", amplitude " + amplitude);
+    ExpectBatchedIsCalls(std::string("file_format: 1\nt_end: 2\nlog_dt: 0.01\nsolver: ") + solver +
+                         "\n"
+                         "blocks:\n"
+                         "  ref:   {type: sine, amplitude: " + amplitude + ", frequency: 1}\n"
+                         "  err:   {type: sum, signs: \"+-\"}\n"
+                         "  plant: {type: transfer_function, num: [1], den: [1, 1]}\n"
+                         "  lead:  {type: transfer_function, num: [2, 1], den: [1, 3]}\n"
+                         "  third: {type: transfer_function, num: [1, 0, 2], den: [1, 2, 3, 4]}\n"
+                         "  mix:   {type: transfer_function, num: [1, 1], den: [2, 1, 1]}\n"
+                         "  gain0: {type: transfer_function, num: [3], den: [2]}\n"
+                         "connections:\n"
+                         "  - ref.y -> err.u0\n  - plant.y -> err.u1\n  - err.y -> plant.u\n"
+                         "  - plant.y -> lead.u\n  - lead.y -> third.u\n  - third.y -> mix.u\n"
+                         "  - mix.y -> gain0.u\n"
+                         "log: [plant.y, lead.y, third.y, gain0.y]\n");
+  }
+}
+
+// Blocks of an enabled subsystem drop out of the batch while it is
+// disabled (their states hold) and come back when it is enabled again.
+TEST(RhsBatchTest, GatedBlocksLeaveTheBatchAndComeBack) {
+  ExpectBatchedIsCalls(
+      "file_format: 1\nt_end: 4\nlog_dt: 0.01\nsolver: {type: ode4, h: 1e-3}\n"
+      "blocks:\n"
+      "  src:  {type: sine, frequency: 1.3}\n"
+      "  wave: {type: sine, frequency: 0.5}\n"
+      "  pre:  {type: transfer_function, num: [1], den: [1, 1]}\n"
+      "  sub:  {type: enabled_subsystem, file: lags.yaml}\n"
+      "  post: {type: transfer_function, num: [1], den: [0.5, 1]}\n"
+      "connections:\n  - src.y -> pre.u\n  - pre.y -> sub.u\n  - wave.y -> sub.enable\n"
+      "  - sub.y -> post.u\n"
+      "log: [pre.y, sub.y, post.y]\n");
+}
+
+}  // namespace
+}  // namespace blockflow
