@@ -120,6 +120,40 @@ void Integrator::CalcDerivatives(const BlockContext& c, double* xdot) const {
   kernels::IntegratorDerivatives(width_, limited_, c.input(0), limited_ ? c.mode() : nullptr, xdot);
 }
 
+namespace {
+
+// The batched calls (engine/rhs_batch.h) of an integrator whose
+// derivatives need no modes (no limits): item.k its lower limits, followed
+// by its upper ones, a the width; kWidth > 0 fixes it at compile time.
+template <bool kOut, bool kDer, int kWidth>
+void Batch(const RhsItem* items, int n, double, const double* x, double* xdot) noexcept {
+  for (int i = 0; i < n; ++i) {
+    const RhsItem& it = items[i];
+    const int width = kWidth > 0 ? kWidth : it.a;
+    if constexpr (kOut) kernels::IntegratorOutput(width, it.k, it.k + width, x + it.x, it.y);
+    if constexpr (kDer) kernels::IntegratorDerivatives(width, false, it.u, nullptr, xdot + it.x);
+  }
+}
+
+template <bool kOut, bool kDer>
+RhsBatchFn Pick(int width) {
+  return width == 1 ? &Batch<kOut, kDer, 1> : &Batch<kOut, kDer, 0>;
+}
+
+}  // namespace
+
+RhsBatch Integrator::RhsBatchFor(const BlockContext& c, int port, bool derivatives) const {
+  // The limits must lie one after the other in the context (they do: they
+  // are declared so), and a limited one's derivatives read its modes.
+  const double* lower = c.parameter(lower_);
+  if (c.parameter(upper_) != lower + width_ || (derivatives && limited_)) return {};
+  RhsBatchFn fn = port >= 0 && derivatives ? Pick<true, true>(width_)
+                  : port >= 0              ? Pick<true, false>(width_)
+                  : derivatives            ? Pick<false, true>(width_)
+                                           : nullptr;
+  return {fn, lower, width_, 0};
+}
+
 bool Integrator::EmitOutput(BlockCode& code, int) const {
   code.UseKernel("blocks/kernels/integrator.h");
   code.Statement("blockflow::kernels::IntegratorOutput(" + BlockCode::Int(width_) + ", " + code.parameter(lower_) +

@@ -56,6 +56,26 @@ void Gain::CalcOutput(const BlockContext& c, int, double* y) const {
   kernels::GainOutput(matrix_, rows_, cols_, c.parameter(k_), c.input(0), y);
 }
 
+namespace {
+
+// The batched output (engine/rhs_batch.h): item.k the gain, a the rows, b
+// the columns; kRows > 0 fixes the rows of an element-wise gain.
+template <bool kMatrix, int kRows>
+void Batch(const RhsItem* items, int n, double, const double*, double*) noexcept {
+  for (int i = 0; i < n; ++i) {
+    const RhsItem& it = items[i];
+    kernels::GainOutput(kMatrix, kRows > 0 ? kRows : it.a, it.b, it.k, it.u, it.y);
+  }
+}
+
+}  // namespace
+
+RhsBatch Gain::RhsBatchFor(const BlockContext& c, int port, bool) const {
+  if (port < 0) return {};
+  const RhsBatchFn fn = matrix_ ? &Batch<true, 0> : rows_ == 1 ? &Batch<false, 1> : &Batch<false, 0>;
+  return {fn, c.parameter(k_), rows_, cols_};
+}
+
 bool Gain::EmitOutput(BlockCode& code, int) const {
   code.UseKernel("blocks/kernels/gain.h");
   code.Statement("blockflow::kernels::GainOutput(" + BlockCode::Bool(matrix_) + ", " + BlockCode::Int(rows_) + ", " +

@@ -27,6 +27,7 @@ class Gain final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
+  RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const override;
 
  private:
   int k_;

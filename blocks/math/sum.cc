@@ -47,6 +47,30 @@ void Sum::CalcOutput(const BlockContext& c, int, double* y) const {
   for (size_t k = 1; k < signs_.size(); ++k) kernels::SumAccumulate(width_, signs_[k], c.input(static_cast<int>(k)), y);
 }
 
+namespace {
+
+// The batched output (engine/rhs_batch.h): item.k the signs, a the width,
+// b the number of inputs; kWidth and kInputs > 0 fix them at compile time.
+template <int kWidth, int kInputs>
+void Batch(const RhsItem* items, int n, double, const double*, double*) noexcept {
+  for (int i = 0; i < n; ++i) {
+    const RhsItem& it = items[i];
+    const int width = kWidth > 0 ? kWidth : it.a, inputs = kInputs > 0 ? kInputs : it.b;
+    kernels::SumStart(width, it.k[0], it.in[0], it.y);
+    for (int k = 1; k < inputs; ++k) kernels::SumAccumulate(width, it.k[k], it.in[k], it.y);
+  }
+}
+
+}  // namespace
+
+RhsBatch Sum::RhsBatchFor(const BlockContext&, int port, bool) const {
+  if (port < 0) return {};
+  const int inputs = static_cast<int>(signs_.size());
+  // One channel, two inputs (an error, a feedback junction) has its own
+  // function, with the loops gone.
+  return {width_ == 1 && inputs == 2 ? &Batch<1, 2> : &Batch<0, 0>, signs_.data(), width_, inputs};
+}
+
 bool Sum::EmitOutput(BlockCode& code, int) const {
   code.UseKernel("blocks/kernels/sum.h");
   const std::string width = BlockCode::Int(width_);

@@ -43,16 +43,20 @@ inline void ExpectSameLog(const MemorySink& interpreted, const MemorySink& compi
 }
 
 // Runs `diagram` (a loaded diagram) interpreted, compiled (with the
-// parameters that nothing sets inlined) and with the library that reads
-// every parameter at run time (what `blockflow compile` writes), and
-// expects equal times and values, bit for bit, and the same stop reason.
+// parameters that nothing sets inlined), with the library that reads
+// every parameter at run time (what `blockflow compile` writes) and
+// interpreted through every block's Calc methods, without the batched
+// calls (engine/rhs_batch.h), and expects equal times and values, bit for
+// bit, and the same stop reason.
 inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const std::string& what) {
   CompiledComparison out;
-  MemorySink sinks[3];
-  std::string reason[3];
-  for (int mode = 0; mode < 3; ++mode) {
+  constexpr int kModes = 4;
+  MemorySink sinks[kModes];
+  std::string reason[kModes];
+  for (int mode = 0; mode < kModes; ++mode) {
     SimulationOptions options = d.options;
     options.compiled = mode == 1;
+    options.batched_calls = mode != 3;
     Simulator sim(*d.diagram, options);
     if (mode == 2) sim.UseCompiled(GetCompiledDiagram(*d.diagram));
     sim.SetLog(d.log_signals, &sinks[mode]);
@@ -61,17 +65,20 @@ inline CompiledComparison ExpectCompiledMatches(const LoadedDiagram& d, const st
     } catch (const SimulationError& e) {
       reason[mode] = e.what();
     }
-    if (mode > 0 && d.diagram->num_continuous_states() > 0) {
+    if ((mode == 1 || mode == 2) && d.diagram->num_continuous_states() > 0) {
       EXPECT_NE(sim.compiled(), nullptr) << what << ": no compiled schedule";
       if (sim.compiled()) {
-        if (mode == 2) EXPECT_TRUE(sim.compiled()->inlined.ranges.empty()) << what;
+        if (mode == 2) {
+          EXPECT_TRUE(sim.compiled()->inlined.ranges.empty()) << what;
+        }
         out.compiled_calls = sim.compiled()->compiled_calls;
         out.interpreted_calls = sim.compiled()->interpreted_calls;
       }
     }
   }
-  for (int mode = 1; mode < 3; ++mode) {
-    const std::string how = what + (mode == 1 ? " (inlined)" : " (parameters at run time)");
+  for (int mode = 1; mode < kModes; ++mode) {
+    const std::string how =
+        what + (mode == 1 ? " (inlined)" : mode == 2 ? " (parameters at run time)" : " (no batched calls)");
     EXPECT_EQ(reason[0], reason[mode]) << how;
     ExpectSameLog(sinks[0], sinks[mode], how);
   }
@@ -102,7 +109,9 @@ inline SolverStats RunStats(const LoadedDiagram& d, bool compiled) {
   MemorySink sink;
   sim.SetLog(d.log_signals, &sink);
   sim.Run();
-  if (compiled) EXPECT_NE(sim.compiled(), nullptr);
+  if (compiled) {
+    EXPECT_NE(sim.compiled(), nullptr);
+  }
   return sim.solver_stats();
 }
 
