@@ -29,8 +29,8 @@ std::vector<ScheduledCall> RhsSchedule(const Diagram& diagram) {
   std::vector<ScheduledCall> calls;
   for (int b : after[0]) calls.push_back({b, -1});
   // Derivatives wait until the end of a block's run of outputs, so that
-  // its calls stay together (the interpreter fuses them: Block::
-  // fuses_rhs_calls); a derivative writes only its own xdot, so when it
+  // its calls stay together (the interpreter batches them: Block::
+  // RhsBatchFor); a derivative writes only its own xdot, so when it
   // comes after what it reads does not change a number.
   std::vector<int> pending;
   for (size_t i = 0; i < rhs.size(); ++i) {
