@@ -107,6 +107,8 @@ class BlockContext {
   const double* discrete_state() const { return xd_; }
   // Numeric parameter `index` (in declaration order).
   const double* parameter(int index) const { return params_[index]; }
+  // Every parameter, by index: parameter(index) is parameters()[index].
+  const double* const* parameters() const { return params_; }
   double scalar_parameter(int index) const { return params_[index][0]; }
   const AbstractState* abstract_state() const { return abstract_; }
   // The block's modes (num_modes()), which change only in UpdateModes.
@@ -175,13 +177,14 @@ class Block {
 
   // The interpreter's batched form (engine/rhs_batch.h) of one solver
   // evaluation's calls of the block that come one after another in its
-  // schedule: output `port` (none when -1), then, with `derivatives`, the
-  // derivatives. A block returns the function that makes those calls as
-  // CalcOutput and CalcDerivatives would, with what its item needs (from
-  // c's pointers, which hold for the context's life); by default it has
-  // none, and the interpreter calls the Calc methods.
-  virtual RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const {
-    (void)c, (void)port, (void)derivatives;
+  // schedule: outputs ports[0..n), in that order, then, with `derivatives`,
+  // the derivatives. One call then makes all of them. A block returns the
+  // function that makes those calls as CalcOutput and CalcDerivatives
+  // would, with what its item needs (from c's pointers, which hold for the
+  // context's life); by default it has none, and the interpreter calls the
+  // Calc methods.
+  virtual RhsBatch RhsBatchFor(const BlockContext& c, const int* ports, int n, bool derivatives) const {
+    (void)c, (void)ports, (void)n, (void)derivatives;
     return {};
   }
 

@@ -13,20 +13,24 @@
 namespace blockflow {
 
 // One block's calls of a solver evaluation, as numbers and pointers fixed
-// for the run. The interpreter fills u, in, y and x; the block fills k, a
-// and b (RhsBatch).
+// for the run. The interpreter fills u, in, p, y and x; the block fills k,
+// a and b (RhsBatch).
 struct RhsItem {
   const double* u;            // input 0 (nullptr for a block without inputs)
   const double* const* in;    // every input, by port
-  double* y;                  // the first output of the calls, or nullptr
+  const double* const* p;     // every parameter, by index
+  // Output 0 (nullptr for a block without outputs). A block's outputs lie
+  // one after another in port order: output q at y + the widths of the
+  // outputs before it.
+  double* y;
   const double* k;            // the block's choice: its run constants, a parameter
   int x;                      // the offset of its continuous states in x and xdot
   int a, b;                   // the block's choice: a width, an order
 };
 
-// Makes the calls of n items, one after another in order: item i's output
-// into its y, then its derivatives into xdot + x, read from x + x at time
-// t, as the block's CalcOutput and CalcDerivatives would, bit for bit. It
+// Makes the calls of n items, one after another in order: item i's
+// outputs, then its derivatives into xdot + x, read from x + x at time t,
+// as the block's CalcOutput and CalcDerivatives would, bit for bit. It
 // must not throw: arithmetic only.
 using RhsBatchFn = void (*)(const RhsItem* items, int n, double t, const double* x, double* xdot) noexcept;
 

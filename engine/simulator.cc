@@ -150,33 +150,38 @@ void Simulator::BuildCalls() {
     double* y = k.port >= 0 ? c.mutable_output({b, k.port}) : nullptr;
     rhs_all_.push_back({&diagram_.block(b), k.port, view_of[b], y});
   }
-  // The units: a block's output followed by its derivatives, or one call,
-  // batched where the block has a batched form of it.
-  auto unit = [&](int first, int count) {
-    const RhsCall& call = rhs_all_[first];
+  // The units: a block's calls that follow one another (its outputs, then
+  // its derivatives), batched where the block has a batched form of them;
+  // else each call its own unit.
+  std::vector<int> ports;
+  for (size_t i = 0; i < rhs_all_.size();) {
+    const RhsCall& call = rhs_all_[i];
+    size_t j = i;
+    ports.clear();
+    for (; j < rhs_all_.size() && rhs_all_[j].view == call.view && rhs_all_[j].port >= 0; ++j)
+      ports.push_back(rhs_all_[j].port);
+    const bool derivatives = j < rhs_all_.size() && rhs_all_[j].view == call.view && rhs_all_[j].port == -1;
+    if (derivatives) ++j;
     const Block& block = *call.block;
-    const bool derivatives = rhs_all_[first + count - 1].port == -1;
-    const int port = call.port;  // -1 when the unit is the derivatives alone
     const BlockContext& view = rhs_views_[call.view];
-    const RhsBatch batch = options_.batched_calls ? block.RhsBatchFor(view, port, derivatives) : RhsBatch{};
-    RhsItem item{};
-    if (batch.fn) {
-      const BlockLayout& l = diagram_.layout(rhs_blocks_[call.view]);
-      item = RhsItem{block.num_inputs() > 0 ? view.input(0) : nullptr,
-                     view.inputs(),
-                     port >= 0 ? call.y : nullptr,
-                     batch.k,
-                     l.x_offset,
-                     batch.a,
-                     batch.b};
+    const RhsBatch batch = options_.batched_calls
+                               ? block.RhsBatchFor(view, ports.data(), static_cast<int>(ports.size()), derivatives)
+                               : RhsBatch{};
+    if (!batch.fn) {
+      for (; i < j; ++i) rhs_units_.push_back({static_cast<int>(i), 1, nullptr, {}});
+      continue;
     }
-    rhs_units_.push_back({first, count, batch.fn, item});
-  };
-  for (size_t i = 0; i < rhs_all_.size(); ++i) {
-    const bool pair = i + 1 < rhs_all_.size() && rhs_all_[i].port >= 0 && rhs_all_[i + 1].port == -1 &&
-                      rhs_all_[i + 1].view == rhs_all_[i].view;
-    unit(static_cast<int>(i), pair ? 2 : 1);
-    if (pair) ++i;
+    const int b = rhs_blocks_[call.view];
+    const RhsItem item{block.num_inputs() > 0 ? view.input(0) : nullptr,
+                       view.inputs(),
+                       view.parameters(),
+                       block.num_outputs() > 0 ? c.mutable_output({b, 0}) : nullptr,
+                       batch.k,
+                       diagram_.layout(b).x_offset,
+                       batch.a,
+                       batch.b};
+    rhs_units_.push_back({static_cast<int>(i), static_cast<int>(j - i), batch.fn, item});
+    i = j;
   }
   rhs_program_.reserve(rhs_all_.size());
   rhs_items_.reserve(rhs_units_.size());

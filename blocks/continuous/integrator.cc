@@ -142,15 +142,15 @@ RhsBatchFn Pick(int width) {
 
 }  // namespace
 
-RhsBatch Integrator::RhsBatchFor(const BlockContext& c, int port, bool derivatives) const {
+RhsBatch Integrator::RhsBatchFor(const BlockContext& c, const int*, int n, bool derivatives) const {
   // The limits must lie one after the other in the context (they do: they
   // are declared so), and a limited one's derivatives read its modes.
   const double* lower = c.parameter(lower_);
   if (c.parameter(upper_) != lower + width_ || (derivatives && limited_)) return {};
-  RhsBatchFn fn = port >= 0 && derivatives ? Pick<true, true>(width_)
-                  : port >= 0              ? Pick<true, false>(width_)
-                  : derivatives            ? Pick<false, true>(width_)
-                                           : nullptr;
+  RhsBatchFn fn = n > 0 && derivatives ? Pick<true, true>(width_)
+                  : n > 0              ? Pick<true, false>(width_)
+                  : derivatives        ? Pick<false, true>(width_)
+                                       : nullptr;
   return {fn, lower, width_, 0};
 }
 

@@ -42,7 +42,7 @@ class Integrator final : public Block {
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
   bool EmitDerivatives(BlockCode& code) const override;
-  RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const override;
+  RhsBatch RhsBatchFor(const BlockContext& c, const int* ports, int n, bool derivatives) const override;
   void CalcZeroCrossings(const BlockContext& c, double* g) const override;
   void UpdateModes(const BlockContext& c, const int* crossed, double* mode, double* x) const override;
 

@@ -115,8 +115,8 @@ RhsBatchFn Pick(bool lag) {
 
 }  // namespace
 
-RhsBatch TransferFunction::RhsBatchFor(const BlockContext& c, int port, bool derivatives) const {
-  const bool out = port >= 0, der = derivatives && order_ > 0, feed = num_offset_ == 0;
+RhsBatch TransferFunction::RhsBatchFor(const BlockContext& c, const int*, int n, bool derivatives) const {
+  const bool out = n > 0, der = derivatives && order_ > 0, feed = num_offset_ == 0;
   // A first-order lag per channel of one channel (the most common use)
   // has its own function, with the loops gone.
   const bool lag = order_ == 1 && width_ == 1;

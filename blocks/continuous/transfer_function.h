@@ -41,7 +41,7 @@ class TransferFunction final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   void CalcDerivatives(const BlockContext& c, double* xdot) const override;
-  RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const override;
+  RhsBatch RhsBatchFor(const BlockContext& c, const int* ports, int n, bool derivatives) const override;
   void CalcRunConstants(const BlockContext& c, double* k) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
   bool EmitDerivatives(BlockCode& code) const override;

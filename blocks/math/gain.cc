@@ -70,8 +70,8 @@ void Batch(const RhsItem* items, int n, double, const double*, double*) noexcept
 
 }  // namespace
 
-RhsBatch Gain::RhsBatchFor(const BlockContext& c, int port, bool) const {
-  if (port < 0) return {};
+RhsBatch Gain::RhsBatchFor(const BlockContext& c, const int*, int n, bool) const {
+  if (n == 0) return {};
   const RhsBatchFn fn = matrix_ ? &Batch<true, 0> : rows_ == 1 ? &Batch<false, 1> : &Batch<false, 0>;
   return {fn, c.parameter(k_), rows_, cols_};
 }

@@ -27,7 +27,7 @@ class Gain final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
-  RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const override;
+  RhsBatch RhsBatchFor(const BlockContext& c, const int* ports, int n, bool derivatives) const override;
 
  private:
   int k_;

@@ -63,8 +63,8 @@ void Batch(const RhsItem* items, int n, double, const double*, double*) noexcept
 
 }  // namespace
 
-RhsBatch Sum::RhsBatchFor(const BlockContext&, int port, bool) const {
-  if (port < 0) return {};
+RhsBatch Sum::RhsBatchFor(const BlockContext&, const int*, int n, bool) const {
+  if (n == 0) return {};
   const int inputs = static_cast<int>(signs_.size());
   // One channel, two inputs (an error, a feedback junction) has its own
   // function, with the loops gone.

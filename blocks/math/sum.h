@@ -26,7 +26,7 @@ class Sum final : public Block {
 
   void CalcOutput(const BlockContext& c, int port, double* y) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
-  RhsBatch RhsBatchFor(const BlockContext& c, int port, bool derivatives) const override;
+  RhsBatch RhsBatchFor(const BlockContext& c, const int* ports, int n, bool derivatives) const override;
 
  private:
   std::vector<double> signs_;

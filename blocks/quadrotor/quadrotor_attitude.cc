@@ -129,6 +129,40 @@ std::string QuadrotorAttitude::KernelArguments(const BlockCode& code) const {
          code.input(kDisturbance);
 }
 
+namespace {
+
+// The batched calls (engine/rhs_batch.h): the outputs in kPorts (bit q for
+// output q; none reads another, so their order does not matter), then the
+// derivatives with kDer. item.a is the index of Ixx (Iyy and Izz follow
+// it), b that of inertia_scale.
+template <int kPorts, bool kDer>
+void Batch(const RhsItem* items, int n, double, const double* x, double* xdot) noexcept {
+  for (int i = 0; i < n; ++i) {
+    const RhsItem& it = items[i];
+    const double* const* p = it.p;
+    const double* xs = x + it.x;
+    for (int q = 0; q < 3; ++q)
+      if (kPorts & (1 << q))
+        kernels::QuadrotorAttitudeOutput(q, p[it.a], p[it.a + 1], p[it.a + 2], p[it.b], xs, it.in[0], it.in[1],
+                                         it.y + 3 * q);
+    if constexpr (kDer)
+      kernels::QuadrotorAttitudeDerivatives(p[it.a], p[it.a + 1], p[it.a + 2], p[it.b], xs, it.in[0], it.in[1],
+                                            xdot + it.x);
+  }
+}
+
+template <int... kPorts>
+constexpr RhsBatchFn kBatches[2][8] = {{&Batch<kPorts, false>...}, {&Batch<kPorts, true>...}};
+
+}  // namespace
+
+RhsBatch QuadrotorAttitude::RhsBatchFor(const BlockContext&, const int* ports, int n, bool derivatives) const {
+  if (iyy_ != ixx_ + 1 || izz_ != ixx_ + 2) return {};
+  int mask = 0;
+  for (int k = 0; k < n; ++k) mask |= 1 << ports[k];
+  return {kBatches<0, 1, 2, 3, 4, 5, 6, 7>[derivatives][mask], nullptr, ixx_, inertia_scale_};
+}
+
 bool QuadrotorAttitude::EmitOutput(BlockCode& code, int port) const {
   code.UseKernel("blocks/kernels/quadrotor_attitude.h");
   code.Statement("blockflow::kernels::QuadrotorAttitudeOutput(" + BlockCode::Int(port) + ", " +

@@ -43,6 +43,7 @@ class QuadrotorAttitude final : public Block {
                        AbstractState* abstract) const override;
   bool EmitOutput(BlockCode& code, int port) const override;
   bool EmitDerivatives(BlockCode& code) const override;
+  RhsBatch RhsBatchFor(const BlockContext& c, const int* ports, int n, bool derivatives) const override;
 
  private:
   // The arguments of its kernel (blocks/kernels/quadrotor_attitude.h)

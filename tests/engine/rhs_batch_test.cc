@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "blockflow/blocks/continuous/transfer_function.h"
 #include "blockflow/blocks/register.h"
 #include "blockflow/blocks/sources/sine.h"
 #include "blockflow/engine/diagram_builder.h"
@@ -41,9 +42,9 @@ class CountingLag final : public Block {
     ++derivatives;
     xdot[0] = c.input(0)[0] - 2.0 * c.continuous_state()[0];
   }
-  RhsBatch RhsBatchFor(const BlockContext&, int port, bool derivatives) const override {
+  RhsBatch RhsBatchFor(const BlockContext&, const int*, int n, bool derivatives) const override {
     if (!derivatives) return {};
-    return {&Batch};
+    return {&Batch, nullptr, n};
   }
   mutable long outputs = 0, derivatives = 0;
 
@@ -53,7 +54,7 @@ class CountingLag final : public Block {
     batch_items += n;
     widest_batch = std::max(widest_batch, n);
     for (int i = 0; i < n; ++i) {
-      if (items[i].y) items[i].y[0] = 3.0 * x[items[i].x];
+      if (items[i].a > 0) items[i].y[0] = 3.0 * x[items[i].x];
       xdot[items[i].x] = items[i].u[0] - 2.0 * x[items[i].x];
     }
   }
@@ -112,11 +113,103 @@ TEST(RhsBatchTest, ARunOfBlocksIsOneCallPerEvaluationAndRunsTheSame) {
   EXPECT_EQ(widest_batch, 3);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(calls.lags[i]->derivatives, calls.rhs);
-    if (i < 2) EXPECT_GE(calls.lags[i]->outputs, calls.rhs);
+    if (i < 2) {
+      EXPECT_GE(calls.lags[i]->outputs, calls.rhs);
+    }
     // Batched, none at the evaluations (the outputs still at major steps).
     EXPECT_EQ(batched.lags[i]->derivatives, 0);
     EXPECT_LT(batched.lags[i]->outputs, batched.rhs);
   }
+}
+
+// x' = u - x with two outputs, y0 = x and y1 = 2 x, whose batched form
+// makes both outputs and the derivatives; counts its calls.
+class TwoOutputLag final : public Block {
+ public:
+  explicit TwoOutputLag(std::string name) : Block(std::move(name), "two_output_lag") {
+    DeclareInputPort("u", 1);
+    DeclareOutputPort("y0", 1, {});
+    DeclareOutputPort("y1", 1, {});
+    DeclareContinuousState(1);
+    DeclareSampleTime(SampleTime::Continuous());
+  }
+  void CalcOutput(const BlockContext& c, int port, double* y) const override {
+    ++outputs;
+    y[0] = (port == 0 ? 1.0 : 2.0) * c.continuous_state()[0];
+  }
+  void CalcDerivatives(const BlockContext& c, double* xdot) const override {
+    ++derivatives;
+    xdot[0] = c.input(0)[0] - c.continuous_state()[0];
+  }
+  RhsBatch RhsBatchFor(const BlockContext&, const int* ports, int n, bool derivatives) const override {
+    // Both outputs, in either order, then the derivatives; nothing else.
+    if (n != 2 || ports[0] == ports[1] || !derivatives) return {};
+    return {&Batch};
+  }
+  mutable long outputs = 0, derivatives = 0;
+
+ private:
+  static void Batch(const RhsItem* items, int n, double, const double* x, double* xdot) noexcept {
+    ++batch_calls;
+    batch_items += n;
+    for (int i = 0; i < n; ++i) {
+      const double xi = x[items[i].x];
+      items[i].y[0] = xi;        // y0
+      items[i].y[1] = 2.0 * xi;  // y1, right after it
+      xdot[items[i].x] = items[i].u[0] - xi;
+    }
+  }
+};
+
+struct TwoOutputRun {
+  std::unique_ptr<Diagram> diagram;  // holds the lag, for its counts
+  std::vector<double> log;
+  long rhs = 0;
+  const TwoOutputLag* lag = nullptr;
+};
+
+// sine -> lag, its outputs into two integrators 1/s, both logged.
+TwoOutputRun RunTwoOutputs(bool batched) {
+  DiagramBuilder b;
+  b.AddBlock(std::make_unique<Sine>("src", std::vector<double>{1.0}, std::vector<double>{2.0},
+                                    std::vector<double>{0.0}, std::vector<double>{0.0}));
+  TwoOutputRun run;
+  auto lag = std::make_unique<TwoOutputLag>("lag");
+  run.lag = lag.get();
+  b.AddBlock(std::move(lag));
+  for (const char* name : {"i0", "i1"})
+    b.AddBlock(std::make_unique<TransferFunction>(name, std::vector<double>{1.0}, std::vector<double>{1.0, 0.0}));
+  b.Connect("src", "y", "lag", "u");
+  b.Connect("lag", "y0", "i0", "u");
+  b.Connect("lag", "y1", "i1", "u");
+  run.diagram = b.Build();
+  SimulationOptions options;
+  options.t_end = 1.0;
+  options.log_dt = 0.1;
+  options.solver.type = SolverConfig::Type::kOde4;
+  options.solver.h = 1e-3;
+  options.batched_calls = batched;
+  batch_calls = batch_items = 0;
+  Simulator sim(*run.diagram, options);
+  MemorySink sink;
+  sim.SetLog({{run.diagram->FindBlock("i0"), 0}, {run.diagram->FindBlock("i1"), 0}}, &sink);
+  sim.Run();
+  run.rhs = sim.solver_stats().rhs_evaluations;
+  run.log = sink.values();
+  return run;
+}
+
+TEST(RhsBatchTest, ABlocksOutputsAndDerivativesAreOneCallPerEvaluation) {
+  const TwoOutputRun calls = RunTwoOutputs(false);
+  const TwoOutputRun batched = RunTwoOutputs(true);
+  ASSERT_GT(batched.rhs, 0);
+  EXPECT_EQ(calls.log, batched.log);
+  EXPECT_EQ(batch_calls, batched.rhs);
+  EXPECT_EQ(batch_items, batched.rhs);
+  EXPECT_EQ(calls.lag->derivatives, calls.rhs);
+  EXPECT_GE(calls.lag->outputs, 2 * calls.rhs);
+  EXPECT_EQ(batched.lag->derivatives, 0);
+  EXPECT_LT(batched.lag->outputs, batched.rhs);
 }
 
 std::vector<double> RunYaml(const std::string& yaml, bool batched, long* rhs = nullptr) {
