@@ -453,18 +453,25 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
   return 0;
 }
 
+namespace {
+
+// A sweep's summary: `out`, or out/<sweep>.summary.csv.
+std::string SummaryPath(const std::string& sweep_file, const std::string& out) {
+  if (!out.empty()) return out;
+  std::string stem = fs::path(sweep_file).filename().string();
+  stem = stem.substr(0, stem.find('.'));
+  return "out/" + stem + ".summary.csv";
+}
+
+}  // namespace
+
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os) {
   SweepSpec spec = LoadSweepSpec(args.file);
   GivePluginConsent(spec.base.load, args.allow_plugins);
   spec.base.load.compiled = args.compiled;
   size_t begin = 0, end = spec.runs;
   if (!args.runs.empty()) std::tie(begin, end) = ParseRunRange(args.runs, spec.runs);
-  std::string out = args.out;
-  if (out.empty()) {
-    std::string stem = fs::path(args.file).filename().string();
-    stem = stem.substr(0, stem.find('.'));
-    out = "out/" + stem + ".summary.csv";
-  }
+  const std::string out = SummaryPath(args.file, args.out);
   // Refused before the runs, not after them.
   RefuseToOverwriteInput(out, StudyInputs(spec.base));
   std::string runs_dir = args.save_runs;
@@ -493,6 +500,24 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
               << outcome.runs[0].outcome.failure << ")\n";
     return 1;
   }
+  return 0;
+}
+
+int SweepMergeCommand(const SweepMergeArgs& args, const BlockRegistry& registry, std::ostream& os) {
+  SweepSpec spec = LoadSweepSpec(args.file);
+  GivePluginConsent(spec.base.load, args.allow_plugins);
+  size_t begin = 0, end = spec.runs;
+  if (!args.runs.empty()) std::tie(begin, end) = ParseRunRange(args.runs, spec.runs);
+  const std::string out = SummaryPath(args.file, args.out);
+  // Neither the sweep's files nor a shard is overwritten.
+  std::vector<std::string> inputs = StudyInputs(spec.base);
+  inputs.insert(inputs.end(), args.shards.begin(), args.shards.end());
+  RefuseToOverwriteInput(out, inputs);
+  const SweepFormats formats = CheckSweepFormats(out, "");
+  const SweepOutcome outcome = MergeSweepShards(spec, registry, args.shards, begin, end);
+  PrintSweepAggregate(outcome, os);
+  WriteSweepSummary(outcome, out, formats.summary);
+  os << "wrote " << out << "\n";
   return 0;
 }
 

@@ -115,6 +115,16 @@ struct SweepArgs {
 };
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os);
 
+// `blockflow sweep merge FILE.sweep.yaml SHARD.csv...` (MergeSweepShards).
+struct SweepMergeArgs {
+  std::string file;                 // the sweep file the shards ran
+  std::vector<std::string> shards;  // their CSV summaries
+  std::string runs;                 // "A:B": the runs merged, or all
+  std::string out;                  // as SweepArgs::out
+  bool allow_plugins = false;
+};
+int SweepMergeCommand(const SweepMergeArgs& args, const BlockRegistry& registry, std::ostream& os);
+
 // The types, one type's reference, or (markdown) docs/blocks.md.
 int BlocksCommand(const std::string& type, const BlockRegistry& registry, std::ostream& os, bool markdown = false);
 // The solver options.

@@ -10,6 +10,7 @@
 //   blockflow tune FILE.tune.yaml [--threads N] [--out-dir DIR]
 //   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv|mat|h5]
 //                                   [--save-runs DIR [--format F]]
+//   blockflow sweep merge FILE.sweep.yaml SHARD.csv... [--runs A:B] [--out FILE.csv|mat|h5]
 //   blockflow plot FILE.csv --signal NAME ... [--panel NAME,NAME ...] [--reference NAME]
 //                           [--legend TEXT ...] [--steps NAME] [--logx] [--logy]
 //                           [--vs FILE2.csv] --out FIG.png|svg
@@ -53,6 +54,7 @@ struct Arguments {
   TestArgs test;
   TuneArgs tune;
   SweepArgs sweep;
+  SweepMergeArgs sweep_merge;
   PlotRequest plot;
   std::string plot_csv;
   std::vector<std::string> plot_vs;
@@ -66,7 +68,7 @@ struct Arguments {
 
 // The subcommands, once declared.
 struct Subcommands {
-  CLI::App *run, *compile, *check, *graph, *stats, *test, *tune, *sweep, *plot, *blocks, *solvers;
+  CLI::App *run, *compile, *check, *graph, *stats, *test, *tune, *sweep, *sweep_merge, *plot, *blocks, *solvers;
 };
 
 // --set and --params, for every command that loads one diagram.
@@ -169,7 +171,8 @@ CLI::App* DeclareTune(CLI::App& app, TuneArgs& tune) {
 
 CLI::App* DeclareSweep(CLI::App& app, SweepArgs& sweep) {
   CLI::App* cmd = app.add_subcommand("sweep", "Run a grid or Monte Carlo sweep of a diagram");
-  cmd->add_option("file", sweep.file, "a sweep file (YAML)")->required();
+  // Required unless `merge` follows (checked in RunChosen).
+  cmd->add_option("file", sweep.file, "a sweep file (YAML)");
   cmd->add_option("--threads", sweep.threads, "worker threads (default: all cores)");
   cmd->add_option("--runs", sweep.runs, "run indices [A, B) as A:B, or A: to the end; digits only (default: all)");
   cmd->add_option("--out", sweep.out,
@@ -179,6 +182,17 @@ CLI::App* DeclareSweep(CLI::App& app, SweepArgs& sweep) {
                   "the run logs' format: csv, mat (= mat73), mat73, mat5 or h5 (default: the summary's); "
                   "a .mat summary takes its MAT version");
   cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");
+  return cmd;
+}
+
+CLI::App* DeclareSweepMerge(CLI::App& sweep, SweepMergeArgs& merge) {
+  CLI::App* cmd = sweep.add_subcommand(
+      "merge", "Join the summaries of a sweep's shards (--runs A:B) into the summary of one run of them all");
+  cmd->add_option("file", merge.file, "the sweep file (YAML) the shards ran")->required();
+  cmd->add_option("shards", merge.shards, "the shards' CSV summaries, in any order")->required();
+  cmd->add_option("--runs", merge.runs, "the runs [A, B) to merge as A:B, or A: to the end (default: all)");
+  cmd->add_option("--out", merge.out,
+                  "the summary: .csv (default out/<sweep>.summary.csv), .mat or .h5 (by its extension)");
   return cmd;
 }
 
@@ -222,9 +236,9 @@ void DeclarePluginOptions(const Subcommands& c, Arguments& a) {
     cmd->add_flag("--compiled", a.compiled,
                   "run the diagram compiled to machine code (the same results; compiled once per diagram "
                   "structure and cached, docs/compiled.md)");
-  for (CLI::App* cmd : {c.run, c.compile, c.check, c.graph, c.blocks, c.test, c.tune, c.sweep})
+  for (CLI::App* cmd : {c.run, c.compile, c.check, c.graph, c.blocks, c.test, c.tune, c.sweep, c.sweep_merge})
     cmd->add_option("--plugin", a.plugins, "a shared library of block types to load (repeatable; its code runs)");
-  for (CLI::App* cmd : {c.run, c.compile, c.check, c.graph, c.test, c.tune, c.sweep})
+  for (CLI::App* cmd : {c.run, c.compile, c.check, c.graph, c.test, c.tune, c.sweep, c.sweep_merge})
     cmd->add_flag("--allow-plugins", a.allow_plugins,
                   "load the plugins (shared libraries, whose code runs) that the diagram names under plugins:");
 }
@@ -239,6 +253,7 @@ Subcommands Declare(CLI::App& app, Arguments& a) {
   c.test = DeclareTest(app, a.test);
   c.tune = DeclareTune(app, a.tune);
   c.sweep = DeclareSweep(app, a.sweep);
+  c.sweep_merge = DeclareSweepMerge(*c.sweep, a.sweep_merge);
   c.plot = DeclarePlot(app, a);
   c.blocks = DeclareBlocks(app, a);
   c.solvers = app.add_subcommand("solvers", "The solvers and the options of a diagram's solver: section");
@@ -250,7 +265,8 @@ Subcommands Declare(CLI::App& app, Arguments& a) {
 int RunChosen(const Subcommands& c, Arguments& a, BlockRegistry registry) {
   for (LoadOptions* load : {&a.run.load, &a.check_load, &a.graph.load, &a.compile.load})
     GivePluginConsent(*load, a.allow_plugins);
-  a.test.allow_plugins = a.tune.allow_plugins = a.sweep.allow_plugins = a.allow_plugins;
+  a.test.allow_plugins = a.tune.allow_plugins = a.sweep.allow_plugins = a.sweep_merge.allow_plugins =
+      a.allow_plugins;
   a.run.load.compiled = a.compiled;
   a.test.compiled = a.tune.compiled = a.sweep.compiled = a.compiled;
   for (const std::string& plugin : a.plugins) LoadPlugin(plugin, registry, SourceLoc{"--plugin " + plugin});
@@ -263,7 +279,12 @@ int RunChosen(const Subcommands& c, Arguments& a, BlockRegistry registry) {
   if (*c.stats) return StatsCommand(a.stats, std::cout);
   if (*c.test) return TestCommand(a.test, registry, std::cout);
   if (*c.tune) return TuneCommand(a.tune, registry, std::cout);
-  if (*c.sweep) return SweepCommand(a.sweep, registry, std::cout);
+  if (*c.sweep_merge) return SweepMergeCommand(a.sweep_merge, registry, std::cout);
+  if (*c.sweep) {
+    if (a.sweep.file.empty())
+      throw InputError(ErrorKind::kMissingKey, SourceLoc{"sweep"}, "a sweep file is required: blockflow sweep FILE.sweep.yaml");
+    return SweepCommand(a.sweep, registry, std::cout);
+  }
   a.plot.csv = {a.plot_csv};
   a.plot.csv.insert(a.plot.csv.end(), a.plot_vs.begin(), a.plot_vs.end());
   SetPlotPanels(a.plot, a.plot_panels);

@@ -1,6 +1,7 @@
 #include "blockflow/engine/study/sweep.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <climits>
 #include <csignal>
@@ -574,6 +575,22 @@ class RunSaver {
   std::mutex mutex_;
 };
 
+// Runs [begin, end) as the plan gives them (index, seed, values), not yet
+// run, and the summary's columns.
+SweepOutcome PlannedRuns(const SweepSpec& spec, const SweepPlan& plan, size_t begin, size_t end) {
+  SweepOutcome outcome;
+  plan.NameColumns(outcome);
+  outcome.planned = end - begin;
+  outcome.runs.resize(end - begin);
+  for (size_t i = 0; i < end - begin; ++i) {
+    SweepRun& run = outcome.runs[i];
+    run.index = begin + i;
+    run.seed = SeedForRun(spec.seed, run.index);
+    run.values = plan.ValuesOf(run.index, run.seed);
+  }
+  return outcome;
+}
+
 // Interrupted runs are neither results nor failures: only the finished
 // ones are kept, and the outcome says which signal stopped the rest.
 void KeepFinished(SweepOutcome& outcome) {
@@ -592,17 +609,8 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
   end = std::min(end, spec.runs);
   CheckRange(spec, begin, end);
   SweepPlan plan(spec, registry, runs_dir);
-  SweepOutcome outcome;
-  plan.NameColumns(outcome);
+  SweepOutcome outcome = PlannedRuns(spec, plan, begin, end);
   const size_t n = end - begin;
-  outcome.planned = n;
-  outcome.runs.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    SweepRun& run = outcome.runs[i];
-    run.index = begin + i;
-    run.seed = SeedForRun(spec.seed, run.index);
-    run.values = plan.ValuesOf(run.index, run.seed);
-  }
   plan.CheckValues(outcome);
   plan.DeriveDiagramParameters(outcome);
 
@@ -628,6 +636,109 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
 }
 
 namespace {
+
+// The CSV summary's first line, without its newline.
+std::string SummaryHeader(const SweepOutcome& outcome) {
+  std::string header = "run,seed";
+  for (const std::string& c : outcome.parameter_columns) header += "," + c;
+  for (const std::string& m : outcome.metric_names) header += "," + m;
+  return header + ",status";
+}
+
+// A number as the CSV summary writes it.
+std::string SummaryNumber(double v) {
+  std::ostringstream out;
+  out << std::setprecision(17) << v;
+  return out.str();
+}
+
+// Reads the rows of one shard's CSV summary into `outcome` (the runs
+// planned for the merge, from outcome.runs[0].index), checking each against
+// the plan; `from` holds, per run, where its row was ("" none yet).
+// Returns the shard's "# stopped: ..." line, or "".
+std::string ReadShard(const std::string& shard, const std::string& spec_file, SweepOutcome& outcome,
+                      std::vector<std::string>& from) {
+  const FileText file = ReadRegularFile(shard, kMaxShardBytes);
+  if (!file.ok()) {
+    throw InputError(file.problem == FileText::Problem::kTooLarge ? ErrorKind::kFileTooLarge : ErrorKind::kBadValue,
+                     SourceLoc{shard}, file.message);
+  }
+  const std::string header = SummaryHeader(outcome);
+  const size_t begin = outcome.runs.front().index, end = begin + outcome.runs.size();
+  const size_t numbers = outcome.parameter_columns.size() + outcome.metric_names.size();
+  const std::string_view text = file.text;
+  std::string stopped;
+  int line = 0;
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t eol = std::min(text.find('\n', pos), text.size());
+    const std::string_view row = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line;
+    const SourceLoc loc{shard, line, 1};
+    auto fail = [&](const std::string& what) { throw InputError(ErrorKind::kBadValue, loc, what); };
+    if (line == 1) {
+      if (row != header)
+        fail("this is not a summary of " + spec_file + ": its header is not '" + header + "'");
+      continue;
+    }
+    if (row.starts_with("# stopped: ")) {
+      stopped = std::string(row.substr(2));
+      continue;
+    }
+    // run,seed,numbers...,"status"
+    std::vector<std::string_view> fields;
+    size_t start = 0;
+    for (size_t k = 0; k < numbers + 2; ++k) {
+      const size_t comma = row.find(',', start);
+      if (comma == std::string_view::npos)
+        fail("a row of " + std::to_string(numbers + 3) + " fields (run, seed, the columns, status) was expected");
+      fields.push_back(row.substr(start, comma - start));
+      start = comma + 1;
+    }
+    const std::string_view status = row.substr(start);
+    size_t index = 0;
+    const auto [index_end, index_error] = std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), index);
+    if (index_error != std::errc() || index_end != fields[0].data() + fields[0].size() || fields[0].empty() ||
+        fields[0][0] == '+')
+      fail("the run '" + std::string(fields[0]) + "' is not a run index (digits)");
+    if (index < begin || index >= end)
+      fail("run " + std::to_string(index) + " is not one of the runs merged, " + std::to_string(begin) + " to " +
+           std::to_string(end - 1));
+    std::string& where = from[index - begin];
+    if (!where.empty()) fail("run " + std::to_string(index) + " is also at " + where);
+    SweepRun& run = outcome.runs[index - begin];
+    const std::string what = "run " + std::to_string(index) + "'s ";
+    if (fields[1] != std::to_string(run.seed))
+      fail(what + "seed is " + std::string(fields[1]) + "; this sweep gives it " + std::to_string(run.seed) +
+           " (a shard of another sweep or seed?)");
+    for (size_t c = 0; c < run.values.size(); ++c) {
+      const std::string expected = SummaryNumber(run.values[c]);
+      if (fields[2 + c] != expected)
+        fail(what + outcome.parameter_columns[c] + " is " + std::string(fields[2 + c]) + "; this sweep gives it " +
+             expected + " (a shard of another sweep or seed?)");
+    }
+    if (status.size() < 2 || status.front() != '"' || status.back() != '"' ||
+        status.substr(1, status.size() - 2).find('"') != std::string_view::npos)
+      fail(what + "status must be one quoted text, \"ok\" or \"failed: why\"");
+    const std::string_view said = status.substr(1, status.size() - 2);
+    run.outcome.ok = said == "ok";
+    if (!run.outcome.ok && !said.starts_with("failed: "))
+      fail(what + "status is " + std::string(status) + "; expected \"ok\" or \"failed: why\"");
+    if (!run.outcome.ok) run.outcome.failure = std::string(said.substr(8));
+    run.outcome.values.clear();
+    for (size_t m = 0; m < outcome.metric_names.size(); ++m) {
+      const std::string_view field = fields[2 + run.values.size() + m];
+      double v = 0.0;
+      const auto [end_ptr, error] = std::from_chars(field.data(), field.data() + field.size(), v);
+      if (error != std::errc() || end_ptr != field.data() + field.size() || field.empty())
+        fail(what + outcome.metric_names[m] + " is '" + std::string(field) + "', not a number");
+      run.outcome.values.push_back(v);
+    }
+    where = loc.ToString();
+  }
+  if (line == 0) throw InputError(ErrorKind::kEmptyFile, SourceLoc{shard}, "the shard is empty; expected a summary");
+  return stopped;
+}
 
 // The summary as a table of columns, for the MAT and HDF5 writers.
 ColumnTable SummaryTable(const SweepOutcome& outcome) {
@@ -665,10 +776,7 @@ SweepFormats CheckSweepFormats(const std::string& out, const std::string& format
 void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, const std::string& format) {
   if (format != "csv") return WriteColumnTable(SummaryTable(outcome), path, format);
   std::ostringstream out;
-  out << std::setprecision(17) << "run,seed";
-  for (const std::string& c : outcome.parameter_columns) out << ',' << c;
-  for (const std::string& m : outcome.metric_names) out << ',' << m;
-  out << ",status\n";
+  out << std::setprecision(17) << SummaryHeader(outcome) << "\n";
   for (const SweepRun& r : outcome.runs) {
     out << r.index << ',' << r.seed;
     for (double v : r.values) out << ',' << v;
@@ -685,9 +793,49 @@ void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, con
   WriteFileAtomically(path, out.str());
 }
 
+SweepOutcome MergeSweepShards(const SweepSpec& spec, const BlockRegistry& registry,
+                              const std::vector<std::string>& shards, size_t begin, size_t end) {
+  end = std::min(end, spec.runs);
+  CheckRange(spec, begin, end);
+  if (begin == end) throw InputError(ErrorKind::kOutOfRange, SourceLoc{"--runs"}, "the range is empty");
+  const SweepPlan plan(spec, registry, "");
+  SweepOutcome outcome = PlannedRuns(spec, plan, begin, end);
+  std::vector<std::string> from(end - begin);
+  std::string stopped;  // the first interrupted shard's, for the message
+  for (const std::string& shard : shards) {
+    const std::string said = ReadShard(shard, spec.base.file, outcome, from);
+    if (stopped.empty() && !said.empty()) stopped = shard + " ends '# " + said + "'";
+  }
+  // Every run, once: the missing ones, as ranges.
+  std::string missing;
+  size_t count = 0, ranges = 0;
+  for (size_t i = 0; i < from.size();) {
+    if (!from[i].empty()) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < from.size() && from[j].empty()) ++j;
+    count += j - i;
+    if (++ranges <= 5) {
+      missing += (missing.empty() ? "" : ", ") + std::to_string(begin + i);
+      if (j - i > 1) missing += " to " + std::to_string(begin + j - 1);
+    }
+    i = j;
+  }
+  if (count > 0)
+    throw InputError(ErrorKind::kMissingKey, SourceLoc{spec.base.file},
+                     "no shard holds run" + std::string(count > 1 ? "s " : " ") + missing +
+                         (ranges > 5 ? ", ..." : "") + " (" + std::to_string(count) + " of " +
+                         std::to_string(end - begin) + ")" + (stopped.empty() ? "" : "; " + stopped) +
+                         "; run them with --runs A:B and merge again");
+  return outcome;
+}
+
 void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os) {
-  os << outcome.runs.size() << " runs, " << outcome.failed() << " failed, " << std::setprecision(3)
-     << outcome.seconds << " s\n";
+  os << outcome.runs.size() << " runs, " << outcome.failed() << " failed";
+  if (outcome.seconds > 0.0) os << ", " << std::setprecision(3) << outcome.seconds << " s";
+  os << "\n";
   os << std::left << std::setw(24) << "metric" << std::right << std::setw(14) << "mean" << std::setw(14)
      << "std" << std::setw(14) << "min" << std::setw(14) << "max" << std::setw(12) << "worst run" << "\n";
   std::vector<double> values;

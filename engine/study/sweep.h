@@ -119,6 +119,18 @@ std::pair<size_t, size_t> ParseRunRange(const std::string& text, size_t runs);
 SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads,
                       size_t begin = 0, size_t end = SIZE_MAX, bool progress = true,
                       const std::string& runs_dir = "", const std::string& runs_format = "csv");
+// `blockflow sweep merge` (docs/cluster.md): the summaries of
+// shards of the sweep (each a CSV summary written by `--runs A:B`) joined
+// into the summary of runs [begin, end) (all of them by default), which
+// WriteSweepSummary writes as one invocation of those runs would, byte for
+// byte. Every shard's header must be the sweep's, and each row's index,
+// seed and parameter values what the sweep gives that run (a shard of
+// another sweep or seed is refused); every run must be in exactly one
+// shard. A shard is read whole, at most kMaxShardBytes; the merge holds at
+// most kMaxRunsPerInvocation runs. Throws InputError citing shard:line.
+inline constexpr size_t kMaxShardBytes = size_t{1} << 30;
+SweepOutcome MergeSweepShards(const SweepSpec& spec, const BlockRegistry& registry,
+                              const std::vector<std::string>& shards, size_t begin = 0, size_t end = SIZE_MAX);
 // One row per run: run, seed, parameters, metrics, status; an interrupted
 // sweep ends with "# stopped: interrupted by SIGINT after N of M runs".
 // In `format` "csv" (the default), or "mat73"/"mat5"/"h5" as
@@ -134,7 +146,8 @@ struct SweepFormats {
   std::string summary, runs;
 };
 SweepFormats CheckSweepFormats(const std::string& out, const std::string& format);
-// Mean, std (two passes), min, max and the worst run of each metric.
+// Mean, std (two passes), min, max and the worst run of each metric; the
+// time when the outcome has one (a merge has none).
 void PrintSweepAggregate(const SweepOutcome& outcome, std::ostream& os);
 
 }  // namespace blockflow

@@ -349,4 +349,5 @@ if(NOT BLOCKFLOW_HAVE_HDF5)
 endif()
 
 # Compiled diagrams against the interpreter, in a cache of its own.
+add_test(NAME cli.sweep_merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_merge.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/sweep_merge)
 add_test(NAME cli.compiled COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/compiled)

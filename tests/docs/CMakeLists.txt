@@ -32,3 +32,10 @@ if(BLOCKFLOW_HAVE_MATIO AND BLOCKFLOW_HAVE_HDF5)
                    ${CMAKE_SOURCE_DIR}/docs/outputs.md)
   set_tests_properties(docs.outputs PROPERTIES TIMEOUT 300)
 endif()
+
+# The commands of docs/cluster.md: a sweep as shards, merged, against one
+# invocation.
+add_test(NAME docs.cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_markdown.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_SOURCE_DIR}/docs/cluster.md)
+set_tests_properties(docs.cluster PROPERTIES TIMEOUT 300)
