@@ -63,6 +63,27 @@ else()
   endif()
 endif()
 
+# Studies across machines (docs/cluster.md#mpi): the MPI module,
+# libblockflow_mpi.so, which the engine loads only in a process that mpirun
+# started, so that nothing else links MPI. -DBLOCKFLOW_MPI=OFF builds
+# without it even when MPI is installed.
+option(BLOCKFLOW_MPI "Build the MPI module when MPI is found" ON)
+if(BLOCKFLOW_MPI)
+  enable_language(C)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(BLOCKFLOW_MPI AND MPI_C_FOUND)
+  set(BLOCKFLOW_HAVE_MPI ON)
+  message(STATUS "MPI studies (mpirun -np N blockflow sweep): on, MPI ${MPI_C_VERSION}")
+else()
+  set(BLOCKFLOW_HAVE_MPI OFF)
+  if(BLOCKFLOW_MPI)
+    message(STATUS "MPI studies: off, MPI not found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
+  else()
+    message(STATUS "MPI studies: off (BLOCKFLOW_MPI=OFF)")
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Checked builds, each in a build directory of its own (see the Makefile):
@@ -177,6 +198,15 @@ if(BLOCKFLOW_HAVE_HDF5)
                       ${BLOCKFLOW_LOGS}/mat_writer.cc
                APPEND PROPERTY INCLUDE_DIRECTORIES ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
   target_link_libraries(blockflow_engine PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+endif()
+
+if(BLOCKFLOW_HAVE_MPI)
+  add_library(blockflow_mpi MODULE ${CMAKE_SOURCE_DIR}/engine/mpi/mpi_transport.cc)
+  target_link_libraries(blockflow_mpi PRIVATE blockflow_engine MPI::MPI_C)
+  # The C API only (not the C++ bindings that mpi.h would pull in).
+  target_compile_definitions(blockflow_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  set_target_properties(blockflow_mpi PROPERTIES PREFIX "lib")
+  install(TARGETS blockflow_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 
 # The command-line program: build/bin/blockflow.

@@ -19,7 +19,7 @@ DEMO ?= diagrams/fig3_smc_leso.yaml
 PACKAGES = cmake ninja-build g++ make libeigen3-dev libsundials-dev libyaml-cpp-dev \
            libgtest-dev libcli11-dev libmuparser-dev libbenchmark-dev gnuplot-nox graphviz \
            pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib \
-           python3-scipy python3-h5py libmatio-dev libhdf5-dev
+           python3-scipy python3-h5py libmatio-dev libhdf5-dev libopenmpi-dev openmpi-bin
 # What `make fuzz` needs besides: clang, and its libFuzzer and sanitizer runtimes.
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <tuple>
 
@@ -21,7 +22,9 @@
 #include "blockflow/engine/tools/reference.h"
 #include "blockflow/engine/units.h"
 #include "blockflow/engine/simulator.h"
+#include "blockflow/engine/study/cluster.h"
 #include "blockflow/engine/study/sweep.h"
+#include "blockflow/engine/study/sweep_ranks.h"
 #include "blockflow/engine/study/tune.h"
 #include "blockflow/engine/study/tolerance_check.h"
 #include "blockflow/solvers/solver_options.h"
@@ -479,10 +482,36 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
     runs_dir = (fs::path(out).parent_path() / fs::path(out).stem()).string() + ".runs";
   // Formats this build cannot write are refused before the runs.
   const SweepFormats formats = CheckSweepFormats(out, args.format);
-  SweepOutcome outcome =
-      RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, formats.runs);
-  PrintSweepAggregate(outcome, os);
-  WriteSweepSummary(outcome, out, formats.summary);
+  SweepOutcome outcome;
+  if (args.mpi || StartedByMpi()) {
+    // docs/cluster.md#mpi: rank 0 writes; the others run their chunks.
+    const std::unique_ptr<StudyTransport> transport = OpenMpiTransport(nullptr, nullptr);
+    RankSweepOptions o;
+    o.threads = args.threads;
+    o.runs_dir = runs_dir;
+    o.runs_format = formats.runs;
+    o.checkpoint = transport->rank() == 0 ? out : "";
+    o.checkpoint_format = formats.summary;
+    o.inputs_hash = HashFiles(StudyInputs(spec.base));
+    o.spec_file = args.file;
+    try {
+      outcome = RunSweepOnRanks(spec, registry, *transport, begin, end, o);  // rank 0 wrote `out`
+    } catch (const RanksDisagree&) {
+      throw;  // every rank was told: each ends on its own
+    } catch (...) {
+      // One rank that cannot go on ends the job: the others would wait
+      // for it (in MPI_Finalize) forever.
+      if (transport->size() > 1) transport->Abort(ReportEscaped());
+      throw;
+    }
+    if (transport->rank() != 0) return 0;
+    os << "ranks: " << transport->size() << "\n";
+    PrintSweepAggregate(outcome, os);
+  } else {
+    outcome = RunSweep(spec, registry, args.threads, begin, end, !args.quiet, runs_dir, formats.runs);
+    PrintSweepAggregate(outcome, os);
+    WriteSweepSummary(outcome, out, formats.summary);
+  }
   os << "wrote " << out << "\n";
   if (outcome.interrupted) {
     std::cerr << "sweep interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()
@@ -501,6 +530,24 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
     return 1;
   }
   return 0;
+}
+
+int ReportEscaped() {
+  try {
+    throw;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const WriteError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const Interrupted& e) {
+    std::cerr << e.what() << "\n";
+    return InterruptExitCode(e.signal());
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 int SweepMergeCommand(const SweepMergeArgs& args, const BlockRegistry& registry, std::ostream& os) {

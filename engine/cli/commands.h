@@ -112,8 +112,14 @@ struct SweepArgs {
   bool quiet = false;
   bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
   bool compiled = false;       // run compiled (--compiled)
+  bool mpi = false;            // share the runs among MPI ranks (--mpi; also when mpirun started it)
 };
 int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostream& os);
+
+// Inside a catch: says on stderr what escaped a command and returns its
+// exit code: 2 bad input, 1 a write that failed or a failure the engine
+// does not know (a plugin's), 128 + the signal when interrupted.
+int ReportEscaped();
 
 // `blockflow sweep merge FILE.sweep.yaml SHARD.csv...` (MergeSweepShards).
 struct SweepMergeArgs {

@@ -11,6 +11,7 @@
 //   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv|mat|h5]
 //                                   [--save-runs DIR [--format F]]
 //   blockflow sweep merge FILE.sweep.yaml SHARD.csv... [--runs A:B] [--out FILE.csv|mat|h5]
+//   mpirun -np N blockflow sweep FILE.sweep.yaml ...     (the ranks share the runs, docs/cluster.md)
 //   blockflow plot FILE.csv --signal NAME ... [--panel NAME,NAME ...] [--reference NAME]
 //                           [--legend TEXT ...] [--steps NAME] [--logx] [--logy]
 //                           [--vs FILE2.csv] --out FIG.png|svg
@@ -182,6 +183,9 @@ CLI::App* DeclareSweep(CLI::App& app, SweepArgs& sweep) {
                   "the run logs' format: csv, mat (= mat73), mat73, mat5 or h5 (default: the summary's); "
                   "a .mat summary takes its MAT version");
   cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar");
+  cmd->add_flag("--mpi", sweep.mpi,
+                "share the runs among the ranks of an MPI job (the default when mpirun started it; "
+                "docs/cluster.md)");
   return cmd;
 }
 
@@ -289,27 +293,6 @@ int RunChosen(const Subcommands& c, Arguments& a, BlockRegistry registry) {
   a.plot.csv.insert(a.plot.csv.end(), a.plot_vs.begin(), a.plot_vs.end());
   SetPlotPanels(a.plot, a.plot_panels);
   return PlotCommand(a.plot);
-}
-
-// The exit code of what escaped a command: 2 bad input, 1 a write that
-// failed or a failure the engine does not know (a plugin's), 128 + the
-// signal when interrupted.
-int ReportEscaped() {
-  try {
-    throw;
-  } catch (const InputError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const WriteError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  } catch (const Interrupted& e) {
-    std::cerr << e.what() << "\n";
-    return InterruptExitCode(e.signal());
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
 }
 
 // What went to standard output must have arrived: a full disk or a closed

@@ -603,36 +603,69 @@ void KeepFinished(SweepOutcome& outcome) {
 
 }  // namespace
 
+struct SweepSession::Impl {
+  Impl(const SweepSpec& spec, const BlockRegistry& registry, size_t begin, size_t end, const std::string& runs_dir,
+       const std::string& runs_format)
+      : spec(spec), plan(spec, registry, runs_dir), outcome(PlannedRuns(spec, plan, begin, end)), begin(begin) {
+    plan.CheckValues(outcome);
+    plan.DeriveDiagramParameters(outcome);
+    saver = std::make_unique<RunSaver>(runs_dir, ResolveLogFormat("", runs_format), plan.LogMetadataOfRuns(),
+                                       outcome);
+    BatchRunner::Options o;
+    o.simulation = plan.options();
+    o.log = plan.log();
+    options = std::move(o);
+  }
+  const SweepSpec& spec;
+  SweepPlan plan;
+  SweepOutcome outcome;
+  size_t begin;
+  std::unique_ptr<RunSaver> saver;
+  BatchRunner::Options options;
+};
+
+SweepSession::SweepSession(const SweepSpec& spec, const BlockRegistry& registry, size_t begin, size_t end,
+                           const std::string& runs_dir, const std::string& runs_format) {
+  end = std::min(end, spec.runs);
+  CheckRange(spec, begin, end);
+  impl_ = std::make_unique<Impl>(spec, registry, begin, end, runs_dir, runs_format);
+}
+
+SweepSession::~SweepSession() = default;
+
+SweepOutcome& SweepSession::outcome() { return impl_->outcome; }
+
+std::vector<RunOutcome> SweepSession::Run(size_t a, size_t b, int threads, const BatchRunner::Progress& progress) {
+  Impl& s = *impl_;
+  auto setup = [&](size_t index, Context& c) { s.plan.SetUp(s.outcome.runs[index - s.begin], c); };
+  auto measure = [&](size_t index, const MemorySink& sink) {
+    std::vector<double> values = s.plan.measures().Evaluate(sink);
+    s.saver->Save(index, sink);
+    return values;
+  };
+  BatchRunner::Options o = s.options;
+  o.threads = threads;
+  BatchRunner runner(s.plan.diagram(), o);
+  return runner.Run(a, b, setup, measure, progress);
+}
+
+void SweepSession::Finish(double seconds) {
+  KeepFinished(impl_->outcome);
+  impl_->outcome.seconds = seconds;
+}
+
 SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int threads, size_t begin,
                       size_t end, bool progress, const std::string& runs_dir, const std::string& runs_format) {
   const auto start = std::chrono::steady_clock::now();
   end = std::min(end, spec.runs);
-  CheckRange(spec, begin, end);
-  SweepPlan plan(spec, registry, runs_dir);
-  SweepOutcome outcome = PlannedRuns(spec, plan, begin, end);
-  const size_t n = end - begin;
-  plan.CheckValues(outcome);
-  plan.DeriveDiagramParameters(outcome);
-
-  RunSaver saver(runs_dir, ResolveLogFormat("", runs_format), plan.LogMetadataOfRuns(), outcome);
-  auto setup = [&](size_t index, Context& c) { plan.SetUp(outcome.runs[index - begin], c); };
-  auto measure = [&](size_t index, const MemorySink& sink) {
-    std::vector<double> values = plan.measures().Evaluate(sink);
-    saver.Save(index, sink);
-    return values;
-  };
-  BatchRunner::Options o;
-  o.threads = threads;
-  o.simulation = plan.options();
-  o.log = plan.log();
-  BatchRunner runner(plan.diagram(), o);
+  SweepSession session(spec, registry, begin, end, runs_dir, runs_format);
   std::vector<RunOutcome> results =
-      runner.Run(begin, end, setup, measure,
-                 progress ? StderrProgress("sweep " + fs::path(spec.base.file).stem().string()) : nullptr);
-  for (size_t i = 0; i < n; ++i) outcome.runs[i].outcome = std::move(results[i]);
-  KeepFinished(outcome);
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return outcome;
+      session.Run(begin, end, threads,
+                  progress ? StderrProgress("sweep " + fs::path(spec.base.file).stem().string()) : nullptr);
+  SweepOutcome& outcome = session.outcome();
+  for (size_t i = 0; i < results.size(); ++i) outcome.runs[i].outcome = std::move(results[i]);
+  session.Finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return std::move(outcome);
 }
 
 namespace {
@@ -759,6 +792,8 @@ ColumnTable SummaryTable(const SweepOutcome& outcome) {
   if (outcome.interrupted)
     table.stopped = "interrupted by " + SignalName(outcome.interrupted) + " after " +
                     std::to_string(outcome.runs.size()) + " of " + std::to_string(outcome.planned) + " runs";
+  else
+    table.stopped = outcome.in_progress;
   return table;
 }
 
@@ -790,6 +825,8 @@ void WriteSweepSummary(const SweepOutcome& outcome, const std::string& path, con
   if (outcome.interrupted)
     out << "# stopped: interrupted by " << SignalName(outcome.interrupted) << " after " << outcome.runs.size()
         << " of " << outcome.planned << " runs\n";
+  else if (!outcome.in_progress.empty())
+    out << "# stopped: " << outcome.in_progress << "\n";
   WriteFileAtomically(path, out.str());
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -95,6 +96,9 @@ struct SweepOutcome {
   std::vector<SweepRun> runs;
   size_t planned = 0;       // runs asked for
   int interrupted = 0;      // the signal that stopped the sweep, or 0
+  // A summary written while the sweep still runs (an MPI sweep's
+  // checkpoint) ends "# stopped: <this>"; "" for a finished one.
+  std::string in_progress;
   // The first run CSV (--save-runs) that could not be written: "could not
   // write FILE: reason", and how many could not.
   std::string save_failure;
@@ -131,6 +135,28 @@ SweepOutcome RunSweep(const SweepSpec& spec, const BlockRegistry& registry, int 
 inline constexpr size_t kMaxShardBytes = size_t{1} << 30;
 SweepOutcome MergeSweepShards(const SweepSpec& spec, const BlockRegistry& registry,
                               const std::vector<std::string>& shards, size_t begin = 0, size_t end = SIZE_MAX);
+// One sweep's runs [begin, end), set up once: the diagram loaded, every
+// value drawn and checked (as RunSweep does, throwing InputError), ready to
+// run in pieces (the chunks of an MPI sweep, engine/study/sweep_ranks.h).
+class SweepSession {
+ public:
+  SweepSession(const SweepSpec& spec, const BlockRegistry& registry, size_t begin, size_t end,
+               const std::string& runs_dir = "", const std::string& runs_format = "csv");
+  ~SweepSession();
+  // Runs [a, b), within [begin, end), on `threads`; element i is run a + i.
+  // Saves their logs when the session has a runs directory.
+  std::vector<RunOutcome> Run(size_t a, size_t b, int threads, const BatchRunner::Progress& progress = nullptr);
+  // The runs planned (index, seed, values) and the columns; the caller
+  // stores each run's outcome in runs[index - begin].outcome.
+  SweepOutcome& outcome();
+  // Keeps the finished runs only (an interrupted one is neither a result
+  // nor a failure) and records the time.
+  void Finish(double seconds);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 // One row per run: run, seed, parameters, metrics, status; an interrupted
 // sweep ends with "# stopped: interrupted by SIGINT after N of M runs".
 // In `format` "csv" (the default), or "mat73"/"mat5"/"h5" as

@@ -349,5 +349,11 @@ if(NOT BLOCKFLOW_HAVE_HDF5)
 endif()
 
 # Compiled diagrams against the interpreter, in a cache of its own.
+# MPI sweeps, where the build has the MPI module and mpirun is installed.
+find_program(MPIRUN mpirun)
+if(BLOCKFLOW_HAVE_MPI AND MPIRUN)
+  add_test(NAME cli.mpi_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/mpi_sweep)
+  set_tests_properties(cli.mpi_sweep PROPERTIES TIMEOUT 300)
+endif()
 add_test(NAME cli.sweep_merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_merge.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/sweep_merge)
 add_test(NAME cli.compiled COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/compiled)

@@ -1,0 +1,84 @@
+// Studies across processes (docs/cluster.md#mpi): how the ranks of a study
+// started by mpirun talk to one another.
+//
+// The engine does not link MPI: a process started by mpirun (or given
+// --mpi) loads the MPI module, libblockflow_mpi.so beside the engine's
+// library (engine/mpi/), which implements StudyTransport over MPI's
+// point-to-point messages. Without mpirun nothing is loaded, and a program
+// without the module runs on one machine as before.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace blockflow {
+
+// A message between ranks: bytes with a tag.
+struct StudyMessage {
+  int from = -1;
+  int tag = 0;
+  std::string bytes;
+};
+
+class StudyTransport {
+ public:
+  virtual ~StudyTransport() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // How many ranks run on this rank's machine (for the threads each uses).
+  virtual int local_size() const = 0;
+  virtual void Send(int to, int tag, std::string_view bytes) = 0;
+  // The next message from any rank, waiting at most `seconds`; false when
+  // none came in that time.
+  virtual bool Receive(double seconds, StudyMessage& message) = 0;
+  // Ends every rank of the job with `code` (a rank that cannot go on).
+  [[noreturn]] virtual void Abort(int code) = 0;
+};
+
+// The version of what the module and the engine share: StudyTransport's
+// layout and the entry point's signature.
+#define BLOCKFLOW_MPI_ABI_VERSION 1
+
+// True when the process was started by an MPI launcher (mpirun, mpiexec,
+// srun with PMI): OpenMPI's, PMI's or PMIx's variables are set.
+bool StartedByMpi();
+
+// Loads the MPI module and initialises MPI. Throws std::runtime_error
+// saying why it cannot (no module in this build: "built without MPI").
+std::unique_ptr<StudyTransport> OpenMpiTransport(int* argc, char*** argv);
+
+// A 64-bit FNV-1a hash of the files' contents (and their count), to check
+// that every rank read the same study; a file that cannot be read hashes
+// as its name.
+std::uint64_t HashFiles(const std::vector<std::string>& files);
+
+// Little-endian packing of the messages' fields.
+class MessageWriter {
+ public:
+  MessageWriter& U64(std::uint64_t v);
+  MessageWriter& F64(double v);
+  MessageWriter& Text(std::string_view s);
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+// Reads what MessageWriter wrote; throws std::runtime_error past the end.
+class MessageReader {
+ public:
+  explicit MessageReader(std::string_view bytes) : bytes_(bytes) {}
+  std::uint64_t U64();
+  double F64();
+  std::string Text();
+  bool done() const { return pos_ == bytes_.size(); }
+
+ private:
+  std::string_view bytes_;
+  size_t pos_ = 0;
+};
+
+}  // namespace blockflow
