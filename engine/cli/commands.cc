@@ -412,12 +412,53 @@ int TestCommand(const TestArgs& args, const BlockRegistry& registry, std::ostrea
   return code;
 }
 
+namespace {
+
+// The MPI ranks when mpirun started the program, or `mpi` asks for them
+// (docs/cluster.md#mpi); else null.
+std::unique_ptr<StudyTransport> Ranks(bool mpi) {
+  return mpi || StartedByMpi() ? OpenMpiTransport(nullptr, nullptr) : nullptr;
+}
+
+// Inside a catch of what escaped a study's work on a rank: a refusal every
+// rank made (RanksDisagree) is said by rank 0 (-1: rethrow), whose exit
+// code (2) is the job's, and ends the others quietly (0: mpirun would end
+// rank 0 before it spoke if one of them exited with an error first);
+// anything else ends the job, whose other ranks would wait for this one
+// forever (in MPI_Finalize).
+int RankFailure(StudyTransport& ranks) {
+  try {
+    throw;
+  } catch (const RanksDisagree&) {
+    return ranks.rank() == 0 ? -1 : 0;
+  } catch (...) {
+    if (ranks.size() > 1) ranks.Abort(ReportEscaped());
+    return -1;
+  }
+}
+
+}  // namespace
+
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os) {
   TuneSpec spec = LoadTuneSpec(args.file);
   GivePluginConsent(spec.base.load, args.allow_plugins);
   spec.base.load.compiled = args.compiled;
   RefuseToOverwriteTuneInputs(spec, args.out_dir);  // before the search, not after it
-  TuneOutcome outcome = RunTune(spec, registry, args.threads, !args.quiet);
+  TuneOutcome outcome;
+  if (const std::unique_ptr<StudyTransport> ranks = Ranks(args.mpi)) {
+    // Every rank runs the search; rank 0 says and writes what it found.
+    try {
+      CheckSameInputs(*ranks, HashFiles(TuneInputs(spec)), args.file);
+      outcome = RunTune(spec, registry, args.threads, !args.quiet && ranks->rank() == 0, ranks.get());
+    } catch (...) {
+      if (const int code = RankFailure(*ranks); code >= 0) return code;
+      throw;
+    }
+    if (ranks->rank() != 0) return 0;
+    os << "ranks: " << ranks->size() << "\n";
+  } else {
+    outcome = RunTune(spec, registry, args.threads, !args.quiet);
+  }
   for (const std::string& w : outcome.warnings) std::cerr << "warning: " << w << "\n";
   if (outcome.nothing_found()) {
     if (outcome.interrupted) {
@@ -483,9 +524,8 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
   // Formats this build cannot write are refused before the runs.
   const SweepFormats formats = CheckSweepFormats(out, args.format);
   SweepOutcome outcome;
-  if (args.mpi || StartedByMpi()) {
+  if (const std::unique_ptr<StudyTransport> transport = Ranks(args.mpi)) {
     // docs/cluster.md#mpi: rank 0 writes; the others run their chunks.
-    const std::unique_ptr<StudyTransport> transport = OpenMpiTransport(nullptr, nullptr);
     RankSweepOptions o;
     o.threads = args.threads;
     o.runs_dir = runs_dir;
@@ -496,12 +536,8 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
     o.spec_file = args.file;
     try {
       outcome = RunSweepOnRanks(spec, registry, *transport, begin, end, o);  // rank 0 wrote `out`
-    } catch (const RanksDisagree&) {
-      throw;  // every rank was told: each ends on its own
     } catch (...) {
-      // One rank that cannot go on ends the job: the others would wait
-      // for it (in MPI_Finalize) forever.
-      if (transport->size() > 1) transport->Abort(ReportEscaped());
+      if (const int code = RankFailure(*transport); code >= 0) return code;
       throw;
     }
     if (transport->rank() != 0) return 0;

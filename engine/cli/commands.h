@@ -99,6 +99,7 @@ struct TuneArgs {
   bool quiet = false;
   bool allow_plugins = false;  // load the plugins the diagram names (--allow-plugins)
   bool compiled = false;       // run compiled (--compiled)
+  bool mpi = false;            // share each cycle's runs among MPI ranks (--mpi; also when mpirun started it)
 };
 int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostream& os);
 

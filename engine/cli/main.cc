@@ -11,7 +11,7 @@
 //   blockflow sweep FILE.sweep.yaml [--threads N] [--runs A:B] [--out FILE.csv|mat|h5]
 //                                   [--save-runs DIR [--format F]]
 //   blockflow sweep merge FILE.sweep.yaml SHARD.csv... [--runs A:B] [--out FILE.csv|mat|h5]
-//   mpirun -np N blockflow sweep FILE.sweep.yaml ...     (the ranks share the runs, docs/cluster.md)
+//   mpirun -np N blockflow sweep|tune FILE ...   (the ranks share the runs, docs/cluster.md)
 //   blockflow plot FILE.csv --signal NAME ... [--panel NAME,NAME ...] [--reference NAME]
 //                           [--legend TEXT ...] [--steps NAME] [--logx] [--logy]
 //                           [--vs FILE2.csv] --out FIG.png|svg
@@ -167,6 +167,9 @@ CLI::App* DeclareTune(CLI::App& app, TuneArgs& tune) {
   cmd->add_option("--threads", tune.threads, "worker threads (default: all cores)");
   cmd->add_option("--out-dir", tune.out_dir, "where the best values, history and plot go (default out/tune)");
   cmd->add_flag("-q,--quiet", tune.quiet, "no progress bar");
+  cmd->add_flag("--mpi", tune.mpi,
+                "share each cycle's evaluations among the ranks of an MPI job (the default when mpirun "
+                "started it; docs/cluster.md)");
   return cmd;
 }
 

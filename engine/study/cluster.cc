@@ -2,12 +2,14 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include "blockflow/engine/files.h"
+#include "blockflow/engine/interrupt.h"
 
 namespace blockflow {
 
@@ -100,6 +102,104 @@ std::string MessageReader::Text() {
   std::string s(bytes_.substr(pos_, n));
   pos_ += n;
   return s;
+}
+
+namespace {
+enum Tag : int { kHash = 1, kVerdict = 2, kShare = 3, kAll = 4 };
+// Values one outcome may carry (its measures).
+constexpr std::uint64_t kMaxValues = 1 << 20;
+}  // namespace
+
+void CheckSameInputs(StudyTransport& t, std::uint64_t hash, const std::string& file) {
+  StudyMessage m;
+  if (t.rank() != 0) {
+    t.Send(0, kHash, MessageWriter().U64(hash).bytes());
+    while (!t.Receive(1.0, m) || m.tag != kVerdict) {
+    }
+    if (!m.bytes.empty()) throw RanksDisagree(ErrorKind::kBadValue, SourceLoc{file}, m.bytes);
+    return;
+  }
+  std::vector<int> differ;
+  for (int got = 0; got < t.size() - 1;) {
+    if (!t.Receive(1.0, m)) {
+      // mpirun stops every rank when one ends before it said its hash.
+      if (InterruptSignal() != 0) throw Interrupted(0.0, InterruptSignal());
+      continue;
+    }
+    if (m.tag != kHash) continue;
+    if (MessageReader(m.bytes).U64() != hash) differ.push_back(m.from);
+    ++got;
+  }
+  std::string verdict;
+  if (!differ.empty()) {
+    std::sort(differ.begin(), differ.end());
+    std::string ranks;
+    for (int rank : differ) ranks += (ranks.empty() ? "" : ", ") + std::to_string(rank);
+    verdict = "rank" + std::string(differ.size() > 1 ? "s " : " ") + ranks +
+              " read other contents of the study's files (the study file, its diagram, its overlays) than "
+              "rank 0: every rank must see the same files; nothing was run";
+  }
+  for (int rank = 1; rank < t.size(); ++rank) t.Send(rank, kVerdict, verdict);
+  if (!verdict.empty()) throw RanksDisagree(ErrorKind::kBadValue, SourceLoc{file}, verdict);
+}
+
+std::string PackOutcomes(size_t first, const std::vector<RunOutcome>& outcomes) {
+  MessageWriter w;
+  w.U64(first).U64(outcomes.size());
+  for (const RunOutcome& r : outcomes) {
+    w.U64((r.ok ? 1 : 0) | (r.interrupted ? 2 : 0)).Text(r.failure).U64(r.values.size());
+    for (double v : r.values) w.F64(v);
+  }
+  return w.bytes();
+}
+
+size_t UnpackOutcomes(std::string_view bytes, std::vector<RunOutcome>& outcomes) {
+  MessageReader r(bytes);
+  const size_t first = r.U64(), n = r.U64();
+  if (n > bytes.size()) throw std::runtime_error("a message between ranks holds more outcomes than bytes");
+  outcomes.assign(n, RunOutcome{});
+  for (RunOutcome& o : outcomes) {
+    const std::uint64_t flags = r.U64();
+    o.ok = flags & 1;
+    o.interrupted = flags & 2;
+    o.failure = r.Text();
+    const std::uint64_t m = r.U64();
+    if (m > kMaxValues) throw std::runtime_error("a message between ranks holds an outcome of too many values");
+    for (std::uint64_t k = 0; k < m; ++k) o.values.push_back(r.F64());
+  }
+  return first;
+}
+
+std::vector<RunOutcome> RunOnRanks(StudyTransport& t, const BatchRunner& runner, size_t n,
+                                   const BatchRunner::Setup& setup, const BatchRunner::Measure& measure,
+                                   const BatchRunner::Progress& progress) {
+  const size_t ranks = static_cast<size_t>(t.size()), me = static_cast<size_t>(t.rank());
+  auto share = [&](size_t r) { return std::pair<size_t, size_t>{r * n / ranks, (r + 1) * n / ranks}; };
+  const auto [a, b] = share(me);
+  std::vector<RunOutcome> mine = runner.Run(a, b, setup, measure, me == 0 ? progress : nullptr);
+  StudyMessage m;
+  std::vector<RunOutcome> part;
+  if (me != 0) {
+    t.Send(0, kShare, PackOutcomes(a, mine));
+    while (!t.Receive(1.0, m) || m.tag != kAll) {
+    }
+    UnpackOutcomes(m.bytes, part);
+    if (part.size() != n) throw std::runtime_error("rank 0 sent the outcomes of another batch");
+    return part;
+  }
+  std::vector<RunOutcome> all(n);
+  std::move(mine.begin(), mine.end(), all.begin());
+  for (size_t got = 1; got < ranks;) {
+    if (!t.Receive(1.0, m) || m.tag != kShare) continue;
+    const size_t first = UnpackOutcomes(m.bytes, part);
+    const auto [ra, rb] = share(static_cast<size_t>(m.from));
+    if (first != ra || part.size() != rb - ra) throw std::runtime_error("a rank sent the outcomes of another share");
+    std::move(part.begin(), part.end(), all.begin() + static_cast<std::ptrdiff_t>(first));
+    ++got;
+  }
+  const std::string packed = PackOutcomes(0, all);
+  for (int r = 1; r < t.size(); ++r) t.Send(r, kAll, packed);
+  return all;
 }
 
 }  // namespace blockflow

@@ -14,6 +14,9 @@
 #include <string_view>
 #include <vector>
 
+#include "blockflow/engine/diagnostics.h"
+#include "blockflow/engine/study/batch.h"
+
 namespace blockflow {
 
 // A message between ranks: bytes with a tag.
@@ -54,6 +57,32 @@ std::unique_ptr<StudyTransport> OpenMpiTransport(int* argc, char*** argv);
 // that every rank read the same study; a file that cannot be read hashes
 // as its name.
 std::uint64_t HashFiles(const std::vector<std::string>& files);
+
+// The refusal of ranks that read other files than rank 0 (CheckSameInputs).
+class RanksDisagree : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// Every rank's hash of the files it read (HashFiles), compared on rank 0,
+// which tells every rank the verdict: when one differs, every rank throws
+// RanksDisagree (on rank 0 naming the ranks, citing `file`), before any
+// run. Tags 1 and 2 of the transport.
+void CheckSameInputs(StudyTransport& t, std::uint64_t hash, const std::string& file);
+
+// Runs [0, n) of a batch that every rank makes alike (a cycle of a tune):
+// rank r runs its share [r n / N, (r + 1) n / N) on `runner`, and every rank
+// returns every outcome, in index order, the same bits as runner.Run(0, n).
+// `progress` is called on rank 0 only. Tags 3 and 4.
+std::vector<RunOutcome> RunOnRanks(StudyTransport& t, const BatchRunner& runner, size_t n,
+                                   const BatchRunner::Setup& setup, const BatchRunner::Measure& measure,
+                                   const BatchRunner::Progress& progress = nullptr);
+
+// Outcomes in a message: runs first .. first + outcomes.size() - 1.
+std::string PackOutcomes(size_t first, const std::vector<RunOutcome>& outcomes);
+// Reads what PackOutcomes wrote into `outcomes`; returns first. Throws
+// std::runtime_error for a message that is not one.
+size_t UnpackOutcomes(std::string_view bytes, std::vector<RunOutcome>& outcomes);
 
 // Little-endian packing of the messages' fields.
 class MessageWriter {

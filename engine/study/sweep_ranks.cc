@@ -12,29 +12,15 @@
 namespace blockflow {
 namespace {
 
-// The messages: a rank's hello (the hash of what it read, its threads),
-// rank 0's answer to the hello or to a chunk's results (the next chunk,
-// empty when there is no more), a chunk's results, and the refusal of a
-// rank that read other files.
-enum Tag : int { kHello = 1, kWork = 2, kResult = 3, kRefuse = 4 };
-
-// Values a result may carry: as many as the sweep has metrics.
-constexpr std::uint64_t kMaxValues = 1 << 20;
+// The messages (after CheckSameInputs, tags 1 and 2): a rank's first
+// request (its threads), rank 0's answer to it or to a chunk's results
+// (the next chunk, empty when there is no more), and a chunk's results.
+enum Tag : int { kReady = 5, kWork = 6, kResult = 7 };
 
 int ThreadsOfRank(int threads, const StudyTransport& t) {
   if (threads > 0) return threads;
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   return std::max(1, cores / std::max(1, t.local_size()));
-}
-
-std::string PackResults(size_t a, const std::vector<RunOutcome>& results) {
-  MessageWriter w;
-  w.U64(a).U64(results.size());
-  for (const RunOutcome& r : results) {
-    w.U64((r.ok ? 1 : 0) | (r.interrupted ? 2 : 0)).Text(r.failure).U64(r.values.size());
-    for (double v : r.values) w.F64(v);
-  }
-  return w.bytes();
 }
 
 std::string PackChunk(size_t a, size_t b) { return MessageWriter().U64(a).U64(b).bytes(); }
@@ -53,20 +39,10 @@ class Results {
     ++version_;
   }
   void Store(const std::string& bytes) {
-    MessageReader r(bytes);
-    const size_t a = r.U64(), n = r.U64();
-    if (a < begin_ || n > have_.size() || a - begin_ > have_.size() - n)
+    std::vector<RunOutcome> results;
+    const size_t a = UnpackOutcomes(bytes, results);
+    if (a < begin_ || results.size() > have_.size() || a - begin_ > have_.size() - results.size())
       throw std::runtime_error("a rank sent the results of runs this sweep does not have");
-    std::vector<RunOutcome> results(n);
-    for (RunOutcome& o : results) {
-      const std::uint64_t flags = r.U64();
-      o.ok = flags & 1;
-      o.interrupted = flags & 2;
-      o.failure = r.Text();
-      const std::uint64_t m = r.U64();
-      if (m > kMaxValues) throw std::runtime_error("a rank sent a result of too many values");
-      for (std::uint64_t k = 0; k < m; ++k) o.values.push_back(r.F64());
-    }
     Store(a, std::move(results));
   }
   // The runs that have no result (never handed out, or handed to a rank
@@ -126,7 +102,7 @@ class Dispatcher {
 
 SweepOutcome RunWorker(SweepSession& session, StudyTransport& t, const RankSweepOptions& options) {
   const int threads = ThreadsOfRank(options.threads, t);
-  t.Send(0, kHello, MessageWriter().U64(options.inputs_hash).U64(static_cast<std::uint64_t>(threads)).bytes());
+  t.Send(0, kReady, MessageWriter().U64(static_cast<std::uint64_t>(threads)).bytes());
   StudyMessage m;
   int quiet = 0;  // seconds without a word from rank 0 since a request to stop
   for (;;) {
@@ -136,12 +112,11 @@ SweepOutcome RunWorker(SweepSession& session, StudyTransport& t, const RankSweep
       if (InterruptSignal() != 0 && ++quiet >= 10) break;
       continue;
     }
-    if (m.tag == kRefuse) break;
     if (m.tag != kWork) continue;
     MessageReader r(m.bytes);
     const size_t a = r.U64(), b = r.U64();
     if (a == b) break;
-    t.Send(0, kResult, PackResults(a, session.Run(a, b, threads)));
+    t.Send(0, kResult, PackOutcomes(a, session.Run(a, b, threads)));
   }
   return SweepOutcome{};
 }
@@ -150,31 +125,18 @@ SweepOutcome RunRankZero(SweepSession& session, StudyTransport& t, size_t begin,
                          const RankSweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const int workers = t.size() - 1;
-  // Every rank's hello first: no run starts before all read the same files.
+  // Every rank's first request: its threads.
   std::vector<int> threads_of(t.size(), 1);
-  std::vector<int> differ;
   StudyMessage m;
-  for (int hellos = 0; hellos < workers;) {
+  for (int ready = 0; ready < workers;) {
     if (!t.Receive(1.0, m)) {
-      // mpirun stops every rank when one ends before its hello.
+      // mpirun stops every rank when one ends before it is ready.
       if (InterruptSignal() != 0) throw Interrupted(0.0, InterruptSignal());
       continue;
     }
-    if (m.tag != kHello) continue;
-    MessageReader r(m.bytes);
-    if (r.U64() != options.inputs_hash) differ.push_back(m.from);
-    threads_of[m.from] = static_cast<int>(std::clamp<std::uint64_t>(r.U64(), 1, 4096));
-    ++hellos;
-  }
-  if (!differ.empty()) {
-    for (int rank = 1; rank < t.size(); ++rank) t.Send(rank, kRefuse, "");
-    std::sort(differ.begin(), differ.end());
-    std::string ranks;
-    for (int rank : differ) ranks += (ranks.empty() ? "" : ", ") + std::to_string(rank);
-    throw RanksDisagree(ErrorKind::kBadValue, SourceLoc{options.spec_file},
-                     "rank" + std::string(differ.size() > 1 ? "s " : " ") + ranks +
-                         " read other contents of the sweep's files (the sweep file, its diagram, its "
-                         "overlays) than rank 0: every rank must see the same files; nothing was run");
+    if (m.tag != kReady) continue;
+    threads_of[m.from] = static_cast<int>(std::clamp<std::uint64_t>(MessageReader(m.bytes).U64(), 1, 4096));
+    ++ready;
   }
   SweepOutcome& outcome = session.outcome();
   Results results(outcome, begin);
@@ -264,6 +226,7 @@ size_t ChunkSize(size_t remaining, int ranks, int threads) {
 
 SweepOutcome RunSweepOnRanks(const SweepSpec& spec, const BlockRegistry& registry, StudyTransport& transport,
                              size_t begin, size_t end, const RankSweepOptions& options) {
+  CheckSameInputs(transport, options.inputs_hash, options.spec_file);
   end = std::min(end, spec.runs);
   SweepSession session(spec, registry, begin, end, options.runs_dir, options.runs_format);
   if (transport.rank() != 0) return RunWorker(session, transport, options);

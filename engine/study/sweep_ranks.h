@@ -39,16 +39,9 @@ struct RankSweepOptions {
   std::string spec_file;          // for messages
 };
 
-// Rank 0's refusal of ranks that read other files; every rank was told, and
-// the others return.
-class RanksDisagree : public InputError {
- public:
-  using InputError::InputError;
-};
-
 // Runs [begin, end) of the sweep over the transport's ranks. On rank 0,
 // the outcome of every run; on the others, an outcome with no runs. Throws
-// InputError on rank 0 when a rank read other files (the others return).
+// RanksDisagree on every rank when one read other files (CheckSameInputs).
 SweepOutcome RunSweepOnRanks(const SweepSpec& spec, const BlockRegistry& registry, StudyTransport& transport,
                              size_t begin, size_t end, const RankSweepOptions& options);
 

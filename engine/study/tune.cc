@@ -23,6 +23,7 @@
 #include "blockflow/engine/load/values.h"
 #include "blockflow/engine/random.h"
 #include "blockflow/engine/signal_ref.h"
+#include "blockflow/engine/study/cluster.h"
 #include "blockflow/engine/study/diagram_parameters.h"
 #include "blockflow/engine/study/study_file.h"
 
@@ -299,7 +300,8 @@ bool TuneOutcome::nothing_found() const {
   return !std::isfinite(before) && (abc.best.empty() || !std::isfinite(abc.best_cost));
 }
 
-TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int threads, bool progress) {
+TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int threads, bool progress,
+                    StudyTransport* ranks) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Evaluator> scenarios = Prepare(spec, registry, threads);
   // Ctrl-C ends the search after the runs in progress, between batches too.
@@ -368,7 +370,8 @@ TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int thr
           // Scouts add a run now and then: never show more than planned until the end.
           overall({std::min<size_t>(done, planned - 1), static_cast<size_t>(planned), seconds});
         };
-      std::vector<RunOutcome> runs = ev.runner->Run(0, candidates.size(), setup, measure, report);
+      std::vector<RunOutcome> runs = ranks ? RunOnRanks(*ranks, *ev.runner, candidates.size(), setup, measure, report)
+                                           : ev.runner->Run(0, candidates.size(), setup, measure, report);
       runs_done += static_cast<long>(candidates.size());
       for (size_t i = 0; i < runs.size(); ++i) {
         if (runs[i].interrupted) throw SearchInterrupted{};
@@ -467,8 +470,10 @@ std::vector<std::string> TuneOutputPaths(const TuneSpec& spec, const std::string
   return {base + ".params.yaml", base + ".history.csv", base + ".history.png", base + ".history.gp"};
 }
 
+std::vector<std::string> TuneInputs(const TuneSpec& spec) { return StudyInputs(spec.base, ScenarioLoads(spec)); }
+
 void RefuseToOverwriteTuneInputs(const TuneSpec& spec, const std::string& dir) {
-  const std::vector<std::string> inputs = StudyInputs(spec.base, ScenarioLoads(spec));
+  const std::vector<std::string> inputs = TuneInputs(spec);
   for (const std::string& path : TuneOutputPaths(spec, dir)) RefuseToOverwriteInput(path, inputs);
 }
 

@@ -96,8 +96,14 @@ TuneSpec LoadTuneSpecFromString(const std::string& yaml, const std::string& file
 // to stop (engine/interrupt.h) ends the search after the runs in progress:
 // the outcome keeps the finished cycles, the best point of the evaluations
 // that finished, and `interrupted`.
+class StudyTransport;
+// With `ranks` (an MPI job, docs/cluster.md#mpi), every rank runs the same
+// search and each cycle's evaluations are shared among them (RunOnRanks):
+// the outcome is the same, bit for bit, on every rank and as without.
 TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int threads,
-                    bool progress = true);
+                    bool progress = true, StudyTransport* ranks = nullptr);
+// The files a tune reads (StudyInputs, with the scenarios' overlays).
+std::vector<std::string> TuneInputs(const TuneSpec& spec);
 // The files WriteTuneOutputs writes, for `--out-dir dir`: the overlay, the
 // history CSV, the plot and its gnuplot script.
 std::vector<std::string> TuneOutputPaths(const TuneSpec& spec, const std::string& dir);

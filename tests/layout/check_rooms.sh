@@ -24,6 +24,8 @@ check engine/logs engine/logs/ $core_headers
 check engine/study engine/study/ engine/load/ engine/logs/ $core_headers solvers/
 check engine/tools engine/tools/ engine/study/ engine/load/ engine/logs/ $core_headers solvers/
 check engine/cli engine/ solvers/
+# The MPI module implements the transport of engine/study/cluster.h, no more.
+check engine/mpi engine/study/cluster.h
 check solvers solvers/ engine/constraint.h
 # The Python module's bindings: the engine's public rooms and the blocks.
 check python/src python/src/ engine/ blocks/ solvers/

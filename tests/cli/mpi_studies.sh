@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# mpi_sweep.sh CLI SOURCE_DIR OUT: `mpirun -np N blockflow sweep` against
-# the one-process sweep (docs/cluster.md#mpi): the summary is the same
-# bytes for 1 and 3 ranks and 1 or 2 threads a rank, for a Monte Carlo and
-# for a grid whose runs partly fail, and so are the saved runs; ranks that
-# read different sweep files are refused (exit 2) before any run; a rank
-# killed mid-sweep leaves a summary of the finished runs, each the row the
+# mpi_studies.sh CLI SOURCE_DIR OUT: `mpirun -np N blockflow sweep` and
+# `tune` against one process (docs/cluster.md#mpi): the sweep's summary is
+# the same bytes for 1 and 3 ranks and 1 or 2 threads a rank, for a Monte
+# Carlo and for a grid whose runs partly fail, and so are the saved runs;
+# the tune's overlay, history and plot are the same bytes; ranks that read
+# different study files are refused (exit 2) before any run; a rank killed
+# mid-sweep leaves a summary of the finished runs, each the row the
 # one-process sweep has for it, ending in its "# stopped:" line.
 set -u
 cli=$1; src=$2; out=$3
@@ -41,6 +42,21 @@ for s in "$study/monte_carlo.sweep.yaml" "$out/failing.sweep.yaml"; do
 done
 grep -q '"failed: ' "$out/failing.one.csv" || fail "the failing grid has no failed run"
 
+# A tune: the same files from 1 process of 2 threads and from 1 and 3
+# ranks, each run in its own directory (the overlay names its own path).
+t=$study/pd.tune.yaml
+(mkdir -p "$out/tune.one" && cd "$out/tune.one" && "$cli" tune "$t" --threads 2 -q > /dev/null) || fail "the tune"
+for ranks in 1 3; do
+  said=$(mkdir -p "$out/tune.$ranks" && cd "$out/tune.$ranks" && mpi -np $ranks "$cli" tune "$t" --threads 1 -q 2>&1)
+  grep -q "^ranks: $ranks$" <<<"$said" || fail "tune -np $ranks: $said"
+  diff -r "$out/tune.one/out" "$out/tune.$ranks/out" || fail "the tune's files from $ranks ranks differ"
+done
+said=$(cd "$out" && mpi -np 1 "$cli" tune "$t" --out-dir "$out/tune.mixed" -q : -np 1 "$cli" tune \
+         "$study/kp.tune.yaml" --out-dir "$out/tune.mixed" -q 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "a tune of different files: exit $rc, expected 2: $said"
+grep -q "rank 1 read other contents of the study's files" <<<"$said" || fail "a tune of different files: $said"
+[ ! -e "$out/tune.mixed" ] || fail "a refused tune wrote"
+
 # Rank 2 reads another sweep file (the same sweep, one comment more) than
 # ranks 0 and 1.
 s=$study/monte_carlo.sweep.yaml
@@ -48,7 +64,7 @@ s=$study/monte_carlo.sweep.yaml
 said=$(mpi -np 2 "$cli" sweep "$s" --out "$out/mixed.csv" -q : -np 1 "$cli" sweep "$out/other.sweep.yaml" \
          --out "$out/mixed.csv" -q 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "different files: exit $rc, expected 2: $said"
-grep -q "rank 2 read other contents of the sweep's files .* than rank 0: every rank must see the same files; nothing was run" \
+grep -q "rank 2 read other contents of the study's files .* than rank 0: every rank must see the same files; nothing was run" \
   <<<"$said" || fail "different files: $said"
 [ ! -e "$out/mixed.csv" ] || fail "a refused sweep wrote a summary"
 
