@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -445,6 +446,9 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
   spec.base.load.compiled = args.compiled;
   RefuseToOverwriteTuneInputs(spec, args.out_dir);  // before the search, not after it
   TuneOutcome outcome;
+  // Under MPI, rank 0 writes before it says anything: when a rank dies,
+  // mpirun kills the others soon after telling them to stop.
+  std::optional<std::vector<std::string>> written;
   if (const std::unique_ptr<StudyTransport> ranks = Ranks(args.mpi)) {
     // Every rank runs the search; rank 0 says and writes what it found.
     try {
@@ -455,6 +459,7 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
       throw;
     }
     if (ranks->rank() != 0) return 0;
+    if (!outcome.nothing_found()) written = WriteTuneOutputs(spec, outcome, registry, args.out_dir);
     os << "ranks: " << ranks->size() << "\n";
   } else {
     outcome = RunTune(spec, registry, args.threads, !args.quiet);
@@ -485,8 +490,8 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
     if (!outcome.kept_own_values) os << " -> " << outcome.abc.best[j];
     os << "   (bounds [" << spec.parameters[j].lower << ", " << spec.parameters[j].upper << "])\n";
   }
-  for (const std::string& path : WriteTuneOutputs(spec, outcome, registry, args.out_dir))
-    os << (path.starts_with("(") ? "" : "wrote ") << path << "\n";
+  if (!written) written = WriteTuneOutputs(spec, outcome, registry, args.out_dir);
+  for (const std::string& path : *written) os << (path.starts_with("(") ? "" : "wrote ") << path << "\n";
   if (outcome.interrupted) {
     std::cerr << "tune interrupted by " << SignalName(outcome.interrupted) << " after "
               << (outcome.abc.history.empty() ? 0 : outcome.abc.history.size() - 1) << " of "

@@ -173,24 +173,55 @@ size_t UnpackOutcomes(std::string_view bytes, std::vector<RunOutcome>& outcomes)
 std::vector<RunOutcome> RunOnRanks(StudyTransport& t, const BatchRunner& runner, size_t n,
                                    const BatchRunner::Setup& setup, const BatchRunner::Measure& measure,
                                    const BatchRunner::Progress& progress) {
+  const double seconds_to_wait = t.rank() == 0 ? 0.2 : 10.0;
   const size_t ranks = static_cast<size_t>(t.size()), me = static_cast<size_t>(t.rank());
   auto share = [&](size_t r) { return std::pair<size_t, size_t>{r * n / ranks, (r + 1) * n / ranks}; };
   const auto [a, b] = share(me);
   std::vector<RunOutcome> mine = runner.Run(a, b, setup, measure, me == 0 ? progress : nullptr);
   StudyMessage m;
   std::vector<RunOutcome> part;
+  // After a request to stop (mpirun sends one to every rank when one
+  // dies), a rank that stays silent is gone: its runs are interrupted.
+  auto interrupted = [](std::vector<RunOutcome>& outcomes, size_t count) {
+    outcomes.assign(count, RunOutcome{});
+    for (RunOutcome& o : outcomes) o.interrupted = true;
+  };
+  double waited = 0.0;  // seconds since a request to stop
+  auto gone = [&](double seconds) {
+    if (InterruptSignal() == 0) return false;
+    waited += seconds;
+    return waited >= seconds_to_wait;
+  };
   if (me != 0) {
     t.Send(0, kShare, PackOutcomes(a, mine));
-    while (!t.Receive(1.0, m) || m.tag != kAll) {
+    for (;;) {
+      if (t.Receive(0.1, m)) {
+        if (m.tag == kAll) break;
+      } else if (gone(0.1)) {
+        interrupted(part, n);
+        return part;
+      }
     }
     UnpackOutcomes(m.bytes, part);
     if (part.size() != n) throw std::runtime_error("rank 0 sent the outcomes of another batch");
     return part;
   }
   std::vector<RunOutcome> all(n);
+  std::vector<char> have(ranks, 0);
+  have[0] = 1;
   std::move(mine.begin(), mine.end(), all.begin());
   for (size_t got = 1; got < ranks;) {
-    if (!t.Receive(1.0, m) || m.tag != kShare) continue;
+    if (!t.Receive(0.1, m)) {
+      if (!gone(0.1)) continue;
+      for (size_t r = 1; r < ranks; ++r)
+        if (!have[r]) {
+          interrupted(part, share(r).second - share(r).first);
+          std::move(part.begin(), part.end(), all.begin() + static_cast<std::ptrdiff_t>(share(r).first));
+        }
+      return all;  // the others are stopping too: none waits for the whole
+    }
+    if (m.tag != kShare || have[static_cast<size_t>(m.from)]) continue;
+    have[static_cast<size_t>(m.from)] = 1;
     const size_t first = UnpackOutcomes(m.bytes, part);
     const auto [ra, rb] = share(static_cast<size_t>(m.from));
     if (first != ra || part.size() != rb - ra) throw std::runtime_error("a rank sent the outcomes of another share");

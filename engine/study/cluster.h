@@ -73,7 +73,9 @@ void CheckSameInputs(StudyTransport& t, std::uint64_t hash, const std::string& f
 // Runs [0, n) of a batch that every rank makes alike (a cycle of a tune):
 // rank r runs its share [r n / N, (r + 1) n / N) on `runner`, and every rank
 // returns every outcome, in index order, the same bits as runner.Run(0, n).
-// `progress` is called on rank 0 only. Tags 3 and 4.
+// `progress` is called on rank 0 only. After a request to stop, the runs of
+// a rank that stays silent (0.2 s for rank 0, which then answers no one;
+// 10 s for the others, waiting for rank 0) are interrupted. Tags 3 and 4.
 std::vector<RunOutcome> RunOnRanks(StudyTransport& t, const BatchRunner& runner, size_t n,
                                    const BatchRunner::Setup& setup, const BatchRunner::Measure& measure,
                                    const BatchRunner::Progress& progress = nullptr);
