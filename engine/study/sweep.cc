@@ -622,6 +622,8 @@ struct SweepSession::Impl {
   size_t begin;
   std::unique_ptr<RunSaver> saver;
   BatchRunner::Options options;
+  std::function<void(size_t, const MemorySink&)> log_handler;
+  std::mutex log_mutex;
 };
 
 SweepSession::SweepSession(const SweepSpec& spec, const BlockRegistry& registry, size_t begin, size_t end,
@@ -640,7 +642,12 @@ std::vector<RunOutcome> SweepSession::Run(size_t a, size_t b, int threads, const
   auto setup = [&](size_t index, Context& c) { s.plan.SetUp(s.outcome.runs[index - s.begin], c); };
   auto measure = [&](size_t index, const MemorySink& sink) {
     std::vector<double> values = s.plan.measures().Evaluate(sink);
-    s.saver->Save(index, sink);
+    if (s.log_handler) {
+      std::lock_guard<std::mutex> lock(s.log_mutex);
+      s.log_handler(index, sink);
+    } else {
+      s.saver->Save(index, sink);
+    }
     return values;
   };
   BatchRunner::Options o = s.options;
@@ -648,6 +655,12 @@ std::vector<RunOutcome> SweepSession::Run(size_t a, size_t b, int threads, const
   BatchRunner runner(s.plan.diagram(), o);
   return runner.Run(a, b, setup, measure, progress);
 }
+
+void SweepSession::SetLogHandler(std::function<void(size_t, const MemorySink&)> handler) {
+  impl_->log_handler = std::move(handler);
+}
+
+void SweepSession::SaveLog(size_t index, const MemorySink& log) { impl_->saver->Save(index, log); }
 
 void SweepSession::Finish(double seconds) {
   KeepFinished(impl_->outcome);

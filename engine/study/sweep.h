@@ -152,6 +152,11 @@ class SweepSession {
   // Keeps the finished runs only (an interrupted one is neither a result
   // nor a failure) and records the time.
   void Finish(double seconds);
+  // With a runs directory: hands each finished run's log to `handler`
+  // (from the batch's threads, one at a time) instead of writing it; and
+  // writes a log handed over so, as the session would have.
+  void SetLogHandler(std::function<void(size_t index, const MemorySink& log)> handler);
+  void SaveLog(size_t index, const MemorySink& log);
 
  private:
   struct Impl;

@@ -25,6 +25,33 @@ int ThreadsOfRank(int threads, const StudyTransport& t) {
 
 std::string PackChunk(size_t a, size_t b) { return MessageWriter().U64(a).U64(b).bytes(); }
 
+// A run's log, for rank 0 to save: its index, columns, times, values.
+void PackLog(MessageWriter& w, size_t index, const MemorySink& log) {
+  w.U64(index).U64(log.columns().size());
+  for (const std::string& c : log.columns()) w.Text(c);
+  w.U64(log.num_rows());
+  for (double t : log.times()) w.F64(t);
+  for (double v : log.values()) w.F64(v);
+}
+
+// Rebuilds a log PackLog wrote; its index.
+size_t UnpackLog(MessageReader& r, MemorySink& log, size_t max_values) {
+  const size_t index = r.U64(), columns = r.U64();
+  if (columns > max_values) throw std::runtime_error("a rank sent a log of too many columns");
+  std::vector<std::string> names(columns);
+  for (std::string& c : names) c = r.Text();
+  const size_t rows = r.U64();
+  if (rows > max_values || (columns > 0 && rows > max_values / columns))
+    throw std::runtime_error("a rank sent a log longer than its message");
+  std::vector<double> times(rows), values(rows * columns);
+  for (double& t : times) t = r.F64();
+  for (double& v : values) v = r.F64();
+  log.Begin(names);
+  for (size_t i = 0; i < rows; ++i) log.Record(times[i], values.data() + i * columns, static_cast<int>(columns));
+  log.Finish("");
+  return index;
+}
+
 // What rank 0 keeps: the outcome and which runs have a result.
 class Results {
  public:
@@ -38,9 +65,18 @@ class Results {
     }
     ++version_;
   }
-  void Store(const std::string& bytes) {
+  // A chunk's results; its runs' logs saved through `session`.
+  void Store(const std::string& bytes, SweepSession& session) {
+    MessageReader r(bytes);
     std::vector<RunOutcome> results;
-    const size_t a = UnpackOutcomes(bytes, results);
+    const size_t a = UnpackOutcomes(r.Text(), results);
+    const size_t logs = r.U64();
+    for (size_t k = 0; k < logs; ++k) {
+      MemorySink log;
+      const size_t index = UnpackLog(r, log, bytes.size() / 8);
+      if (index < begin_ || index - begin_ >= have_.size()) throw std::runtime_error("a rank sent a log of no run");
+      session.SaveLog(index, log);
+    }
     if (a < begin_ || results.size() > have_.size() || a - begin_ > have_.size() - results.size())
       throw std::runtime_error("a rank sent the results of runs this sweep does not have");
     Store(a, std::move(results));
@@ -102,6 +138,14 @@ class Dispatcher {
 
 SweepOutcome RunWorker(SweepSession& session, StudyTransport& t, const RankSweepOptions& options) {
   const int threads = ThreadsOfRank(options.threads, t);
+  // The runs' logs go to rank 0 with the chunk's results.
+  MessageWriter logs;
+  size_t log_count = 0;
+  if (!options.runs_dir.empty())
+    session.SetLogHandler([&](size_t index, const MemorySink& log) {
+      PackLog(logs, index, log);
+      ++log_count;
+    });
   t.Send(0, kReady, MessageWriter().U64(static_cast<std::uint64_t>(threads)).bytes());
   StudyMessage m;
   int quiet = 0;  // seconds without a word from rank 0 since a request to stop
@@ -116,7 +160,13 @@ SweepOutcome RunWorker(SweepSession& session, StudyTransport& t, const RankSweep
     MessageReader r(m.bytes);
     const size_t a = r.U64(), b = r.U64();
     if (a == b) break;
-    t.Send(0, kResult, PackOutcomes(a, session.Run(a, b, threads)));
+    const std::string outcomes = PackOutcomes(a, session.Run(a, b, threads));
+    MessageWriter message;
+    message.Text(outcomes).U64(log_count);
+    std::string bytes = message.bytes() + logs.bytes();
+    logs = MessageWriter();
+    log_count = 0;
+    t.Send(0, kResult, bytes);
   }
   return SweepOutcome{};
 }
@@ -196,7 +246,7 @@ SweepOutcome RunRankZero(SweepSession& session, StudyTransport& t, size_t begin,
       if (now >= stop_at && done) break;
     }
     if (t.Receive(0.05, m) && m.tag == kResult) {
-      results.Store(m.bytes);
+      results.Store(m.bytes, session);
       const auto [a, b] = dispatcher.Take(threads_of[m.from]);
       t.Send(m.from, kWork, PackChunk(a, b));
       if (a == b) --active;

@@ -30,7 +30,9 @@ namespace blockflow {
 
 struct RankSweepOptions {
   int threads = 0;         // per rank; 0: the machine's cores shared by its ranks
-  std::string runs_dir;    // each rank saves the runs it runs (a directory all ranks see)
+  // Where the runs' logs go: each rank sends rank 0 the logs of its chunk
+  // with its results, and rank 0 writes them as they arrive.
+  std::string runs_dir;
   std::string runs_format = "csv";
   // Rank 0: where the summary goes, in progress and at the end ("" none).
   std::string checkpoint;

@@ -60,6 +60,23 @@ class CountingLag final : public Block {
   }
 };
 
+// Runs `diagram` for 1 s under ode4 at 1 ms, with or without the batched
+// calls, logging `log` every 0.1 s; the log's values, and the evaluations.
+std::vector<double> RunOde4(const Diagram& diagram, bool batched, const std::vector<PortRef>& log, long* rhs) {
+  SimulationOptions options;
+  options.t_end = 1.0;
+  options.log_dt = 0.1;
+  options.solver.type = SolverConfig::Type::kOde4;
+  options.solver.h = 1e-3;
+  options.batched_calls = batched;
+  Simulator sim(diagram, options);
+  MemorySink sink;
+  sim.SetLog(log, &sink);
+  sim.Run();
+  *rhs = sim.solver_stats().rhs_evaluations;
+  return sink.values();
+}
+
 struct LagRun {
   std::unique_ptr<Diagram> diagram;  // holds the lags, for their counts
   std::vector<double> log;
@@ -83,19 +100,8 @@ LagRun RunLags(bool batched) {
     previous = name;
   }
   run.diagram = b.Build();
-  SimulationOptions options;
-  options.t_end = 1.0;
-  options.log_dt = 0.1;
-  options.solver.type = SolverConfig::Type::kOde4;
-  options.solver.h = 1e-3;
-  options.batched_calls = batched;
   batch_calls = batch_items = widest_batch = 0;
-  Simulator sim(*run.diagram, options);
-  MemorySink sink;
-  sim.SetLog({{run.diagram->FindBlock("lag_3"), 0}}, &sink);
-  sim.Run();
-  run.rhs = sim.solver_stats().rhs_evaluations;
-  run.log = sink.values();
+  run.log = RunOde4(*run.diagram, batched, {{run.diagram->FindBlock("lag_3"), 0}}, &run.rhs);
   return run;
 }
 
@@ -183,19 +189,9 @@ TwoOutputRun RunTwoOutputs(bool batched) {
   b.Connect("lag", "y0", "i0", "u");
   b.Connect("lag", "y1", "i1", "u");
   run.diagram = b.Build();
-  SimulationOptions options;
-  options.t_end = 1.0;
-  options.log_dt = 0.1;
-  options.solver.type = SolverConfig::Type::kOde4;
-  options.solver.h = 1e-3;
-  options.batched_calls = batched;
   batch_calls = batch_items = 0;
-  Simulator sim(*run.diagram, options);
-  MemorySink sink;
-  sim.SetLog({{run.diagram->FindBlock("i0"), 0}, {run.diagram->FindBlock("i1"), 0}}, &sink);
-  sim.Run();
-  run.rhs = sim.solver_stats().rhs_evaluations;
-  run.log = sink.values();
+  run.log = RunOde4(*run.diagram, batched, {{run.diagram->FindBlock("i0"), 0}, {run.diagram->FindBlock("i1"), 0}},
+                    &run.rhs);
   return run;
 }
 
