@@ -34,7 +34,6 @@ FUZZ_TIMEOUT ?= 10
 FUZZ_RSS_MB ?= 2048
 # A sanitizer report fails the test (or the fuzzer run) that made it.
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
-                LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 .PHONY: all deps fuzz-deps configure build demo test test-sanitize fuzz bench paper paper-ship paper-tests clean

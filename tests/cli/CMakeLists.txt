@@ -354,6 +354,12 @@ find_program(MPIRUN mpirun)
 if(BLOCKFLOW_HAVE_MPI AND MPIRUN)
   add_test(NAME cli.mpi_studies COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_studies.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/mpi_studies)
   set_tests_properties(cli.mpi_studies PROPERTIES TIMEOUT 300)
+  # OpenMPI's components, unloaded by MPI_Finalize, leave allocations that
+  # LeakSanitizer can neither name nor suppress: under the sanitizers this
+  # test keeps every check of AddressSanitizer and UBSan but the leak check.
+  if(BLOCKFLOW_SANITIZE)
+    set_tests_properties(cli.mpi_studies PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0")
+  endif()
 endif()
 add_test(NAME cli.sweep_merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_merge.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/sweep_merge)
 add_test(NAME cli.compiled COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled.sh ${CLI} ${CMAKE_SOURCE_DIR} ${OUT}/compiled)

@@ -31,7 +31,8 @@ for s in "$study/monte_carlo.sweep.yaml" "$out/failing.sweep.yaml"; do
   for ranks in 1 3; do
     for threads in 1 2; do
       said=$(mpi -np $ranks "$cli" sweep "$s" --out "$out/$name.$ranks.$threads.csv" \
-               --save-runs "$out/$name.$ranks.$threads.runs" --threads $threads -q 2>&1)
+               --save-runs "$out/$name.$ranks.$threads.runs" --threads $threads -q 2>&1) ||
+        fail "$name -np $ranks, $threads threads: exit $?: $said"
       grep -q "^ranks: $ranks$" <<<"$said" || fail "$name -np $ranks: $said"
       cmp "$out/$name.one.csv" "$out/$name.$ranks.$threads.csv" ||
         fail "$name: the summary of $ranks ranks of $threads threads differs"
@@ -47,7 +48,8 @@ grep -q '"failed: ' "$out/failing.one.csv" || fail "the failing grid has no fail
 t=$study/pd.tune.yaml
 (mkdir -p "$out/tune.one" && cd "$out/tune.one" && "$cli" tune "$t" --threads 2 -q > /dev/null) || fail "the tune"
 for ranks in 1 3; do
-  said=$(mkdir -p "$out/tune.$ranks" && cd "$out/tune.$ranks" && mpi -np $ranks "$cli" tune "$t" --threads 1 -q 2>&1)
+  said=$(mkdir -p "$out/tune.$ranks" && cd "$out/tune.$ranks" && mpi -np $ranks "$cli" tune "$t" --threads 1 -q 2>&1) ||
+    fail "tune -np $ranks: exit $?: $said"
   grep -q "^ranks: $ranks$" <<<"$said" || fail "tune -np $ranks: $said"
   diff -r "$out/tune.one/out" "$out/tune.$ranks/out" || fail "the tune's files from $ranks ranks differ"
 done
