@@ -452,7 +452,7 @@ int TuneCommand(const TuneArgs& args, const BlockRegistry& registry, std::ostrea
   if (const std::unique_ptr<StudyTransport> ranks = Ranks(args.mpi)) {
     // Every rank runs the search; rank 0 says and writes what it found.
     try {
-      CheckSameInputs(*ranks, HashFiles(TuneInputs(spec)), args.file);
+      CheckSameInputs(*ranks, HashFiles(TuneFilesRead(spec, registry)), args.file);
       outcome = RunTune(spec, registry, args.threads, !args.quiet && ranks->rank() == 0, ranks.get());
     } catch (...) {
       if (const int code = RankFailure(*ranks); code >= 0) return code;
@@ -537,7 +537,7 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
     o.runs_format = formats.runs;
     o.checkpoint = transport->rank() == 0 ? out : "";
     o.checkpoint_format = formats.summary;
-    o.inputs_hash = HashFiles(StudyInputs(spec.base));
+    o.inputs_hash = HashFiles(StudyFilesRead(spec.base, registry));
     o.spec_file = args.file;
     try {
       outcome = RunSweepOnRanks(spec, registry, *transport, begin, end, o);  // rank 0 wrote `out`

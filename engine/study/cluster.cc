@@ -136,7 +136,7 @@ void CheckSameInputs(StudyTransport& t, std::uint64_t hash, const std::string& f
     std::string ranks;
     for (int rank : differ) ranks += (ranks.empty() ? "" : ", ") + std::to_string(rank);
     verdict = "rank" + std::string(differ.size() > 1 ? "s " : " ") + ranks +
-              " read other contents of the study's files (the study file, its diagram, its overlays) than "
+              " read other contents of the study's files (the study file, its diagram, its overlays, its subsystems) than "
               "rank 0: every rank must see the same files; nothing was run";
   }
   for (int rank = 1; rank < t.size(); ++rank) t.Send(rank, kVerdict, verdict);

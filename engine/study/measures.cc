@@ -222,6 +222,14 @@ std::vector<double> MeasureSet::Evaluate(const MemorySink& sink) const {
   return out;
 }
 
+std::vector<std::string> StudyFilesRead(const StudyBase& base, const BlockRegistry& registry,
+                                        const std::vector<LoadOptions>& more) {
+  std::vector<std::string> files = StudyInputs(base, more);
+  for (const SubsystemInstance& s : LoadDiagram(base.diagram, registry, base.load).subsystems)
+    if (std::find(files.begin(), files.end(), s.file) == files.end()) files.push_back(s.file);
+  return files;
+}
+
 std::vector<std::string> StudyInputs(const StudyBase& base, const std::vector<LoadOptions>& more) {
   std::vector<std::string> inputs = {base.file, base.diagram};
   inputs.insert(inputs.end(), base.load.overlay_files.begin(), base.load.overlay_files.end());

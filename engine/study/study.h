@@ -88,5 +88,10 @@ struct StudyBase {
 // (of the scenarios too); outputs must not be one of them.
 std::vector<std::string> StudyInputs(const StudyBase& base,
                                      const std::vector<LoadOptions>& more = {});
+// What the ranks of an MPI study compare (docs/cluster.md#mpi): the files of
+// StudyInputs and the subsystem files the diagram reads, loaded with
+// base.load (throws InputError as LoadDiagram does).
+std::vector<std::string> StudyFilesRead(const StudyBase& base, const BlockRegistry& registry,
+                                        const std::vector<LoadOptions>& more = {});
 
 }  // namespace blockflow

@@ -470,10 +470,12 @@ std::vector<std::string> TuneOutputPaths(const TuneSpec& spec, const std::string
   return {base + ".params.yaml", base + ".history.csv", base + ".history.png", base + ".history.gp"};
 }
 
-std::vector<std::string> TuneInputs(const TuneSpec& spec) { return StudyInputs(spec.base, ScenarioLoads(spec)); }
+std::vector<std::string> TuneFilesRead(const TuneSpec& spec, const BlockRegistry& registry) {
+  return StudyFilesRead(spec.base, registry, ScenarioLoads(spec));
+}
 
 void RefuseToOverwriteTuneInputs(const TuneSpec& spec, const std::string& dir) {
-  const std::vector<std::string> inputs = TuneInputs(spec);
+  const std::vector<std::string> inputs = StudyInputs(spec.base, ScenarioLoads(spec));
   for (const std::string& path : TuneOutputPaths(spec, dir)) RefuseToOverwriteInput(path, inputs);
 }
 

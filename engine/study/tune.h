@@ -102,8 +102,9 @@ class StudyTransport;
 // the outcome is the same, bit for bit, on every rank and as without.
 TuneOutcome RunTune(const TuneSpec& spec, const BlockRegistry& registry, int threads,
                     bool progress = true, StudyTransport* ranks = nullptr);
-// The files a tune reads (StudyInputs, with the scenarios' overlays).
-std::vector<std::string> TuneInputs(const TuneSpec& spec);
+// What the ranks of an MPI tune compare: StudyFilesRead, with the
+// scenarios' overlays.
+std::vector<std::string> TuneFilesRead(const TuneSpec& spec, const BlockRegistry& registry);
 // The files WriteTuneOutputs writes, for `--out-dir dir`: the overlay, the
 // history CSV, the plot and its gnuplot script.
 std::vector<std::string> TuneOutputPaths(const TuneSpec& spec, const std::string& dir);

@@ -70,6 +70,23 @@ grep -q "rank 2 read other contents of the study's files .* than rank 0: every r
   <<<"$said" || fail "different files: $said"
 [ ! -e "$out/mixed.csv" ] || fail "a refused sweep wrote a summary"
 
+# The same sweep, diagram and subsystem file names in two directories; the
+# subsystem's gain differs: rank 1 read another subsystem file.
+for d in a b; do
+  mkdir -p "$out/$d"
+  printf 'file_format: 1\ninputs: {u: g.u}\noutputs: {y: g.y}\nblocks:\n  g: {type: gain, k: %s}\n' \
+    "$([ $d = a ] && echo 2 || echo 3)" > "$out/$d/sub.yaml"
+  printf 'file_format: 1\nt_end: 1\nblocks:\n  src: {type: step}\n  s: {type: subsystem, file: sub.yaml}\nconnections: [src.y -> s.u]\nlog: [s.y]\n' \
+    > "$out/$d/d.yaml"
+  printf 'file_format: 1\ndiagram: d.yaml\ngrid:\n  src.final: [1, 2]\nmetrics:\n  - {name: y, final: s/g.y}\n' \
+    > "$out/$d/s.sweep.yaml"
+done
+"$cli" sweep "$out/a/s.sweep.yaml" --out "$out/a/one.csv" -q > /dev/null || fail "the subsystem sweep"
+said=$(mpi -np 1 "$cli" sweep "$out/a/s.sweep.yaml" --out "$out/sub.csv" -q : -np 1 "$cli" sweep \
+         "$out/b/s.sweep.yaml" --out "$out/sub.csv" -q 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "different subsystem files: exit $rc, expected 2: $said"
+grep -q "rank 1 read other contents of the study's files" <<<"$said" || fail "different subsystem files: $said"
+
 # Rank 1 killed once the summary in progress has rows.
 s=$src/tests/cli/slow.sweep.yaml
 "$cli" sweep "$s" --out "$out/slow.one.csv" --threads 2 -q > /dev/null || fail "the slow sweep"
