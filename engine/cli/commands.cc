@@ -537,9 +537,8 @@ int SweepCommand(const SweepArgs& args, const BlockRegistry& registry, std::ostr
     o.runs_format = formats.runs;
     o.checkpoint = transport->rank() == 0 ? out : "";
     o.checkpoint_format = formats.summary;
-    o.inputs_hash = HashFiles(StudyFilesRead(spec.base, registry));
-    o.spec_file = args.file;
     try {
+      CheckSameInputs(*transport, HashFiles(StudyFilesRead(spec.base, registry)), args.file);
       outcome = RunSweepOnRanks(spec, registry, *transport, begin, end, o);  // rank 0 wrote `out`
     } catch (...) {
       if (const int code = RankFailure(*transport); code >= 0) return code;

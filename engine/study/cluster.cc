@@ -110,25 +110,33 @@ enum Tag : int { kHash = 1, kVerdict = 2, kShare = 3, kAll = 4 };
 constexpr std::uint64_t kMaxValues = 1 << 20;
 }  // namespace
 
+bool ReceiveUnlessStopped(StudyTransport& t, StudyMessage& message, double patience) {
+  constexpr double kPoll = 0.1;  // seconds
+  for (double silent = 0.0;;) {
+    if (t.Receive(kPoll, message)) return true;
+    if (InterruptSignal() != 0 && (silent += kPoll) >= patience) return false;
+  }
+}
+
+void ReceiveTagged(StudyTransport& t, int tag, StudyMessage& m, double patience) {
+  do {
+    if (!ReceiveUnlessStopped(t, m, patience)) throw Interrupted(0.0, InterruptSignal());
+  } while (m.tag != tag);
+}
+
 void CheckSameInputs(StudyTransport& t, std::uint64_t hash, const std::string& file) {
   StudyMessage m;
   if (t.rank() != 0) {
     t.Send(0, kHash, MessageWriter().U64(hash).bytes());
-    while (!t.Receive(1.0, m) || m.tag != kVerdict) {
-    }
+    ReceiveTagged(t, kVerdict, m, 10.0);
     if (!m.bytes.empty()) throw RanksDisagree(ErrorKind::kBadValue, SourceLoc{file}, m.bytes);
     return;
   }
   std::vector<int> differ;
-  for (int got = 0; got < t.size() - 1;) {
-    if (!t.Receive(1.0, m)) {
-      // mpirun stops every rank when one ends before it said its hash.
-      if (InterruptSignal() != 0) throw Interrupted(0.0, InterruptSignal());
-      continue;
-    }
-    if (m.tag != kHash) continue;
+  for (int got = 0; got < t.size() - 1; ++got) {
+    // mpirun stops every rank when one ends before it said its hash.
+    ReceiveTagged(t, kHash, m, 0.0);
     if (MessageReader(m.bytes).U64() != hash) differ.push_back(m.from);
-    ++got;
   }
   std::string verdict;
   if (!differ.empty()) {
@@ -173,34 +181,24 @@ size_t UnpackOutcomes(std::string_view bytes, std::vector<RunOutcome>& outcomes)
 std::vector<RunOutcome> RunOnRanks(StudyTransport& t, const BatchRunner& runner, size_t n,
                                    const BatchRunner::Setup& setup, const BatchRunner::Measure& measure,
                                    const BatchRunner::Progress& progress) {
-  const double seconds_to_wait = t.rank() == 0 ? 0.2 : 10.0;
   const size_t ranks = static_cast<size_t>(t.size()), me = static_cast<size_t>(t.rank());
   auto share = [&](size_t r) { return std::pair<size_t, size_t>{r * n / ranks, (r + 1) * n / ranks}; };
   const auto [a, b] = share(me);
   std::vector<RunOutcome> mine = runner.Run(a, b, setup, measure, me == 0 ? progress : nullptr);
   StudyMessage m;
   std::vector<RunOutcome> part;
-  // After a request to stop (mpirun sends one to every rank when one
-  // dies), a rank that stays silent is gone: its runs are interrupted.
+  // A rank gone silent after a request to stop: its runs are interrupted.
   auto interrupted = [](std::vector<RunOutcome>& outcomes, size_t count) {
     outcomes.assign(count, RunOutcome{});
     for (RunOutcome& o : outcomes) o.interrupted = true;
   };
-  double waited = 0.0;  // seconds since a request to stop
-  auto gone = [&](double seconds) {
-    if (InterruptSignal() == 0) return false;
-    waited += seconds;
-    return waited >= seconds_to_wait;
-  };
   if (me != 0) {
     t.Send(0, kShare, PackOutcomes(a, mine));
-    for (;;) {
-      if (t.Receive(0.1, m)) {
-        if (m.tag == kAll) break;
-      } else if (gone(0.1)) {
-        interrupted(part, n);
-        return part;
-      }
+    try {
+      ReceiveTagged(t, kAll, m, 10.0);
+    } catch (const Interrupted&) {
+      interrupted(part, n);
+      return part;
     }
     UnpackOutcomes(m.bytes, part);
     if (part.size() != n) throw std::runtime_error("rank 0 sent the outcomes of another batch");
@@ -211,8 +209,7 @@ std::vector<RunOutcome> RunOnRanks(StudyTransport& t, const BatchRunner& runner,
   have[0] = 1;
   std::move(mine.begin(), mine.end(), all.begin());
   for (size_t got = 1; got < ranks;) {
-    if (!t.Receive(0.1, m)) {
-      if (!gone(0.1)) continue;
+    if (!ReceiveUnlessStopped(t, m, 0.2)) {
       for (size_t r = 1; r < ranks; ++r)
         if (!have[r]) {
           interrupted(part, share(r).second - share(r).first);

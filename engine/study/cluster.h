@@ -58,6 +58,15 @@ std::unique_ptr<StudyTransport> OpenMpiTransport(int* argc, char*** argv);
 // as its name.
 std::uint64_t HashFiles(const std::vector<std::string>& files);
 
+// The next message, waited for as long as it takes; but after a request to
+// stop (mpirun sends one to every rank when one dies, and kills them soon
+// after), false once `patience` seconds pass without one: the sender is
+// gone.
+bool ReceiveUnlessStopped(StudyTransport& t, StudyMessage& message, double patience);
+// The next message of `tag`, dropping others; throws Interrupted where
+// ReceiveUnlessStopped gives up.
+void ReceiveTagged(StudyTransport& t, int tag, StudyMessage& message, double patience);
+
 // The refusal of ranks that read other files than rank 0 (CheckSameInputs).
 class RanksDisagree : public InputError {
  public:

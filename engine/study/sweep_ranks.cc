@@ -148,14 +148,9 @@ SweepOutcome RunWorker(SweepSession& session, StudyTransport& t, const RankSweep
     });
   t.Send(0, kReady, MessageWriter().U64(static_cast<std::uint64_t>(threads)).bytes());
   StudyMessage m;
-  int quiet = 0;  // seconds without a word from rank 0 since a request to stop
-  for (;;) {
-    // Rank 0 answers every message; after a request to stop, one that has
-    // said nothing for 10 s is gone.
-    if (!t.Receive(1.0, m)) {
-      if (InterruptSignal() != 0 && ++quiet >= 10) break;
-      continue;
-    }
+  // Rank 0 answers every message; after a request to stop, one that has
+  // said nothing for 10 s is gone.
+  while (ReceiveUnlessStopped(t, m, 10.0)) {
     if (m.tag != kWork) continue;
     MessageReader r(m.bytes);
     const size_t a = r.U64(), b = r.U64();
@@ -178,15 +173,10 @@ SweepOutcome RunRankZero(SweepSession& session, StudyTransport& t, size_t begin,
   // Every rank's first request: its threads.
   std::vector<int> threads_of(t.size(), 1);
   StudyMessage m;
-  for (int ready = 0; ready < workers;) {
-    if (!t.Receive(1.0, m)) {
-      // mpirun stops every rank when one ends before it is ready.
-      if (InterruptSignal() != 0) throw Interrupted(0.0, InterruptSignal());
-      continue;
-    }
-    if (m.tag != kReady) continue;
+  for (int ready = 0; ready < workers; ++ready) {
+    // mpirun stops every rank when one ends before it is ready.
+    ReceiveTagged(t, kReady, m, 0.0);
     threads_of[m.from] = static_cast<int>(std::clamp<std::uint64_t>(MessageReader(m.bytes).U64(), 1, 4096));
-    ++ready;
   }
   SweepOutcome& outcome = session.outcome();
   Results results(outcome, begin);
@@ -276,7 +266,6 @@ size_t ChunkSize(size_t remaining, int ranks, int threads) {
 
 SweepOutcome RunSweepOnRanks(const SweepSpec& spec, const BlockRegistry& registry, StudyTransport& transport,
                              size_t begin, size_t end, const RankSweepOptions& options) {
-  CheckSameInputs(transport, options.inputs_hash, options.spec_file);
   end = std::min(end, spec.runs);
   SweepSession session(spec, registry, begin, end, options.runs_dir, options.runs_format);
   if (transport.rank() != 0) return RunWorker(session, transport, options);

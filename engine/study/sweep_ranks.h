@@ -37,13 +37,11 @@ struct RankSweepOptions {
   // Rank 0: where the summary goes, in progress and at the end ("" none).
   std::string checkpoint;
   std::string checkpoint_format = "csv";
-  std::uint64_t inputs_hash = 0;  // HashFiles of the study's inputs, as this rank read them
-  std::string spec_file;          // for messages
 };
 
 // Runs [begin, end) of the sweep over the transport's ranks. On rank 0,
-// the outcome of every run; on the others, an outcome with no runs. Throws
-// RanksDisagree on every rank when one read other files (CheckSameInputs).
+// the outcome of every run; on the others, an outcome with no runs. The
+// ranks have checked that they read the same files (CheckSameInputs).
 SweepOutcome RunSweepOnRanks(const SweepSpec& spec, const BlockRegistry& registry, StudyTransport& transport,
                              size_t begin, size_t end, const RankSweepOptions& options);
 
